@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.16)
+project(rhizodem CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+# ---------------------------------------------------------------------------
+# The physics core: ROS-free, links Eigen only (checked below).
+add_library(rhizodem_core
+  src/core/effects.cpp
+  src/core/force_kernels.cpp
+  src/core/lattice.cpp
+  src/core/neighbor_list.cpp
+  src/core/packing.cpp
+  src/core/particles.cpp
+  src/core/scene.cpp
+  src/core/sedimentation.cpp
+  src/core/simulation.cpp
+  src/core/time_step.cpp
+)
+target_include_directories(rhizodem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rhizodem_core PUBLIC Eigen3::Eigen)
+set_target_properties(rhizodem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Scene YAML and sample files: ROS-free, core + yaml-cpp.
+add_library(rhizodem_io
+  src/io/scene_yaml.cpp
+  src/io/sample_file.cpp
+  src/io/version.cpp
+)
+target_include_directories(rhizodem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rhizodem_io PUBLIC rhizodem_core yaml-cpp)
+set_target_properties(rhizodem_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Enforce the ROS-free seam: the core and io libraries may link only these.
+foreach(tgt rhizodem_core rhizodem_io)
+  get_target_property(libs ${tgt} LINK_LIBRARIES)
+  foreach(lib ${libs})
+    if(NOT lib MATCHES "^(Eigen3::Eigen|yaml-cpp|rhizodem_core)$")
+      message(FATAL_ERROR "${tgt} must stay ROS-free but links '${lib}'")
+    endif()
+  endforeach()
+endforeach()
+file(GLOB_RECURSE core_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/core/* ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/include/rhizodem/core/* ${CMAKE_CURRENT_SOURCE_DIR}/include/rhizodem/io/*)
+foreach(f ${core_sources})
+  file(STRINGS ${f} ros_includes REGEX "#include *[<\"](ros|rosbag|std_msgs|visualization_msgs|catkin)/")
+  if(ros_includes)
+    message(FATAL_ERROR "ROS include in the ROS-free core: ${f}: ${ros_includes}")
+  endif()
+endforeach()
+
+# Version string compiled into samples and summaries.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE RHIZODEM_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT RHIZODEM_GIT_VERSION)
+  set(RHIZODEM_GIT_VERSION "unknown")
+endif()
+set_source_files_properties(src/io/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RHIZODEM_VERSION=\"0.1.0+${RHIZODEM_GIT_VERSION}\"")
+
+# ---------------------------------------------------------------------------
+# catkin: messages and the package's ROS side.
+find_package(catkin REQUIRED COMPONENTS roscpp std_msgs message_generation)
+add_message_files(FILES SoilDiagnostics.msg)
+generate_messages(DEPENDENCIES std_msgs)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rhizodem_core rhizodem_io
+  CATKIN_DEPENDS roscpp std_msgs message_runtime
+)
+set_target_properties(rhizodem_core rhizodem_io PROPERTIES
+  ARCHIVE_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# The ROS-free batch front end.
+add_executable(rhizodem_cli
+  src/cli/main.cpp
+  src/cli/progress.cpp
+  src/cli/commands.cpp
+  src/cli/bench_run.cpp
+)
+target_link_libraries(rhizodem_cli rhizodem_io)
+set_target_properties(rhizodem_cli PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS rhizodem_core rhizodem_io rhizodem_cli
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/rhizodem/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  include(test/tests.cmake)
+endif()

@@ -1,0 +1,838 @@
+#!/usr/bin/python3
+"""rhizodem vs LAMMPS, side by side, on the 2D sedimentation scene.
+
+Times rhizodem (`rhizodem_cli bench-run`) and LAMMPS (bench/lammps/in.bench2d)
+on the same configuration, contact law and time step, alternating the two codes
+rep by rep, for several sizes N, on a settled bed ("static") and from the
+starting lattice ("sediment"); then the cost of effects in rhizodem alone
+(friction, damping, cohesion on/off on the settled bed). Writes
+OUT/results.json and OUT/PERFORMANCE.md and ends with one line per size:
+
+    speedup_vs_lammps N=<n> <ratio>
+
+(settled bed: rhizodem particle-steps/s / LAMMPS particle-steps/s, medians).
+See bench/README.md. Standard library only (numpy is not needed).
+"""
+import argparse
+import datetime
+import hashlib
+import json
+import math
+import os
+import platform
+import re
+import shlex
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+DEFAULT_CLI = os.path.join(REPO, ".ws", "devel", "lib", "rhizodem", "rhizodem_cli")
+DECK = os.path.join(HERE, "lammps", "in.bench2d")
+SCENES = os.path.join(HERE, "scenes")
+FULL_SCENE = os.path.join(SCENES, "full.yaml")
+
+
+def find_gen_lattice():
+    for p in (os.path.join(REPO, "shared", "anchors", "gen_lattice.py"),
+              os.path.join(os.path.dirname(REPO), "shared", "anchors", "gen_lattice.py"),
+              "/work/shared/anchors/gen_lattice.py"):
+        if os.path.isfile(p):
+            return p
+    return None
+
+
+# Lattice columns per size (shared/anchors/README.md); other sizes keep the
+# bed's aspect ratio (columns ~ sqrt(N)).
+NCOL = {1500: 29, 6000: 58, 24000: 116}
+# Steps timed per size: ~6e7 particle-steps (a few seconds per run for either
+# code on one core); --quick uses a quarter of that at N = 1500.
+FULL_PARTICLE_STEPS = 6.0e7
+QUICK_PARTICLE_STEPS = 1.5e7
+DT = 3e-7          # δt of the LAMMPS deck, used by both codes
+EFFECT_SIZES = (1500, 6000)
+EFFECT_VARIANTS = [  # (name, scene file, what it is)
+    ("full", "full.yaml", "elastic+damping+friction+gravity (baseline)"),
+    ("no friction", "nofriction.yaml", "friction off"),
+    ("no damping", "nodamping.yaml", "damping off"),
+    ("cohesion", "cohesion.yaml", "cohesion on (f_c = 2<m>g)"),
+]
+
+T0 = time.time()
+
+
+def say(msg):
+    print(f"[bench {time.time() - T0:7.1f}s] {msg}", flush=True)
+
+
+def ncol_for(n):
+    return NCOL.get(n, max(2, int(round(29 * math.sqrt(n / 1500.0)))))
+
+
+def steps_for(n, quick, override):
+    if override:
+        return override
+    ps = QUICK_PARTICLE_STEPS if quick else FULL_PARTICLE_STEPS
+    return max(100, int(round(ps / n / 100.0)) * 100)
+
+
+def sha(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        h.update(f.read())
+    return h.hexdigest()[:16]
+
+
+def median(xs):
+    return statistics.median(xs) if xs else float("nan")
+
+
+# ---------------------------------------------------------------------------
+# Scene parameters (read once from bench/scenes/full.yaml).
+
+def read_scene(path):
+    try:
+        import yaml  # python3-yaml (a ROS dependency); optional
+        with open(path) as f:
+            return yaml.safe_load(f)
+    except ImportError:
+        pass
+    # Minimal reader for the flat two-level files of bench/scenes.
+    out, sec = {}, None
+    for line in open(path):
+        line = line.split("#", 1)[0].rstrip()
+        if not line.strip():
+            continue
+        m = re.match(r"^(\s*)([A-Za-z_]+):\s*(.*)$", line)
+        if not m:
+            continue
+        ind, key, val = m.groups()
+        if not ind:
+            if val:
+                out[key] = val
+            else:
+                sec = out.setdefault(key, {})
+        elif sec is not None:
+            try:
+                sec[key] = float(val)
+            except ValueError:
+                sec[key] = val
+    return out
+
+
+def lammps_params(scene, mean_r2):
+    """LAMMPS gran/hooke/history coefficients equivalent to rhizodem's law.
+
+    rhizodem: f_n^d = -2 α_n sqrt(m_eff K_n) v_n (approach only),
+              f_t^d = -γf 2 α_n sqrt(m_eff K_t) v_t.
+    LAMMPS:   f_n^d = -m_eff γ_n v_n,  f_t^d = -m_eff γ_t v_t.
+    Equal for one m_eff: γ_n = 2 α_n sqrt(K_n / m_eff), γ_t = γf 2 α_n sqrt(K_t / m_eff).
+    Pairs: m_eff of the mean pair, <m>/2; walls (infinite mass): m_eff = <m>.
+    """
+    c = scene.get("contact", {})
+    rho = float(scene.get("particles", {}).get("density", 2600))
+    kn = float(c.get("kn", 1e6))
+    kt = kn * float(c.get("kt_over_kn", 1.0))
+    an = float(c.get("alpha_n", 0.3))
+    gf = float(c.get("gamma_t_factor", 1.0))
+    mean_m = rho * math.pi * mean_r2
+    meff_pair, meff_wall = mean_m / 2, mean_m
+    return {
+        "rho": rho, "kn": kn, "kt": kt, "alpha_n": an, "gamma_t_factor": gf,
+        "mu": float(c.get("mu", 0.4)), "mu_wall": float(c.get("mu_wall", 0.4)),
+        "skin": float(scene.get("neighbor", {}).get("skin", 4e-4)), "dt": DT,
+        "mean_mass": mean_m,
+        "gn": 2 * an * math.sqrt(kn / meff_pair),
+        "gt": gf * 2 * an * math.sqrt(kt / meff_pair),
+        "gnw": 2 * an * math.sqrt(kn / meff_wall),
+        "gtw": gf * 2 * an * math.sqrt(kt / meff_wall),
+    }
+
+
+# ---------------------------------------------------------------------------
+# Configurations.
+
+def read_lammps_data(path):
+    """(W, [(x, y, r)]) from an atom_style sphere data file."""
+    W, pts, in_atoms = None, [], False
+    with open(path) as f:
+        for line in f:
+            s = line.strip()
+            if s.endswith("xlo xhi"):
+                W = float(s.split()[1])
+            elif s.startswith("Atoms"):
+                in_atoms = True
+            elif in_atoms and s:
+                t = s.split()
+                if len(t) < 7:
+                    if pts:
+                        break
+                    continue
+                pts.append((float(t[4]), float(t[5]), 0.5 * float(t[2])))
+            elif in_atoms and not s and pts:
+                break
+    return W, pts
+
+
+def count_contacts(pts, W):
+    """Touching particle pairs (d < ri + rj) and wall contacts, by cells."""
+    rmax = max(p[2] for p in pts)
+    cs = 2 * rmax
+    cells = {}
+    for k, (x, y, r) in enumerate(pts):
+        cells.setdefault((int(x // cs), int(y // cs)), []).append(k)
+    pairs = 0
+    for (cx, cy), ks in cells.items():
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                other = cells.get((cx + dx, cy + dy))
+                if not other:
+                    continue
+                for i in ks:
+                    xi, yi, ri = pts[i]
+                    for j in other:
+                        if j <= i:
+                            continue
+                        xj, yj, rj = pts[j]
+                        rs = ri + rj
+                        if (xi - xj) ** 2 + (yi - yj) ** 2 < rs * rs:
+                            pairs += 1
+    walls = sum((y < r) + (x < r) + (W - x < r) for x, y, r in pts)
+    return pairs, walls
+
+
+def gen_lattice(n, out, gen):
+    pre = os.path.join(out, "lattice", f"n{n}")
+    os.makedirs(os.path.dirname(pre), exist_ok=True)
+    if not (os.path.isfile(pre + ".txt") and os.path.isfile(pre + ".data")):
+        if gen is None:
+            sys.exit("run_bench: shared/anchors/gen_lattice.py not found")
+        r = subprocess.run([sys.executable, gen, str(n), str(ncol_for(n)), pre],
+                           capture_output=True, text=True, check=True)
+        say(f"lattice N={n}: {r.stdout.strip()}")
+    W, _ = read_lammps_data(pre + ".data")
+    return pre + ".txt", pre + ".data", W
+
+
+def run_streaming(cmd, log_path, prefix, timeout=None):
+    """Runs cmd; stderr lines are echoed (progress), stdout is returned."""
+    with open(log_path, "w") as log:
+        log.write("$ " + " ".join(shlex.quote(c) for c in cmd) + "\n")
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             env=child_env(rhizodem=True))
+        import threading
+        out_lines = []
+
+        def pump_out():
+            for line in p.stdout:
+                out_lines.append(line)
+                log.write(line)
+
+        t = threading.Thread(target=pump_out, daemon=True)
+        t.start()
+        for line in p.stderr:
+            log.write(line)
+            line = line.rstrip("\n").split("\r")[-1].replace("\033[K", "")
+            if line.strip():
+                say(f"{prefix}{line.strip()}")
+        p.wait(timeout=timeout)
+        t.join()
+    return p.returncode, "".join(out_lines)
+
+
+CLI_LIB = None  # folder of the snapshot's shared libraries (LD_LIBRARY_PATH)
+
+
+def child_env(rhizodem=False):
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = "1"
+    env["PATH"] = "/usr/bin:" + env.get("PATH", "")
+    if rhizodem and CLI_LIB:
+        env["LD_LIBRARY_PATH"] = CLI_LIB + (":" + env["LD_LIBRARY_PATH"]
+                                            if env.get("LD_LIBRARY_PATH") else "")
+    return env
+
+
+def snapshot_cli(cli, out):
+    """Copies rhizodem_cli and its libraries (devel/lib/lib*.so) to OUT/bin, so
+    that a rebuild during the bench cannot change or remove the timed binary."""
+    global CLI_LIB
+    dst = os.path.join(out, "bin")
+    libdir = os.path.dirname(os.path.dirname(cli))  # devel/lib
+    for attempt in range(30):
+        try:
+            if os.path.isdir(dst):
+                shutil.rmtree(dst)
+            os.makedirs(dst)
+            shutil.copy2(cli, dst)
+            for f in sorted(os.listdir(libdir)):
+                if f.startswith("lib") and ".so" in f:
+                    shutil.copy2(os.path.join(libdir, f), dst)
+            exe = os.path.join(dst, os.path.basename(cli))
+            CLI_LIB = dst
+            r = subprocess.run([exe, "help"], capture_output=True, text=True,
+                               env=child_env(rhizodem=True))
+            if r.returncode == 0 and "bench-run" in r.stdout + r.stderr:
+                return exe, sha(exe)
+        except OSError as e:
+            say(f"copying {cli} failed ({e}); a build may be running, retrying in 10 s")
+        time.sleep(10)
+    sys.exit(f"run_bench: {cli} does not run; build it first: scripts/rhizodem build")
+
+
+def make_bed(n, cli, lat_txt, W, out, resettle):
+    """Settled bed of the lattice (rhizodem, automatic δt), cached in OUT."""
+    sample = os.path.join(out, f"bed{n}.sample")
+    data = os.path.join(out, f"bed{n}.data")
+    txt = os.path.join(out, f"bed{n}.txt")
+    meta_path = os.path.join(out, f"bed{n}.json")
+    key = {"lattice": sha(lat_txt), "scene": sha(FULL_SCENE), "width": W}
+    if not resettle and all(os.path.isfile(p) for p in (sample, data, txt, meta_path)):
+        try:
+            meta = json.load(open(meta_path))
+            if meta.get("key") == key:
+                say(f"bed N={n}: cached ({os.path.relpath(sample, REPO)}, settled in "
+                    f"{meta.get('settle_wall_s', float('nan')):.0f} s on {meta.get('date', '?')})")
+                return sample, data, txt, meta
+        except (ValueError, OSError):
+            pass
+    say(f"bed N={n}: settling the lattice with rhizodem (automatic δt; this is done once "
+        f"and cached; N=24000 takes minutes)...")
+    t = time.time()
+    cmd = [cli, "bench-run", "--scene", FULL_SCENE, "--lattice", lat_txt, "--width", repr(W),
+           "--settle", "--save", sample, "--export-lammps", data, "--steps", "0"]
+    rc, _ = run_streaming(cmd, os.path.join(out, "logs", f"settle_{n}.log"), f"settle N={n}: ")
+    if rc != 0:
+        sys.exit(f"run_bench: settling N={n} failed (rc {rc}); see "
+                 f"{os.path.join(out, 'logs', f'settle_{n}.log')}")
+    wall = time.time() - t
+    Wd, pts = read_lammps_data(data)
+    with open(txt, "w") as f:
+        for x, y, r in pts:
+            f.write(f"{x!r} {y!r} 0.0 {r!r}\n")
+    meta = {"key": key, "settle_wall_s": wall, "date": datetime.date.today().isoformat(),
+            "n": len(pts)}
+    with open(meta_path, "w") as f:
+        json.dump(meta, f, indent=1)
+    say(f"bed N={n}: settled in {wall:.1f} s -> {os.path.relpath(sample, REPO)}, "
+        f"{os.path.relpath(data, REPO)}")
+    return sample, data, txt, meta
+
+
+# ---------------------------------------------------------------------------
+# One timed run of each code.
+
+def run_rhizodem(cli, scene, src_args, steps, log_path):
+    cmd = [cli, "bench-run", "--scene", scene] + src_args + ["--dt", repr(DT),
+                                                             "--steps", str(steps)]
+    t = time.time()
+    rc, out = run_streaming(cmd, log_path, "rhizodem: ")
+    if rc != 0:
+        sys.exit(f"run_bench: rhizodem failed (rc {rc}); see {log_path}")
+    js = [l for l in out.splitlines() if l.strip().startswith("{")]
+    if not js:
+        sys.exit(f"run_bench: no JSON line from rhizodem; see {log_path}")
+    r = json.loads(js[-1])
+    r["process_wall_s"] = time.time() - t
+    return r
+
+
+LOOP_RE = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+SPLIT_RE = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$")
+
+
+def run_lammps(lmp, data, steps, par, log_path):
+    cmd = [lmp, "-in", DECK, "-log", log_path, "-screen", "none",
+           "-var", "data", data, "-var", "steps", str(steps),
+           "-var", "rho", repr(par["rho"]), "-var", "kn", repr(par["kn"]),
+           "-var", "kt", repr(par["kt"]), "-var", "gn", "%.8g" % par["gn"],
+           "-var", "gt", "%.8g" % par["gt"], "-var", "gnw", "%.8g" % par["gnw"],
+           "-var", "gtw", "%.8g" % par["gtw"], "-var", "mu", repr(par["mu"]),
+           "-var", "muw", repr(par["mu_wall"]), "-var", "dt", repr(par["dt"]),
+           "-var", "skin", repr(par["skin"])]
+    t = time.time()
+    r = subprocess.run(cmd, capture_output=True, text=True, env=child_env(), cwd=os.path.dirname(log_path))
+    wall = time.time() - t
+    text = open(log_path).read() if os.path.isfile(log_path) else ""
+    if r.returncode != 0:
+        sys.exit(f"run_bench: LAMMPS failed (rc {r.returncode}): {r.stdout[-2000:]}{r.stderr[-2000:]}"
+                 f"\nsee {log_path}")
+    res = None
+    split = {}
+    lines = text.splitlines()
+    for k, line in enumerate(lines):
+        m = LOOP_RE.search(line)
+        if m and int(m.group(3)) == steps and res is None:
+            T, n = float(m.group(1)), int(m.group(4))
+            res = {"n": n, "steps": steps, "seconds": T,
+                   "ns_per_particle_step": T / (steps * n) * 1e9}
+            # MPI task timing breakdown that follows this loop line
+            for l2 in lines[k + 1:k + 20]:
+                s = SPLIT_RE.match(l2.strip())
+                if s:
+                    cols = [c.strip() for c in s.group(2).split("|")]
+                    try:
+                        split[s.group(1).lower()] = float(cols[1])
+                    except (ValueError, IndexError):
+                        pass
+            for l2 in lines[k + 1:k + 40]:
+                m2 = re.match(r"Neighbor list builds = (\d+)", l2.strip())
+                if m2:
+                    res["neighbor_builds"] = int(m2.group(1))
+                m3 = re.match(r"Dangerous builds = (\d+)", l2.strip())
+                if m3:
+                    res["dangerous_builds"] = int(m3.group(1))
+                    break
+    if res is None:
+        sys.exit(f"run_bench: no 'Loop time ... for {steps} steps' line in {log_path}")
+    res["split_s"] = split
+    num = r"([-+]?[0-9][0-9.eE+-]*)"
+    m = re.search(r"BENCH_END ke_per_particle %s rke_per_particle %s contacts_per_particle %s"
+                  r" ymax %s" % (num, num, num, num), text)
+    if m:
+        res["ke_per_particle"] = float(m.group(1))
+        res["rke_per_particle"] = float(m.group(2))
+        res["contacts_per_particle"] = float(m.group(3))
+        res["ymax"] = float(m.group(4))
+    res["process_wall_s"] = wall
+    return res
+
+
+# ---------------------------------------------------------------------------
+# Machine / version information.
+
+def machine_info():
+    info = {"model": platform.processor() or platform.machine(), "cores": os.cpu_count(),
+            "host": platform.node(), "kernel": platform.release()}
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True, env=child_env()).stdout
+        for line in out.splitlines():
+            k, _, v = line.partition(":")
+            k, v = k.strip(), v.strip()
+            if k == "Model name":
+                info["model"] = v
+            elif k == "CPU(s)":
+                info["cores"] = int(v)
+            elif k == "Thread(s) per core":
+                info["threads_per_core"] = int(v)
+            elif k == "CPU max MHz":
+                info["max_mhz"] = v
+    except (OSError, ValueError):
+        pass
+    return info
+
+
+def code_version():
+    try:
+        r = subprocess.run(["git", "-C", REPO, "describe", "--always", "--dirty"],
+                           capture_output=True, text=True)
+        if r.returncode == 0 and r.stdout.strip():
+            return r.stdout.strip()
+        return "unknown (git describe: " + (r.stderr.strip().splitlines() or ["failed"])[-1] + ")"
+    except OSError:
+        return "unknown (no git)"
+
+
+def lammps_version(lmp):
+    try:
+        r = subprocess.run([lmp, "-h"], capture_output=True, text=True, env=child_env())
+        for line in r.stdout.splitlines():
+            m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.*)", line)
+            if m:
+                return m.group(1).strip()
+    except OSError:
+        pass
+    return "?"
+
+
+def loadavg():
+    try:
+        return [round(x, 2) for x in os.getloadavg()]
+    except OSError:
+        return None
+
+
+# ---------------------------------------------------------------------------
+# Main.
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog="Output: OUT/results.json, OUT/PERFORMANCE.md; see bench/README.md")
+    ap.add_argument("--quick", action="store_true",
+                    help="fast check: N=1500 only, fewer steps, 3 reps")
+    ap.add_argument("--sizes", default=None, help="comma-separated N (default 1500,6000,24000)")
+    ap.add_argument("--reps", type=int, default=3, help="repetitions per code and case (>= 3)")
+    ap.add_argument("--steps", type=int, default=0, help="steps per timed run (default: by size)")
+    ap.add_argument("--out", default=os.path.join(HERE, "out"), help="output folder (bench/out)")
+    ap.add_argument("--report", default=None, help="also copy the Markdown report to this path")
+    ap.add_argument("--no-effects", action="store_true", help="skip the effect-cost runs")
+    ap.add_argument("--no-sediment", action="store_true", help="skip the sedimentation runs")
+    ap.add_argument("--resettle", action="store_true", help="re-settle the beds (ignore the cache)")
+    ap.add_argument("--cli", default=DEFAULT_CLI, help="rhizodem_cli binary")
+    ap.add_argument("--lmp", default=shutil.which("lmp", path="/usr/bin:" + os.environ.get("PATH", "")) or "lmp",
+                    help="LAMMPS binary (lmp)")
+    a = ap.parse_args()
+    if a.reps < 1:
+        ap.error("--reps must be >= 1")
+    if a.sizes:
+        try:
+            sizes = [int(s) for s in a.sizes.split(",") if s.strip()]
+        except ValueError:
+            ap.error("--sizes: comma-separated integers, e.g. 1500,6000")
+        if not sizes or min(sizes) < 10:
+            ap.error("--sizes: sizes must be >= 10")
+    else:
+        sizes = [1500] if a.quick else [1500, 6000, 24000]
+    reps = a.reps
+    out = os.path.abspath(a.out)
+    os.makedirs(os.path.join(out, "logs"), exist_ok=True)
+    if not os.path.isfile(a.cli):
+        sys.exit(f"run_bench: {a.cli} not found; build it first: scripts/rhizodem build")
+    if not shutil.which(a.lmp):
+        sys.exit(f"run_bench: LAMMPS ('{a.lmp}') not found (Debian package lammps)")
+    gen = find_gen_lattice()
+    cli, cli_sha = snapshot_cli(a.cli, out)
+    command = "scripts/rhizodem bench" + ("" if len(sys.argv) == 1 else " " +
+                                          " ".join(shlex.quote(x) for x in sys.argv[1:]))
+    meta = {
+        "command": command, "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+        "machine": machine_info(), "code_version": code_version(),
+        "lammps_version": lammps_version(a.lmp), "lammps_binary": shutil.which(a.lmp),
+        "rhizodem_cli": a.cli, "rhizodem_cli_sha256": cli_sha, "python": sys.version.split()[0], "quick": a.quick,
+        "sizes": sizes, "reps": reps, "loadavg_start": loadavg(),
+        "threads": "one core each (OMP_NUM_THREADS=1, one MPI rank, rhizodem single-threaded)",
+    }
+    say(f"machine: {meta['machine']['model']} ({meta['machine']['cores']} CPUs); "
+        f"code {meta['code_version']}; LAMMPS {meta['lammps_version']}; "
+        f"sizes {sizes}, {reps} reps; load {meta['loadavg_start']}")
+
+    scene = read_scene(FULL_SCENE)
+    runs, summary, checks, effects, params_by_n = [], {}, {}, {}, {}
+    cases = ["static"] + ([] if a.no_sediment else ["sediment"])
+
+    for n in sizes:
+        lat_txt, lat_data, W = gen_lattice(n, out, gen)
+        sample, bed_data, bed_txt, bed_meta = make_bed(n, cli, lat_txt, W, out, a.resettle)
+        Wb, bed_pts = read_lammps_data(bed_data)
+        mean_r2 = sum(p[2] ** 2 for p in bed_pts) / len(bed_pts)
+        par = lammps_params(scene, mean_r2)
+        params_by_n[n] = par
+        pairs0, walls0 = count_contacts(bed_pts, Wb)
+        steps = steps_for(n, a.quick, a.steps)
+        summary[n] = {}
+        for case in cases:
+            if case == "static":
+                rz_src, lmp_data = ["--sample", sample], bed_data
+            else:
+                rz_src, lmp_data = ["--lattice", lat_txt, "--width", repr(W)], lat_data
+            res = {"rhizodem": [], "lammps": []}
+            for k in range(1, reps + 1):
+                order = ["rhizodem", "lammps"] if k % 2 else ["lammps", "rhizodem"]
+                for code in order:
+                    say(f"{case:8s} N={n:<6d} {code:8s} rep {k}/{reps}: {steps} steps ...")
+                    log = os.path.join(out, "logs", f"{code}_{case}_{n}_rep{k}.log")
+                    if code == "rhizodem":
+                        r = run_rhizodem(cli, FULL_SCENE, rz_src, steps, log)
+                    else:
+                        r = run_lammps(a.lmp, lmp_data, steps, par, log)
+                    r.update({"code": code, "case": case, "rep": k, "order": order.index(code)})
+                    res[code].append(r)
+                    runs.append(r)
+                    extra = ""
+                    if code == "rhizodem":
+                        extra = (f" (forces {r['forces_s']:.2f} s, neighbors {r['neighbors_s']:.2f} s, "
+                                 f"integrate {r['integrate_s']:.2f} s; contacts {r['contacts']}, "
+                                 f"{r['neighbor_builds']} builds)")
+                    else:
+                        extra = (f" (pair {r['split_s'].get('pair', float('nan')):.2f} s, "
+                                 f"neigh {r['split_s'].get('neigh', float('nan')):.2f} s, "
+                                 f"modify {r['split_s'].get('modify', float('nan')):.2f} s; "
+                                 f"Z {r.get('contacts_per_particle', float('nan')):.3f}, "
+                                 f"{r.get('neighbor_builds', '?')} builds)")
+                    say(f"{case:8s} N={n:<6d} {code:8s} rep {k}/{reps}: {r['seconds']:.3f} s, "
+                        f"{r['ns_per_particle_step']:.1f} ns/particle-step{extra}")
+            rz, lm = res["rhizodem"], res["lammps"]
+            s = {
+                "steps": steps, "reps": reps, "n": n,
+                "rhizodem_s": median([r["seconds"] for r in rz]),
+                "lammps_s": median([r["seconds"] for r in lm]),
+                "rhizodem_s_all": [r["seconds"] for r in rz],
+                "lammps_s_all": [r["seconds"] for r in lm],
+            }
+            s["rhizodem_ns"] = s["rhizodem_s"] / (steps * n) * 1e9
+            s["lammps_ns"] = s["lammps_s"] / (steps * n) * 1e9
+            s["rhizodem_psps"] = steps * n / s["rhizodem_s"]
+            s["lammps_psps"] = steps * n / s["lammps_s"]
+            s["ratio"] = s["rhizodem_psps"] / s["lammps_psps"]
+            for st in ("integrate", "neighbors", "forces"):
+                s[f"rhizodem_{st}_s"] = median([r[f"{st}_s"] for r in rz])
+            for st in ("pair", "neigh", "comm", "output", "modify", "other"):
+                vals = [r["split_s"][st] for r in lm if st in r["split_s"]]
+                if vals:
+                    s[f"lammps_{st}_s"] = median(vals)
+            s["rhizodem_contacts_end"] = [r["contacts"] for r in rz]
+            s["rhizodem_builds"] = [r["neighbor_builds"] for r in rz]
+            s["lammps_builds"] = [r.get("neighbor_builds") for r in lm]
+            s["lammps_z_end"] = [r.get("contacts_per_particle") for r in lm]
+            s["lammps_ke_end"] = [r.get("ke_per_particle") for r in lm]
+            if rz and "kinetic_energy" in rz[0]:
+                s["rhizodem_ke_end"] = [r["kinetic_energy"] / n for r in rz]
+            summary[n][case] = s
+            say(f"{case:8s} N={n:<6d} median rhizodem {s['rhizodem_ns']:.1f} ns/ps, LAMMPS "
+                f"{s['lammps_ns']:.1f} ns/ps: ratio {s['ratio']:.2f}")
+        # Same-work check on the settled bed.
+        st = summary[n]["static"]
+        g = 9.81
+        mean_m = par["mean_mass"]
+        d_mean = 2 * sum(p[2] for p in bed_pts) / len(bed_pts)
+        checks[n] = {
+            "z_start": 2.0 * pairs0 / n, "wall_contacts_start": walls0,
+            "z_end_rhizodem": [2.0 * c / n for c in st["rhizodem_contacts_end"]],
+            "z_end_lammps": st["lammps_z_end"],
+            "ke_end_lammps_per_particle": st["lammps_ke_end"],
+            "ke_scale_mgd": mean_m * g * d_mean,
+            "builds_rhizodem": st["rhizodem_builds"], "builds_lammps": st["lammps_builds"],
+        }
+        if "rhizodem_ke_end" in st:
+            checks[n]["ke_end_rhizodem_per_particle"] = st["rhizodem_ke_end"]
+
+        # Effect costs (rhizodem only), on the same bed as a lattice file so the
+        # scene's effects apply (a --sample run uses the scene saved in the sample).
+        if not a.no_effects and n in EFFECT_SIZES:
+            src = ["--lattice", bed_txt, "--width", repr(Wb)]
+            times = {v[0]: [] for v in EFFECT_VARIANTS}
+            eruns = {v[0]: [] for v in EFFECT_VARIANTS}
+            for k in range(1, reps + 1):
+                vs = EFFECT_VARIANTS if k % 2 else EFFECT_VARIANTS[::-1]
+                for name, fn, _ in vs:
+                    log = os.path.join(out, "logs", f"effects_{fn[:-5]}_{n}_rep{k}.log")
+                    say(f"effects  N={n:<6d} {name:12s} rep {k}/{reps}: {steps} steps ...")
+                    r = run_rhizodem(cli, os.path.join(SCENES, fn), src, steps, log)
+                    r.update({"code": "rhizodem", "case": "effects:" + name, "rep": k})
+                    runs.append(r)
+                    times[name].append(r["seconds"])
+                    eruns[name].append(r)
+                    say(f"effects  N={n:<6d} {name:12s} rep {k}/{reps}: {r['seconds']:.3f} s, "
+                        f"{r['ns_per_particle_step']:.1f} ns/particle-step [{r['effects']}]")
+            e = {}
+            for name, fn, desc in EFFECT_VARIANTS:
+                med = median(times[name])
+                e[name] = {"scene": "bench/scenes/" + fn, "what": desc, "seconds": med,
+                           "seconds_all": times[name],
+                           "ns_per_particle_step": med / (steps * n) * 1e9,
+                           "forces_s": median([r["forces_s"] for r in eruns[name]]),
+                           "effects": eruns[name][0]["effects"],
+                           "contacts_end": [r["contacts"] for r in eruns[name]],
+                           "builds": [r["neighbor_builds"] for r in eruns[name]]}
+            full = e["full"]["seconds"]
+            e["ratios"] = {
+                "friction_on_over_off": full / e["no friction"]["seconds"],
+                "damping_on_over_off": full / e["no damping"]["seconds"],
+                "cohesion_on_over_off": e["cohesion"]["seconds"] / full,
+            }
+            e["steps"] = steps
+            effects[n] = e
+            say(f"effects  N={n}: cost ratio (on/off) friction {e['ratios']['friction_on_over_off']:.2f}, "
+                f"damping {e['ratios']['damping_on_over_off']:.2f}, "
+                f"cohesion {e['ratios']['cohesion_on_over_off']:.2f}")
+
+    meta["loadavg_end"] = loadavg()
+    meta["total_wall_s"] = time.time() - T0
+    scaling = {}
+    if len(sizes) > 1:
+        n0, n1 = min(sizes), max(sizes)
+        for case in cases:
+            scaling[case] = {
+                "n_small": n0, "n_large": n1,
+                "rhizodem": summary[n1][case]["rhizodem_ns"] / summary[n0][case]["rhizodem_ns"],
+                "lammps": summary[n1][case]["lammps_ns"] / summary[n0][case]["lammps_ns"],
+            }
+    results = {"meta": meta, "params": {str(n): p for n, p in params_by_n.items()},
+               "summary": {str(n): v for n, v in summary.items()},
+               "checks": {str(n): v for n, v in checks.items()},
+               "effects": {str(n): v for n, v in effects.items()},
+               "scaling": scaling, "runs": runs}
+    with open(os.path.join(out, "results.json"), "w") as f:
+        json.dump(results, f, indent=1)
+    md = report(results)
+    with open(os.path.join(out, "PERFORMANCE.md"), "w") as f:
+        f.write(md)
+    if a.report:
+        os.makedirs(os.path.dirname(os.path.abspath(a.report)), exist_ok=True)
+        with open(a.report, "w") as f:
+            f.write(md)
+    say(f"wrote {os.path.join(out, 'results.json')} and {os.path.join(out, 'PERFORMANCE.md')}"
+        + (f" and {a.report}" if a.report else "") + f"; total {meta['total_wall_s']:.0f} s")
+    if "sediment" in cases:
+        for n in sizes:
+            print(f"sediment_speedup_vs_lammps N={n} {summary[n]['sediment']['ratio']:.2f}")
+    for n in effects:
+        r = effects[n]["ratios"]
+        print(f"effect_cost N={n} friction_on/off {r['friction_on_over_off']:.2f} "
+              f"damping_on/off {r['damping_on_over_off']:.2f} cohesion_on/off {r['cohesion_on_over_off']:.2f}")
+    for n in sizes:
+        print(f"speedup_vs_lammps N={n} {summary[n]['static']['ratio']:.2f}", flush=True)
+
+
+# ---------------------------------------------------------------------------
+# Markdown report.
+
+def fmt(x, p=2):
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    return f"{x:.{p}f}"
+
+
+def fmt_list(xs, p=2):
+    xs = [x for x in xs if x is not None]
+    return ", ".join(fmt(x, p) for x in xs) if xs else "–"
+
+
+def report(R):
+    m, S = R["meta"], R["summary"]
+    sizes = m["sizes"]
+    L = []
+    L.append("# rhizodem vs LAMMPS: performance\n")
+    L.append(f"Generated by `{m['command']}` (bench/run_bench.py); raw data in `results.json`.\n")
+    total_ps = sum(r["steps"] * r["n"] for r in R["runs"])
+    L.append(f"Size of the runs: N = {', '.join(map(str, sizes))} disks, "
+             f"{m['reps']} repetitions per code and case, "
+             f"{len(R['runs'])} timed runs in all ({total_ps:.3g} particle-steps), "
+             f"total bench wall time {m['total_wall_s'] / 60:.1f} min"
+             f"{' (--quick)' if m['quick'] else ''}.\n")
+    L.append("## Setup\n")
+    mc = m["machine"]
+    L.append("| item | value |\n|---|---|")
+    L.append(f"| machine | {mc.get('model')} — {mc.get('cores')} CPUs"
+             f"{' (' + str(mc.get('threads_per_core')) + ' thread/core)' if mc.get('threads_per_core') else ''}"
+             f", host {mc.get('host')} |")
+    L.append(f"| date | {m['date']} |")
+    L.append(f"| code version | `{m['code_version']}` (git describe --always --dirty) |")
+    L.append(f"| LAMMPS | {m['lammps_version']} (`{m['lammps_binary']}`), deck bench/lammps/in.bench2d |")
+    L.append(f"| threads | {m['threads']} |")
+    L.append(f"| load average (start → end) | {m['loadavg_start']} → {m['loadavg_end']} |")
+    p0 = R["params"][str(sizes[0])]
+    L.append(f"| contact law | K_n = K_t = {p0['kn']:g} N/m, α_n = {p0['alpha_n']:g}, μ = μ_wall = "
+             f"{p0['mu']:g}, δt = {p0['dt']:g} s (both codes), skin {p0['skin']:g} m, "
+             f"neighbor check every step |")
+    gl = ", ".join(f"N={n}: γ_n = γ_t = {R['params'][str(n)]['gn']:.5g} 1/s (pairs), "
+                   f"{R['params'][str(n)]['gnw']:.5g} 1/s (walls)" for n in sizes)
+    L.append(f"| LAMMPS damping | {gl} |")
+    L.append("")
+    L.append(
+        "Both codes run the same scene: disks of density 2600 kg/m³ with m = ρπR² and I = mR²/2 "
+        "(LAMMPS: `set group all density/disc 2600`, `fix nve/sphere disc`, `dimension 2`, "
+        "`fix enforce2d`), linear spring-dashpot normal force, tangential spring with history "
+        "and Coulomb friction, frictional floor and side walls (LAMMPS `fix wall/gran "
+        "hooke/history`), gravity. rhizodem's damping is f_n = −2α_n√(m_eff K_n)v_n (approach "
+        "only), LAMMPS's is −m_eff γ_n v_n; they are equal for one m_eff, so LAMMPS gets "
+        "γ_n = 2α_n√(K_n/m_eff) with m_eff = ⟨m⟩/2 of the mean pair (⟨m⟩ = ρπ⟨R²⟩ of the "
+        "configuration), and γ_t = γ_t-factor·2α_n√(K_t/m_eff) (= γ_n here). Walls count as "
+        "infinite mass (m_eff = m_i) in both codes, so the wall fixes get m_eff = ⟨m⟩. "
+        "Remaining differences of the law: LAMMPS also damps during separation (rhizodem only "
+        "on approach), and the dashpot matches exactly only for the mean pair; neither changes "
+        "the per-contact work.\n")
+    L.append(
+        "Configurations: the lattice of `shared/anchors/gen_lattice.py N NCOL` (seed 12345; "
+        "`.txt` for rhizodem, `.data` for LAMMPS) for **sediment** (the first S steps after "
+        "release from the lattice); the lattice settled once by rhizodem (its automatic δt), "
+        "saved as `bedN.sample` and exported as `bedN.data`, for **static** (rhizodem "
+        "`bench-run --sample bedN.sample --dt 3e-7`, LAMMPS reads `bedN.data`; both start "
+        "with no tangential spring history). Each rep runs both codes, alternating which goes "
+        "first. rhizodem's time is its step loop (steady_clock), LAMMPS's the `Loop time` of "
+        "the timed `run`. ns per particle-step = time / (steps · N).\n")
+    for case, title in (("static", "Settled bed (static)"), ("sediment", "Sedimentation from the lattice")):
+        if not any(case in S[str(n)] for n in sizes):
+            continue
+        L.append(f"## {title}\n")
+        L.append("| N | steps timed | reps | rhizodem median s | LAMMPS median s | rhizodem ns/particle-step "
+                 "| LAMMPS ns/particle-step | rhizodem Mparticle-steps/s | LAMMPS Mparticle-steps/s "
+                 "| ratio (rhizodem/LAMMPS) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|")
+        for n in sizes:
+            s = S[str(n)][case]
+            L.append(f"| {n} | {s['steps']} | {s['reps']} | {fmt(s['rhizodem_s'], 3)} "
+                     f"({fmt_list(s['rhizodem_s_all'], 3)}) | {fmt(s['lammps_s'], 3)} "
+                     f"({fmt_list(s['lammps_s_all'], 3)}) | {fmt(s['rhizodem_ns'], 1)} | "
+                     f"{fmt(s['lammps_ns'], 1)} | {fmt(s['rhizodem_psps'] / 1e6, 1)} | "
+                     f"{fmt(s['lammps_psps'] / 1e6, 1)} | **{fmt(s['ratio'])}** |")
+        L.append("")
+        L.append("Stage split (medians; ns per particle-step, and share of the timed loop):\n")
+        L.append("| N | rhizodem integrate | rhizodem neighbors | rhizodem forces | LAMMPS Pair | "
+                 "LAMMPS Neigh | LAMMPS Modify (walls, gravity, nve, enforce2d) | LAMMPS Comm+Output+Other |")
+        L.append("|---|---|---|---|---|---|---|---|")
+        for n in sizes:
+            s = S[str(n)][case]
+            k = s["steps"] * n / 1e9
+
+            def cell(v, tot):
+                return f"{fmt(v / k, 1)} ({100 * v / tot:.0f} %)" if v is not None and tot else "–"
+            rt, lt = s["rhizodem_s"], s["lammps_s"]
+            other = sum(s.get(f"lammps_{x}_s", 0.0) for x in ("comm", "output", "other"))
+            L.append(f"| {n} | {cell(s['rhizodem_integrate_s'], rt)} | {cell(s['rhizodem_neighbors_s'], rt)} "
+                     f"| {cell(s['rhizodem_forces_s'], rt)} | {cell(s.get('lammps_pair_s'), lt)} | "
+                     f"{cell(s.get('lammps_neigh_s'), lt)} | {cell(s.get('lammps_modify_s'), lt)} | "
+                     f"{cell(other, lt)} |")
+        L.append("")
+        sc = R["scaling"].get(case)
+        if sc:
+            def verdict(x):
+                return "linear (within 20 %)" if abs(x - 1) <= 0.2 else (
+                    "super-linear" if x > 1 else "sub-linear")
+            L.append(f"Linear in N? ns/particle-step at N={sc['n_large']} ÷ at N={sc['n_small']}: "
+                     f"rhizodem {fmt(sc['rhizodem'])} ({verdict(sc['rhizodem'])}), "
+                     f"LAMMPS {fmt(sc['lammps'])} ({verdict(sc['lammps'])}).\n")
+    L.append("## Same work? (settled bed)\n")
+    L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
+             "(from the bed's geometry) and at the end of each timed run; neighbor-list builds "
+             "during the timed run; LAMMPS's kinetic energy per particle at the end, against the "
+             "scale ⟨m⟩g⟨d⟩ of a grain's potential energy over one diameter.\n")
+    L.append("| N | Z start | Z end rhizodem | Z end LAMMPS | builds rhizodem | builds LAMMPS | "
+             "KE/particle end LAMMPS [J] | ⟨m⟩g⟨d⟩ [J] |")
+    L.append("|---|---|---|---|---|---|---|---|")
+    for n in sizes:
+        c = R["checks"][str(n)]
+        L.append(f"| {n} | {fmt(c['z_start'], 3)} | {fmt_list(c['z_end_rhizodem'], 3)} | "
+                 f"{fmt_list(c['z_end_lammps'], 3)} | {fmt_list(c['builds_rhizodem'], 0)} | "
+                 f"{fmt_list(c['builds_lammps'], 0)} | "
+                 f"{', '.join('%.2e' % x for x in c['ke_end_lammps_per_particle'] if x is not None)} | "
+                 f"{c['ke_scale_mgd']:.2e} |")
+    L.append("")
+    if R["effects"]:
+        L.append("## Cost of effects (rhizodem alone, settled bed)\n")
+        L.append("Each variant runs the same settled bed (positions of `bedN.data` given as a lattice "
+                 "file, so that the variant's scene applies; zero velocities and spring history), "
+                 "same δt and steps; medians of the reps, interleaved.\n")
+        L.append("| N | steps | variant | effects | median s | ns/particle-step | forces s | Z end | builds |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for n, e in R["effects"].items():
+            for name, fn, _ in EFFECT_VARIANTS:
+                v = e[name]
+                zs = [2.0 * c / int(n) for c in v["contacts_end"]]
+                L.append(f"| {n} | {e['steps']} | {name} | {v['effects']} | {fmt(v['seconds'], 3)} | "
+                         f"{fmt(v['ns_per_particle_step'], 1)} | {fmt(v['forces_s'], 3)} | "
+                         f"{fmt_list(zs, 2)} | {fmt_list(v['builds'], 0)} |")
+        L.append("")
+        L.append("| N | friction on/off | damping on/off | cohesion on/off |")
+        L.append("|---|---|---|---|")
+        for n, e in R["effects"].items():
+            r = e["ratios"]
+            L.append(f"| {n} | {fmt(r['friction_on_over_off'])} | {fmt(r['damping_on_over_off'])} | "
+                     f"{fmt(r['cohesion_on_over_off'])} |")
+        L.append("\n(time with the effect ÷ time without; baseline = elastic+damping+friction+gravity, "
+                 "cohesion f_c = 2⟨m⟩g.)\n")
+    L.append("## Result\n")
+    L.append("```")
+    for n in sizes:
+        L.append(f"speedup_vs_lammps N={n} {S[str(n)]['static']['ratio']:.2f}")
+    L.append("```")
+    L.append("")
+    return "\n".join(L)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,62 @@
+// Verlet neighbor list built from cell lists, with a skin: rebuilt when a
+// particle moved more than half the skin since the last build (LAMMPS
+// neighbor.cpp). A half list in CSR form, rows sorted by (i, j), so the force
+// sum order depends only on which pairs touch, not on when the list was built:
+// that is what makes save → load → continue bitwise exact.
+// The tangential spring history of each pair lives beside its entry and is
+// carried over on rebuild.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "rhizodem/core/particles.h"
+
+namespace rhizodem {
+
+enum Wall : int { kFloor = 0, kLeftWall = 1, kRightWall = 2 };
+
+struct WallCandidate {
+  int i;
+  int wall;
+};
+
+class NeighborList {
+ public:
+  // reach: pairs are listed while |xi − xj| < ri + rj + reach_extra + skin.
+  void configure(double skin, double reach_extra, double box_width);
+
+  // Rebuilds the list from the current positions, carrying histories over.
+  void build(const Particles& p);
+  // True when some particle moved more than skin/2 since the last build.
+  // Throws SimulationError on a non-finite position.
+  bool needsRebuild(const Particles& p, std::int64_t step) const;
+
+  // Forgets every list and history (after particles were added or removed).
+  void reset();
+
+  std::vector<int> row_start;   // size n + 1
+  std::vector<int> nb;          // j of each entry (j > i)
+  std::vector<double> hist;     // tangential spring elongation per entry [m]
+  std::vector<WallCandidate> walls;  // (particle, wall) pairs within reach
+  std::vector<double> wall_hist;     // 3 per particle [m]
+
+  std::int64_t builds = 0;
+  std::int64_t dangerous_builds = 0;  // a new pair was already touching
+
+  // All pairs (i < j) within the list's reach, by brute force: the test oracle.
+  static std::vector<std::pair<int, int>> bruteForcePairs(const Particles& p, double reach);
+  double reach() const { return skin_ + reach_extra_; }
+  double skin() const { return skin_; }
+
+ private:
+  double skin_ = 0.0;
+  double reach_extra_ = 0.0;
+  double box_width_ = 0.0;
+  Eigen::Matrix2Xd x_ref_;
+  std::vector<int> cell_start_, cell_items_, cell_of_;
+};
+
+}  // namespace rhizodem

@@ -1,0 +1,50 @@
+// Sample preparation (MODEL.md §3): settling to the equilibrium criterion and
+// the removal–relaxation protocol for packing-fraction control.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rhizodem/core/simulation.h"
+
+namespace rhizodem {
+
+// Progress of a long phase, for a progress line.
+struct Progress {
+  std::string phase;
+  Diagnostics diag;
+  double fraction = 0;     // of the phase's budget (max time) or of the removals
+  double wall_seconds = 0; // since the phase began
+};
+using ProgressFn = std::function<void(const Progress&)>;
+
+struct SettleResult {
+  bool settled = false;
+  double time = 0;      // simulated time spent [s]
+  std::int64_t steps = 0;
+};
+
+// Runs until ⟨|v|⟩ < speed_ratio·√(g⟨d⟩) has held for hold_tg·t_g, or throws
+// SimulationError when settle.max_time passes first.
+SettleResult settle(Simulation& sim, const std::string& phase, const ProgressFn& progress);
+
+// A settled bed from the scene's lattice.
+Simulation sediment(const Scene& scene, const ProgressFn& progress);
+
+struct RemovalRecord {
+  int removed = 0;           // N*
+  int particles = 0;
+  double phi = 0;            // Φ in the window
+  std::vector<double> layers;
+  double settle_time = 0;    // relaxation time after this removal [s]
+};
+
+// Pours with μ = pour_mu, settles, sets μ = contact.mu, then removes one
+// random disk at a time and relaxes; records Φ(N*) (row 0 = before removal).
+std::vector<RemovalRecord> removalRelaxation(Simulation& sim, const ProgressFn& progress,
+                                             const std::function<void(const RemovalRecord&)>& row);
+
+RemovalRecord measurePacking(const Simulation& sim, int removed);
+
+}  // namespace rhizodem

@@ -1,0 +1,103 @@
+// The DEM world and its step: a short fixed sequence of named, timed stages
+// (integrate½ → neighbors → forces → integrate½), Box2D/LAMMPS style.
+// The integer step counter is the clock: t = step · δt.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+
+#include "rhizodem/core/contact_law.h"
+#include "rhizodem/core/diagnostics.h"
+#include "rhizodem/core/neighbor_list.h"
+#include "rhizodem/core/particles.h"
+#include "rhizodem/core/scene.h"
+#include "rhizodem/core/time_step.h"
+
+namespace rhizodem {
+
+struct StageTimes {
+  double integrate = 0, neighbors = 0, forces = 0;  // accumulated wall-clock [s]
+  double total() const { return integrate + neighbors + forces; }
+};
+
+// Totals over the run of what the force passes did (see ForceStats).
+struct EffectCounters {
+  std::int64_t friction_evals = 0, cohesion_evals = 0, contact_evals = 0;
+};
+
+class Simulation {
+ public:
+  // Takes the particles with their masses set; validates the scene's time
+  // step against the stable bound (ConfigError if too large).
+  Simulation(const Scene& scene, Particles particles, double box_width);
+
+  // One velocity-Verlet step. Throws SimulationError (step, body, quantity)
+  // on a non-finite state or an overlap above the configured bound.
+  void step();
+  // `steps` steps; the observer (if any) sees diagnostics every interval.
+  void run(std::int64_t steps);
+
+  Diagnostics diagnostics() const;
+  using Observer = std::function<void(const Diagnostics&)>;
+  void setObserver(Observer obs) { observer_ = std::move(obs); }
+
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return p_; }
+  // Mutable access for set-up and tests; call `stateChanged()` after
+  // changing positions by hand.
+  Particles& mutableParticles() { return p_; }
+  void stateChanged();
+  const NeighborList& neighbors() const { return nl_; }
+  NeighborList& mutableNeighbors() { return nl_; }
+
+  std::int64_t stepCount() const { return step_; }
+  void setStepCount(std::int64_t s) { step_ = s; }
+  double dt() const { return dt_; }
+  double time() const { return static_cast<double>(step_) * dt_; }
+  double boxWidth() const { return box_width_; }
+  const StableStep& stableStep() const { return stable_; }
+  const ContactCoefficients& coefficients() const { return coef_; }
+  const ForceStats& lastForceStats() const { return last_; }
+  const StageTimes& stageTimes() const { return times_; }
+  const EffectCounters& effectCounters() const { return counters_; }
+
+  // Gravity vector [m/s²]; (0, −g) from the scene, or (0, 0) without the effect.
+  void setGravity(const Eigen::Vector2d& g) { gravity_ = g; }
+  const Eigen::Vector2d& gravity() const { return gravity_; }
+  // Changes μ between particles (the removal protocol pours with μ = 0).
+  void setFriction(double mu);
+  // Removes particle i (last one takes its index); forces are recomputed.
+  void removeParticle(std::size_t i);
+  // Recomputes forces from the current state (after set-up).
+  void computeForces();
+
+  // √(⟨d⟩/g): relaxation time of a dislodged grain.
+  double relaxationTime() const;
+
+ private:
+  void integrateFirstHalf();
+  void integrateSecondHalf();
+  void updateNeighbors();
+  void forceStage();
+  void checkStability() const;
+  [[noreturn]] void failNonFinite() const;
+
+  Scene scene_;
+  Particles p_;
+  double box_width_;
+  NeighborList nl_;
+  ContactCoefficients coef_;
+  ForceKernel kernel_ = nullptr;
+  StableStep stable_;
+  double dt_ = 0;
+  double r_min_ = 0;
+  Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();
+  std::int64_t step_ = 0;
+  ForceStats last_;
+  StageTimes times_;
+  EffectCounters counters_;
+  Observer observer_;
+};
+
+}  // namespace rhizodem

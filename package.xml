@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>rhizodem</name>
+  <version>0.1.0</version>
+  <description>
+    Grain-scale discrete-element simulation of a plant root growing through a 2D granular
+    soil, and the forces on its root cap. A ROS-free DEM core with thin ROS adapters.
+  </description>
+  <maintainer email="rhizodem@example.org">rhizodem developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <build_depend>eigen</build_depend>
+  <depend>yaml-cpp</depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+</package>

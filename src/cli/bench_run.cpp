@@ -1,0 +1,133 @@
+// bench-run: times a fixed number of steps of one configuration and prints
+// one JSON line; bench/run_bench.py drives it side by side with LAMMPS.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "progress.h"
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/sedimentation.h"
+#include "rhizodem/io/sample_file.h"
+#include "rhizodem/io/scene_yaml.h"
+
+namespace rhizodem::cli {
+namespace {
+
+// Plain-text lattice from shared/anchors/gen_lattice.py: "x y z r" per line.
+Particles readLattice(const std::string& path, double density) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot read lattice file '" + path + "'");
+  std::vector<double> xs, ys, rs;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    double x, y, z, r;
+    if (!(is >> x >> y >> z >> r) || !(r > 0))
+      throw ConfigError("lattice file '" + path + "' line " + std::to_string(lineno) +
+                        ": expected 'x y z r' with r > 0");
+    xs.push_back(x);
+    ys.push_back(y);
+    rs.push_back(r);
+  }
+  Particles p;
+  p.resize(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    p.x(0, i) = xs[i];
+    p.x(1, i) = ys[i];
+    p.setDisk(i, rs[i], density);
+  }
+  return p;
+}
+
+// LAMMPS data file (atom_style sphere, 2d) of the current configuration.
+void exportLammps(const Simulation& sim, const std::string& path) {
+  const Particles& p = sim.particles();
+  std::ofstream out(path);
+  if (!out) throw ConfigError("cannot write '" + path + "'");
+  out.precision(17);
+  double top = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.x(1, i) + p.radius[i]);
+  out << "rhizodem settled bed N=" << p.size() << "\n\n" << p.size() << " atoms\n1 atom types\n\n"
+      << "0.0 " << sim.boxWidth() << " xlo xhi\n0.0 " << 1.1 * top << " ylo yhi\n"
+      << -p.maxRadius() << " " << p.maxRadius() << " zlo zhi\n\nAtoms # sphere\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << i + 1 << " 1 " << 2 * p.radius[i] << " " << sim.scene().particles.density << " "
+        << p.x(0, i) << " " << p.x(1, i) << " 0.0\n";
+}
+
+}  // namespace
+
+int benchRun(const Args& args) {
+  std::map<std::string, std::string> opt;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--settle") {
+      opt["settle"] = "1";
+    } else if (a.rfind("--", 0) == 0 && k + 1 < args.size()) {
+      opt[a.substr(2)] = args[++k];
+    } else {
+      throw ConfigError("bench-run: unexpected argument '" + a + "'\n" + usage());
+    }
+  }
+  for (const auto& [k, v] : opt)
+    if (k != "scene" && k != "lattice" && k != "width" && k != "sample" && k != "steps" &&
+        k != "dt" && k != "settle" && k != "save" && k != "export-lammps")
+      throw ConfigError("bench-run: unknown option '--" + k + "'\n" + usage());
+  if (!opt.count("scene")) throw ConfigError("bench-run: --scene SCENE.yaml is required");
+  Scene scene = loadScene(opt["scene"]);
+  const long steps = opt.count("steps") ? std::stol(opt["steps"]) : 0;
+
+  std::unique_ptr<Simulation> sim;
+  if (opt.count("sample")) {
+    sim = std::make_unique<Simulation>(loadSample(opt["sample"]));
+  } else if (opt.count("lattice")) {
+    if (!opt.count("width")) throw ConfigError("bench-run: --lattice needs --width W");
+    Particles p = readLattice(opt["lattice"], scene.particles.density);
+    sim = std::make_unique<Simulation>(scene, std::move(p), std::stod(opt["width"]));
+  } else {
+    throw ConfigError("bench-run: give --lattice TXT --width W or --sample FILE");
+  }
+  if (opt.count("settle")) {
+    ProgressLine progress(false);
+    settle(*sim, "settle", std::ref(progress));
+    progress.finish();
+  }
+  if (opt.count("save")) saveSample(*sim, opt["save"]);
+  if (opt.count("export-lammps")) exportLammps(*sim, opt["export-lammps"]);
+  if (steps <= 0) return 0;
+
+  if (opt.count("dt")) {
+    // Re-time the same state with another δt (checked against the bound).
+    Scene s = sim->scene();
+    s.time.dt = std::stod(opt["dt"]);
+    Simulation timed(s, sim->particles(), sim->boxWidth());
+    sim = std::make_unique<Simulation>(std::move(timed));
+  }
+  const StageTimes before = sim->stageTimes();
+  const auto builds0 = sim->neighbors().builds;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) sim->step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const StageTimes& st = sim->stageTimes();
+  const double n = static_cast<double>(sim->particles().size());
+  std::printf(
+      "{\"n\": %.0f, \"steps\": %ld, \"dt\": %.6g, \"seconds\": %.6f, "
+      "\"ns_per_particle_step\": %.3f, \"integrate_s\": %.6f, \"neighbors_s\": %.6f, "
+      "\"forces_s\": %.6f, \"contacts\": %lld, \"neighbor_builds\": %lld, "
+      "\"effects\": \"%s\"}\n",
+      n, steps, sim->dt(), wall, wall / (steps * n) * 1e9, st.integrate - before.integrate,
+      st.neighbors - before.neighbors, st.forces - before.forces,
+      static_cast<long long>(sim->lastForceStats().pair_contacts),
+      static_cast<long long>(sim->neighbors().builds - builds0),
+      sim->scene().effects.describe().c_str());
+  return 0;
+}
+
+}  // namespace rhizodem::cli

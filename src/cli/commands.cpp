@@ -1,0 +1,178 @@
+#include "commands.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "progress.h"
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/lattice.h"
+#include "rhizodem/core/packing.h"
+#include "rhizodem/core/sedimentation.h"
+#include "rhizodem/io/sample_file.h"
+#include "rhizodem/io/scene_yaml.h"
+#include "rhizodem/io/version.h"
+
+namespace rhizodem::cli {
+namespace {
+
+// Positional arguments and --key value / --flag options; unknown options are errors.
+struct Parsed {
+  std::vector<std::string> pos;
+  std::map<std::string, std::string> opt;
+  bool has(const std::string& k) const { return opt.count(k) != 0; }
+  std::string get(const std::string& k, const std::string& def = "") const {
+    return has(k) ? opt.at(k) : def;
+  }
+  double num(const std::string& k, double def) const {
+    if (!has(k)) return def;
+    char* end = nullptr;
+    const double v = std::strtod(opt.at(k).c_str(), &end);
+    if (end == opt.at(k).c_str() || *end)
+      throw ConfigError("option --" + k + " = '" + opt.at(k) + "' is not a number");
+    return v;
+  }
+};
+
+Parsed parse(const Args& args, const std::vector<std::string>& valued,
+             const std::vector<std::string>& flags, std::size_t npos, const char* cmd) {
+  Parsed p;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    std::string key = a == "-o" ? "out" : (a.rfind("--", 0) == 0 ? a.substr(2) : "");
+    if (key.empty()) {
+      p.pos.push_back(a);
+      continue;
+    }
+    if (std::find(flags.begin(), flags.end(), key) != flags.end()) {
+      p.opt[key] = "1";
+    } else if (std::find(valued.begin(), valued.end(), key) != valued.end()) {
+      if (k + 1 >= args.size()) throw ConfigError(std::string(cmd) + ": option " + a + " needs a value");
+      p.opt[key] = args[++k];
+    } else {
+      throw ConfigError(std::string(cmd) + ": unknown option '" + a + "'\n" + usage());
+    }
+  }
+  if (p.pos.size() != npos)
+    throw ConfigError(std::string(cmd) + ": expected " + std::to_string(npos) +
+                      " positional argument(s), got " + std::to_string(p.pos.size()) + "\n" + usage());
+  return p;
+}
+
+std::string sampleSummary(const Simulation& sim) {
+  const Particles& p = sim.particles();
+  const Diagnostics d = sim.diagnostics();
+  const RemovalRecord pk = measurePacking(sim, 0);
+  std::ostringstream os;
+  os.precision(6);
+  os << "particles: " << p.size() << "\n"
+     << "r_min: " << p.minRadius() << "  # m\n"
+     << "r_max: " << p.maxRadius() << "  # m\n"
+     << "mean_diameter: " << p.meanDiameter() << "  # m\n"
+     << "mean_mass: " << p.meanMass() << "  # kg per unit thickness\n"
+     << "box_width: " << sim.boxWidth() << "  # m\n"
+     << "surface_height: " << surfaceHeight(p) << "  # m\n"
+     << "effects: [" << sim.scene().effects.describe() << "]\n"
+     << "dt: " << sim.dt() << "  # s (stable bound " << sim.stableStep().bound << " s)\n"
+     << "step: " << sim.stepCount() << "\n"
+     << "time: " << sim.time() << "  # s\n"
+     << "relaxation_time_tg: " << sim.relaxationTime() << "  # s, sqrt(<d>/g)\n"
+     << "kinetic_energy: " << d.kinetic_energy << "  # J\n"
+     << "mean_speed_ratio: " << d.mean_speed_ratio << "  # <|v|>/sqrt(g<d>)\n"
+     << "max_overlap_ratio: " << d.max_overlap_ratio << "  # / R_min\n"
+     << "contacts: " << d.contacts << "\n"
+     << "wall_contacts: " << d.wall_contacts << "\n"
+     << "coordination: " << d.coordination << "\n"
+     << "packing_fraction: " << pk.phi << "  # window " << sim.scene().diagnostics.window_margin_d
+     << " <d> from walls, floor and surface\n"
+     << "layer_packing_fractions: [";
+  for (std::size_t k = 0; k < pk.layers.size(); ++k) os << (k ? ", " : "") << pk.layers[k];
+  os << "]  # bottom to top\n"
+     << "neighbor_builds: " << d.neighbor_builds << "\n"
+     << "code_version: " << codeVersion() << "\n";
+  return os.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out || !(out << text)) throw ConfigError("cannot write '" + path + "'");
+}
+
+}  // namespace
+
+std::string usage() {
+  return "usage: rhizodem_cli <command> ...\n"
+         "  prepare SCENE.yaml -o FILE [--quiet]     prepare a sample (sediment or removal scene)\n"
+         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]\n"
+         "                                           removal-relaxation: phi(N*) to CSV\n"
+         "  summary FILE                             print a sample's summary\n"
+         "  bench-run --scene SCENE.yaml (--lattice TXT --width W | --sample FILE)\n"
+         "            --steps S [--dt DT] [--settle] [--save FILE] [--export-lammps DATA]\n"
+         "                                           time S steps, print one JSON line\n";
+}
+
+int prepare(const Args& args) {
+  const Parsed a = parse(args, {"out"}, {"quiet"}, 1, "prepare");
+  if (!a.has("out")) throw ConfigError("prepare: -o FILE is required");
+  const Scene scene = loadScene(a.pos[0]);
+  if (scene.kind == SceneKind::Removal) {
+    return removal({a.pos[0], "-o", a.get("out") + ".phi.csv", "--sample", a.get("out")});
+  }
+  ProgressLine progress(a.has("quiet"));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "[prepare] %s: %d disks, effects [%s]\n", a.pos[0].c_str(),
+               scene.particles.count, scene.effects.describe().c_str());
+  Simulation sim = sediment(scene, std::ref(progress));
+  progress.finish();
+  saveSample(sim, a.get("out"));
+  const std::string sum = sampleSummary(sim);
+  writeText(a.get("out") + ".summary.yaml", sum);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("# sample %s (%.1f s wall, %lld steps)\n%s", a.get("out").c_str(), wall,
+              static_cast<long long>(sim.stepCount()), sum.c_str());
+  std::printf("# summary saved to %s.summary.yaml\n", a.get("out").c_str());
+  return 0;
+}
+
+int removal(const Args& args) {
+  const Parsed a = parse(args, {"out", "sample"}, {"quiet"}, 1, "removal");
+  if (!a.has("out")) throw ConfigError("removal: -o PHI.csv is required");
+  const Scene scene = loadScene(a.pos[0]);
+  if (scene.kind != SceneKind::Removal)
+    throw ConfigError(a.pos[0] + ": scene = " + sceneKindName(scene.kind) +
+                      ", the removal command needs scene: removal");
+  Lattice lat = triangularLattice(scene.particles);
+  Simulation sim(scene, std::move(lat.particles),
+                 scene.box.width > 0 ? scene.box.width : lat.box_width);
+  std::ofstream csv(a.get("out"));
+  if (!csv) throw ConfigError("cannot write '" + a.get("out") + "'");
+  csv << "# removal-relaxation, scene " << a.pos[0] << ", code " << codeVersion() << "\n";
+  csv << "removed,particles,phi,settle_time";
+  for (int k = 0; k < scene.diagnostics.layers; ++k) csv << ",phi_layer" << k;
+  csv << "\n";
+  ProgressLine progress(a.has("quiet"));
+  removalRelaxation(sim, std::ref(progress), [&](const RemovalRecord& r) {
+    csv << r.removed << "," << r.particles << "," << r.phi << "," << r.settle_time;
+    for (double l : r.layers) csv << "," << l;
+    csv << "\n" << std::flush;
+  });
+  progress.finish();
+  if (a.has("sample")) saveSample(sim, a.get("sample"));
+  std::printf("# phi(N*) written to %s\n%s", a.get("out").c_str(), sampleSummary(sim).c_str());
+  return 0;
+}
+
+int summary(const Args& args) {
+  const Parsed a = parse(args, {}, {}, 1, "summary");
+  SampleInfo info;
+  const Simulation sim = loadSample(a.pos[0], &info);
+  std::printf("# sample %s (made by %s, seed %llu)\n%s", a.pos[0].c_str(),
+              info.code_version.c_str(), static_cast<unsigned long long>(info.seed),
+              sampleSummary(sim).c_str());
+  return 0;
+}
+
+}  // namespace rhizodem::cli

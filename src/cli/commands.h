@@ -1,0 +1,18 @@
+// Subcommands of the ROS-free batch front end (rhizodem_cli).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rhizodem::cli {
+
+using Args = std::vector<std::string>;
+
+int prepare(const Args& args);   // prepare SCENE.yaml -o FILE [--quiet]
+int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]
+int summary(const Args& args);   // summary FILE
+int benchRun(const Args& args);  // bench-run ... (see usage)
+
+std::string usage();
+
+}  // namespace rhizodem::cli

@@ -1,0 +1,32 @@
+// rhizodem_cli: prepares and inspects soil samples without ROS.
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include "commands.h"
+#include "rhizodem/core/errors.h"
+
+int main(int argc, char** argv) {
+  using namespace rhizodem;
+  const std::map<std::string, int (*)(const cli::Args&)> commands = {
+      {"prepare", cli::prepare},
+      {"removal", cli::removal},
+      {"summary", cli::summary},
+      {"bench-run", cli::benchRun},
+  };
+  if (argc < 2 || !commands.count(argv[1])) {
+    if (argc >= 2 && std::string(argv[1]) != "help")
+      std::fprintf(stderr, "rhizodem_cli: unknown command '%s'\n", argv[1]);
+    std::fputs(cli::usage().c_str(), stderr);
+    return argc < 2 || std::string(argv[1]) == "help" ? 0 : 2;
+  }
+  try {
+    return commands.at(argv[1])(cli::Args(argv + 2, argv + argc));
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "\nrhizodem: error: %s\n", e.what());
+    return 2;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "\nrhizodem: run stopped: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,161 @@
+#include "rhizodem/core/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "rhizodem/core/errors.h"
+
+namespace rhizodem {
+
+void NeighborList::configure(double skin, double reach_extra, double box_width) {
+  skin_ = skin;
+  reach_extra_ = reach_extra;
+  box_width_ = box_width;
+  reset();
+}
+
+void NeighborList::reset() {
+  row_start.clear();
+  nb.clear();
+  hist.clear();
+  walls.clear();
+  wall_hist.clear();
+  x_ref_.resize(2, 0);
+}
+
+bool NeighborList::needsRebuild(const Particles& p, std::int64_t step) const {
+  const Eigen::Index n = p.x.cols();
+  if (x_ref_.cols() != n) return true;
+  const double lim = 0.25 * skin_ * skin_;
+  const double* x = p.x.data();
+  const double* r = x_ref_.data();
+  bool rebuild = false;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
+    const double d2 = dx * dx + dy * dy;
+    if (!(d2 <= lim)) {
+      if (!std::isfinite(d2)) {
+        std::ostringstream os;
+        os << "non-finite position of particle " << i << " at step " << step << " (x = "
+           << x[2 * i] << ", y = " << x[2 * i + 1] << ")";
+        throw SimulationError(os.str());
+      }
+      rebuild = true;
+    }
+  }
+  return rebuild;
+}
+
+void NeighborList::build(const Particles& p) {
+  const int n = static_cast<int>(p.size());
+  const double rmax = n ? p.maxRadius() : 0.0;
+  const double cut_extra = skin_ + reach_extra_;
+  const double cell = std::max(2.0 * rmax + cut_extra, 1e-12);
+
+  // Bin particles (counting sort) on a grid covering their bounding box.
+  double xmin = 0, xmax = box_width_, ymin = 0, ymax = 0;
+  if (n) {
+    xmin = std::min(0.0, p.x.row(0).minCoeff());
+    xmax = std::max(box_width_, p.x.row(0).maxCoeff());
+    ymin = p.x.row(1).minCoeff();
+    ymax = p.x.row(1).maxCoeff();
+  }
+  // Cells are at least `cell` wide; a far-flung particle widens them rather
+  // than making the grid huge (the search stays exact either way).
+  constexpr double kMaxCellsPerAxis = 2048;
+  const double cw = std::max(cell, (xmax - xmin) / kMaxCellsPerAxis);
+  const double ch = std::max(cell, (ymax - ymin) / kMaxCellsPerAxis);
+  const int ncx = std::max(1, static_cast<int>((xmax - xmin) / cw) + 1);
+  const int ncy = std::max(1, static_cast<int>((ymax - ymin) / ch) + 1);
+  cell_start_.assign(static_cast<std::size_t>(ncx) * ncy + 1, 0);
+  cell_of_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int cx = std::min(ncx - 1, static_cast<int>((p.x(0, i) - xmin) / cw));
+    const int cy = std::min(ncy - 1, static_cast<int>((p.x(1, i) - ymin) / ch));
+    cell_of_[i] = cy * ncx + cx;
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_items_.resize(n);
+  {
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = i;
+  }
+
+  std::vector<int> old_start, old_nb;
+  std::vector<double> old_hist;
+  old_start.swap(row_start);
+  old_nb.swap(nb);
+  old_hist.swap(hist);
+  const bool have_old = static_cast<int>(old_start.size()) == n + 1;
+
+  row_start.assign(n + 1, 0);
+  nb.clear();
+  hist.clear();
+  for (int i = 0; i < n; ++i) {
+    const int cx = cell_of_[i] % ncx, cy = cell_of_[i] / ncx;
+    const std::size_t row_begin = nb.size();
+    for (int yy = std::max(0, cy - 1); yy <= std::min(ncy - 1, cy + 1); ++yy) {
+      for (int xx = std::max(0, cx - 1); xx <= std::min(ncx - 1, cx + 1); ++xx) {
+        const int c = yy * ncx + xx;
+        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const int j = cell_items_[k];
+          if (j <= i) continue;
+          const double dx = p.x(0, i) - p.x(0, j), dy = p.x(1, i) - p.x(1, j);
+          const double rc = p.radius[i] + p.radius[j] + cut_extra;
+          if (dx * dx + dy * dy < rc * rc) nb.push_back(j);
+        }
+      }
+    }
+    std::sort(nb.begin() + static_cast<std::ptrdiff_t>(row_begin), nb.end());
+    // Carry the histories of pairs that were already listed.
+    for (std::size_t e = row_begin; e < nb.size(); ++e) {
+      double h = 0.0;
+      bool found = false;
+      if (have_old) {
+        for (int o = old_start[i]; o < old_start[i + 1]; ++o) {
+          if (old_nb[o] == nb[e]) {
+            h = old_hist[o];
+            found = true;
+            break;
+          }
+        }
+      }
+      if (have_old && !found) {
+        const int j = nb[e];
+        const double dx = p.x(0, i) - p.x(0, j), dy = p.x(1, i) - p.x(1, j);
+        const double rs = p.radius[i] + p.radius[j];
+        if (dx * dx + dy * dy < rs * rs) ++dangerous_builds;
+      }
+      hist.push_back(h);
+    }
+    row_start[i + 1] = static_cast<int>(nb.size());
+  }
+
+  // Wall candidates, in particle order then wall order.
+  walls.clear();
+  if (wall_hist.size() != static_cast<std::size_t>(3 * n)) wall_hist.assign(3 * n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double reach = p.radius[i] + cut_extra;
+    if (p.x(1, i) < reach) walls.push_back({i, kFloor});
+    if (p.x(0, i) < reach) walls.push_back({i, kLeftWall});
+    if (box_width_ - p.x(0, i) < reach) walls.push_back({i, kRightWall});
+  }
+
+  x_ref_ = p.x;
+  ++builds;
+}
+
+std::vector<std::pair<int, int>> NeighborList::bruteForcePairs(const Particles& p, double reach) {
+  std::vector<std::pair<int, int>> out;
+  const int n = static_cast<int>(p.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double rc = p.radius[i] + p.radius[j] + reach;
+      if ((p.x.col(i) - p.x.col(j)).squaredNorm() < rc * rc) out.emplace_back(i, j);
+    }
+  return out;
+}
+
+}  // namespace rhizodem

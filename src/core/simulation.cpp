@@ -1,0 +1,238 @@
+#include "rhizodem/core/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/packing.h"
+
+namespace rhizodem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, Particles particles, double box_width)
+    : scene_(scene), p_(std::move(particles)), box_width_(box_width) {
+  if (p_.size() == 0) throw ConfigError("particles.count: a scene needs at least one particle");
+  if (!(box_width_ > 0.0)) throw ConfigError("box.width must be > 0");
+  const EffectSet& e = scene_.effects;
+  validateEffects(e, "effects");
+  const ContactOptions& c = scene_.contact;
+  r_min_ = p_.minRadius();
+  coef_.kn = c.kn;
+  coef_.kt = c.kn * c.kt_over_kn;
+  coef_.damp_n = e.has(Effect::Damping) ? 2.0 * c.alpha_n * std::sqrt(coef_.kn) : 0.0;
+  coef_.damp_t =
+      e.has(Effect::Damping) ? c.gamma_t_factor * 2.0 * c.alpha_n * std::sqrt(coef_.kt) : 0.0;
+  coef_.mu = c.mu;
+  coef_.mu_wall = c.mu_wall;
+  coef_.fc = e.has(Effect::Cohesion) ? c.cohesion_mg * p_.meanMass() * scene_.gravity : 0.0;
+  coef_.debond = e.has(Effect::Cohesion) ? c.debond_distance : 0.0;
+  coef_.box_width = box_width_;
+  stable_ = rhizodem::stableStep(p_.minMass(), coef_.kn, coef_.kt, c.alpha_n,
+                                 e.has(Effect::Damping), e.has(Effect::Friction));
+  dt_ = chooseTimeStep(stable_, scene_.time.dt, scene_.time.safety);
+  coef_.dt = dt_;
+  kernel_ = forceKernelFor(e);
+  if (e.has(Effect::Gravity)) gravity_ = Eigen::Vector2d(0.0, -scene_.gravity);
+  nl_.configure(scene_.neighbor.skin, coef_.debond, box_width_);
+  computeForces();
+}
+
+void Simulation::stateChanged() {
+  nl_.build(p_);
+  computeForces();
+}
+
+void Simulation::setFriction(double mu) {
+  coef_.mu = mu;
+  scene_.contact.mu = mu;
+}
+
+void Simulation::removeParticle(std::size_t i) {
+  p_.removeSwapLast(i);
+  nl_.reset();
+  nl_.build(p_);
+  computeForces();
+}
+
+double Simulation::relaxationTime() const {
+  return std::sqrt(p_.meanDiameter() / scene_.gravity);
+}
+
+void Simulation::computeForces() {
+  updateNeighbors();
+  forceStage();
+}
+
+void Simulation::forceStage() {
+  p_.f.row(0) = gravity_.x() * p_.mass.transpose();
+  p_.f.row(1) = gravity_.y() * p_.mass.transpose();
+  p_.torque.setZero();
+  ForceStats s;
+  kernel_(p_, nl_, coef_, s);
+  last_ = s;
+  counters_.friction_evals += s.friction_evals;
+  counters_.cohesion_evals += s.cohesion_evals;
+  counters_.contact_evals += s.pair_contacts + s.wall_contacts;
+}
+
+void Simulation::integrateFirstHalf() {
+  const Eigen::Index n = static_cast<Eigen::Index>(p_.size());
+  const double h = 0.5 * dt_, dt = dt_;
+  double* __restrict x = p_.x.data();
+  double* __restrict v = p_.v.data();
+  const double* __restrict f = p_.f.data();
+  const double* __restrict im = p_.inv_mass.data();
+  double* __restrict th = p_.theta.data();
+  double* __restrict w = p_.omega.data();
+  const double* __restrict tq = p_.torque.data();
+  const double* __restrict ii = p_.inv_inertia.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    v[2 * i] += h * f[2 * i] * im[i];
+    v[2 * i + 1] += h * f[2 * i + 1] * im[i];
+    x[2 * i] += dt * v[2 * i];
+    x[2 * i + 1] += dt * v[2 * i + 1];
+    w[i] += h * tq[i] * ii[i];
+    th[i] += dt * w[i];
+  }
+}
+
+void Simulation::integrateSecondHalf() {
+  const Eigen::Index n = static_cast<Eigen::Index>(p_.size());
+  const double h = 0.5 * dt_;
+  double* __restrict v = p_.v.data();
+  const double* __restrict f = p_.f.data();
+  const double* __restrict im = p_.inv_mass.data();
+  double* __restrict w = p_.omega.data();
+  const double* __restrict tq = p_.torque.data();
+  const double* __restrict ii = p_.inv_inertia.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    v[2 * i] += h * f[2 * i] * im[i];
+    v[2 * i + 1] += h * f[2 * i + 1] * im[i];
+    w[i] += h * tq[i] * ii[i];
+  }
+}
+
+void Simulation::updateNeighbors() {
+  if (nl_.needsRebuild(p_, step_)) nl_.build(p_);
+}
+
+void Simulation::step() {
+  auto t0 = Clock::now();
+  integrateFirstHalf();
+  times_.integrate += since(t0);
+
+  t0 = Clock::now();
+  updateNeighbors();
+  times_.neighbors += since(t0);
+
+  t0 = Clock::now();
+  forceStage();
+  times_.forces += since(t0);
+
+  t0 = Clock::now();
+  integrateSecondHalf();
+  times_.integrate += since(t0);
+  ++step_;
+  checkStability();
+}
+
+void Simulation::checkStability() const {
+  const double overlap = -last_.min_gap / r_min_;
+  if (overlap > scene_.diagnostics.max_overlap) {
+    std::ostringstream os;
+    os << "unstable run: at step " << step_ << " (t = " << time() << " s) the overlap of particle "
+       << last_.worst_i << " with ";
+    if (last_.worst_j >= 0)
+      os << "particle " << last_.worst_j;
+    else
+      os << (last_.worst_j == -1 - kFloor ? "the floor"
+                                          : last_.worst_j == -1 - kLeftWall ? "the left wall"
+                                                                             : "the right wall");
+    os << " is " << overlap << " R_min, above diagnostics.max_overlap = "
+       << scene_.diagnostics.max_overlap
+       << " (K_n too soft for the load, or δt too large: δt = " << dt_
+       << " s, stable bound " << stable_.bound << " s)";
+    throw SimulationError(os.str());
+  }
+}
+
+void Simulation::failNonFinite() const {
+  const auto check = [this](const Eigen::Ref<const Eigen::MatrixXd>& m, const char* what) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      for (Eigen::Index r = 0; r < m.rows(); ++r)
+        if (!std::isfinite(m(r, c))) {
+          std::ostringstream os;
+          os << "unstable run: non-finite " << what << " of particle " << c << " at step "
+             << step_ << " (t = " << time() << " s, δt = " << dt_ << " s, stable bound "
+             << stable_.bound << " s)";
+          throw SimulationError(os.str());
+        }
+  };
+  check(p_.x, "position");
+  check(p_.v, "velocity");
+  check(p_.f, "force");
+  check(p_.omega.transpose(), "spin");
+  check(p_.theta.transpose(), "rotation");
+  throw SimulationError("unstable run: non-finite kinetic energy at step " +
+                        std::to_string(step_));
+}
+
+void Simulation::run(std::int64_t steps) {
+  const int interval = std::max(1, scene_.diagnostics.interval);
+  for (std::int64_t k = 0; k < steps; ++k) {
+    step();
+    if (step_ % interval == 0) {
+      const Diagnostics d = diagnostics();
+      if (!std::isfinite(d.kinetic_energy)) failNonFinite();
+      if (observer_) observer_(d);
+    }
+  }
+}
+
+Diagnostics Simulation::diagnostics() const {
+  Diagnostics d;
+  const Eigen::Index n = static_cast<Eigen::Index>(p_.size());
+  d.step = step_;
+  d.time = time();
+  d.particles = static_cast<int>(n);
+  double ke = 0, speed = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double v2 = p_.v.col(i).squaredNorm();
+    ke += 0.5 * p_.mass[i] * v2 + 0.25 * p_.mass[i] * p_.radius[i] * p_.radius[i] *
+                                      p_.omega[i] * p_.omega[i];
+    speed += std::sqrt(v2);
+  }
+  d.kinetic_energy = ke;
+  const double g = scene_.gravity > 0 ? scene_.gravity : 9.81;
+  d.mean_speed_ratio = n ? speed / n / std::sqrt(g * p_.meanDiameter()) : 0.0;
+  d.max_overlap_ratio = -last_.min_gap / r_min_;
+  d.contacts = last_.pair_contacts;
+  d.wall_contacts = last_.wall_contacts;
+  d.coordination = n ? (2.0 * last_.pair_contacts + last_.wall_contacts) / n : 0.0;
+  const Window w = measurementWindow(
+      p_, box_width_, scene_.diagnostics.window_margin_d * p_.meanDiameter());
+  d.packing_fraction = packingFraction(p_, w);
+  d.neighbor_builds = nl_.builds;
+  d.dangerous_builds = nl_.dangerous_builds;
+  return d;
+}
+
+std::string formatDiagnostics(const Diagnostics& d) {
+  std::ostringstream os;
+  os.precision(4);
+  os << "step " << d.step << "  t " << d.time << " s  KE " << d.kinetic_energy
+     << " J  <v>/sqrt(g<d>) " << d.mean_speed_ratio << "  overlap/Rmin " << d.max_overlap_ratio
+     << "  contacts " << d.contacts << "  Z " << d.coordination << "  phi "
+     << d.packing_fraction;
+  return os.str();
+}
+
+}  // namespace rhizodem

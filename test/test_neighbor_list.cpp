@@ -1,0 +1,119 @@
+// Cell-list Verlet neighbors against the brute-force oracle.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "rhizodem/core/neighbor_list.h"
+
+namespace rhizodem {
+namespace {
+
+Particles randomDisks(int n, double rmin, double rmax, double w, double h, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles p;
+  p.resize(n);
+  for (int i = 0; i < n; ++i) {
+    p.x(0, i) = w * u(rng);
+    p.x(1, i) = h * u(rng);
+    p.setDisk(i, std::sqrt(rmin * rmin + (rmax * rmax - rmin * rmin) * u(rng)), 2600);
+  }
+  return p;
+}
+
+std::vector<std::pair<int, int>> listed(const NeighborList& nl) {
+  std::vector<std::pair<int, int>> out;
+  for (std::size_t i = 0; i + 1 < nl.row_start.size(); ++i)
+    for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
+      out.emplace_back(static_cast<int>(i), nl.nb[k]);
+  return out;
+}
+
+struct Case {
+  int n;
+  double rmin, rmax, skin;
+};
+
+class NeighborsEqualBruteForce : public ::testing::TestWithParam<Case> {};
+
+TEST_P(NeighborsEqualBruteForce, OnRandomPolydisperseConfigurations) {
+  const Case c = GetParam();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const double w = 0.05;
+    Particles p = randomDisks(c.n, c.rmin, c.rmax, w, 0.08, seed);
+    NeighborList nl;
+    nl.configure(c.skin, 0.0, w);
+    nl.build(p);
+    auto got = listed(nl);
+    auto want = NeighborList::bruteForcePairs(p, c.skin);
+    EXPECT_TRUE(std::is_sorted(got.begin(), got.end())) << "rows sorted by (i, j)";
+    std::sort(want.begin(), want.end());
+    EXPECT_EQ(got, want) << "seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, NeighborsEqualBruteForce,
+                         ::testing::Values(Case{300, 1e-3, 2e-3, 4e-4},
+                                           Case{400, 0.4e-3, 2e-3, 2e-4},   // ratio 5
+                                           Case{500, 0.2e-3, 2e-3, 1e-4},   // ratio 10
+                                           Case{200, 1.5e-3, 1.5e-3, 0.0}));  // monodisperse, no skin
+
+TEST(NeighborList, StaysValidUntilAParticleMovesHalfTheSkin) {
+  Particles p = randomDisks(300, 1e-3, 2e-3, 0.05, 0.08, 7);
+  const double skin = 4e-4;
+  NeighborList nl;
+  nl.configure(skin, 0.0, 0.05);
+  nl.build(p);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // Move every particle by less than skin/2: no rebuild needed, and every
+  // touching pair is still in the list.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    Eigen::Vector2d d(u(rng), u(rng));
+    p.x.col(i) += 0.49 * skin / 2 * d.normalized();
+  }
+  EXPECT_FALSE(nl.needsRebuild(p, 0));
+  auto touching = NeighborList::bruteForcePairs(p, 0.0);
+  auto got = listed(nl);
+  for (const auto& pr : touching)
+    EXPECT_TRUE(std::binary_search(got.begin(), got.end(), pr)) << pr.first << "-" << pr.second;
+  p.x(0, 17) += 0.51 * skin;
+  EXPECT_TRUE(nl.needsRebuild(p, 0));
+}
+
+TEST(NeighborList, HistoriesSurviveARebuild) {
+  Particles p = randomDisks(200, 1e-3, 2e-3, 0.04, 0.04, 11);
+  NeighborList nl;
+  nl.configure(4e-4, 0.0, 0.04);
+  nl.build(p);
+  for (std::size_t k = 0; k < nl.hist.size(); ++k) nl.hist[k] = 1e-9 * (k + 1);
+  const auto before = listed(nl);
+  const auto hist_before = nl.hist;
+  nl.build(p);
+  EXPECT_EQ(listed(nl), before);
+  EXPECT_EQ(nl.hist, hist_before);
+  EXPECT_EQ(nl.dangerous_builds, 0);
+}
+
+TEST(NeighborList, WallCandidatesAreTheDisksNearFloorAndWalls) {
+  Particles p;
+  p.resize(4);
+  const double r = 1e-3, w = 0.02;
+  p.x.col(0) << 0.01, r + 1e-4;   // near the floor
+  p.x.col(1) << r + 1e-4, 0.01;   // near the left wall
+  p.x.col(2) << w - r, 0.01;      // touching the right wall
+  p.x.col(3) << 0.01, 0.01;       // far from all
+  for (int i = 0; i < 4; ++i) p.setDisk(i, r, 2600);
+  NeighborList nl;
+  nl.configure(4e-4, 0.0, w);
+  nl.build(p);
+  ASSERT_EQ(nl.walls.size(), 3u);
+  EXPECT_EQ(nl.walls[0].i, 0);
+  EXPECT_EQ(nl.walls[0].wall, kFloor);
+  EXPECT_EQ(nl.walls[1].wall, kLeftWall);
+  EXPECT_EQ(nl.walls[2].wall, kRightWall);
+}
+
+}  // namespace
+}  // namespace rhizodem

@@ -1,0 +1,104 @@
+// Sample preparation: piles come to rest, runs are deterministic, hard
+// cases (extreme polydispersity, strong cohesion) stay stable.
+#include <gtest/gtest.h>
+
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/lattice.h"
+#include "rhizodem/core/packing.h"
+#include "rhizodem/core/sedimentation.h"
+#include "test_util.h"
+
+namespace rhizodem {
+namespace {
+
+Scene smallPile(int n = 150, int columns = 10) {
+  Scene s;
+  s.particles.count = n;
+  s.particles.columns = columns;
+  return s;
+}
+
+void expectAtRestInTheBox(const Simulation& sim, double overlap_bound) {
+  const Diagnostics d = sim.diagnostics();
+  EXPECT_LT(d.mean_speed_ratio, sim.scene().settle.speed_ratio * 10);
+  EXPECT_LT(d.max_overlap_ratio, overlap_bound);
+  EXPECT_GT(d.coordination, 2.5);
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_GT(p.x(1, i), p.radius[i] * (1 - overlap_bound)) << "particle " << i << " below the floor";
+    ASSERT_GT(p.x(0, i), 0.0);
+    ASSERT_LT(p.x(0, i), sim.boxWidth());
+  }
+}
+
+TEST(Sedimentation, APileComesToRestInTheBox) {
+  Simulation sim = sediment(smallPile(), nullptr);
+  expectAtRestInTheBox(sim, 0.05);
+  const RemovalRecord pk = measurePacking(sim, 0);
+  EXPECT_GT(pk.phi, 0.75);
+  EXPECT_LT(pk.phi, 0.9);
+}
+
+TEST(Sedimentation, SameSceneAndSeedGiveTheSameFinalState) {
+  const Simulation a = sediment(smallPile(), nullptr);
+  const Simulation b = sediment(smallPile(), nullptr);
+  EXPECT_EQ(a.stepCount(), b.stepCount());
+  EXPECT_EQ(test::stateHash(a.particles()), test::stateHash(b.particles()));
+  Scene other = smallPile();
+  other.particles.seed = 2;
+  const Simulation c = sediment(other, nullptr);
+  EXPECT_NE(test::stateHash(a.particles()), test::stateHash(c.particles()));
+}
+
+TEST(Sedimentation, ExtremePolydispersityStaysStable) {
+  Scene s = smallPile(250, 10);
+  s.particles.r_min = 0.2e-3;  // R_max / R_min = 10
+  Simulation sim = sediment(s, nullptr);
+  expectAtRestInTheBox(sim, 0.2);
+  EXPECT_EQ(sim.neighbors().dangerous_builds, 0);
+}
+
+TEST(Sedimentation, StrongCohesionStaysStable) {
+  Scene s = smallPile();
+  s.effects = s.effects.with(Effect::Cohesion);
+  s.contact.cohesion_mg = 25.0;
+  Simulation sim = sediment(s, nullptr);
+  expectAtRestInTheBox(sim, 0.05);
+  // Strong adhesion supports a looser packing than the cohesionless pile.
+  const double phi_coh = measurePacking(sim, 0).phi;
+  const double phi_dry = measurePacking(sediment(smallPile(), nullptr), 0).phi;
+  EXPECT_LT(phi_coh, phi_dry);
+}
+
+TEST(Sedimentation, NotSettlingInTimeIsAClearError) {
+  Scene s = smallPile();
+  s.settle.max_time = 0.01;
+  try {
+    sediment(s, nullptr);
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("settle.max_time"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Removal, RecordsPhiAfterEachRemovalAndRelaxation) {
+  Scene s = smallPile(200, 10);
+  s.kind = SceneKind::Removal;
+  s.removal.removals = 4;
+  Lattice lat = triangularLattice(s.particles);
+  Simulation sim(s, lat.particles, lat.box_width);
+  std::vector<RemovalRecord> rows;
+  const auto out = removalRelaxation(sim, nullptr, [&](const RemovalRecord& r) { rows.push_back(r); });
+  ASSERT_EQ(out.size(), 5u);
+  ASSERT_EQ(rows.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(out[k].removed, k);
+    EXPECT_EQ(out[k].particles, 200 - k);
+    EXPECT_GT(out[k].phi, 0.7);
+    EXPECT_EQ(out[k].layers.size(), 8u);
+  }
+  EXPECT_EQ(sim.scene().contact.mu, 0.4) << "friction restored after pouring with mu = 0";
+}
+
+}  // namespace
+}  // namespace rhizodem

@@ -1,0 +1,16 @@
+# Unit tests of the ROS-free core (gtest). Included from CMakeLists.txt.
+set(RHIZODEM_TESTS
+  test_contact_law
+  test_effects
+  test_neighbor_list
+  test_packing
+  test_sample_file
+  test_scene_yaml
+  test_sedimentation
+  test_time_step
+)
+foreach(t ${RHIZODEM_TESTS})
+  catkin_add_gtest(${t} test/${t}.cpp test/test_main.cpp)
+  target_link_libraries(${t} rhizodem_io)
+  target_compile_definitions(${t} PRIVATE RHIZODEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
