@@ -17,13 +17,18 @@ find_package(yaml-cpp REQUIRED)
 add_library(rhizodem_core
   src/core/effects.cpp
   src/core/force_kernels.cpp
+  src/core/geometry.cpp
+  src/core/growth.cpp
   src/core/lattice.cpp
   src/core/neighbor_list.cpp
   src/core/packing.cpp
   src/core/particles.cpp
+  src/core/root.cpp
+  src/core/root_coupling.cpp
   src/core/scene.cpp
   src/core/sedimentation.cpp
   src/core/simulation.cpp
+  src/core/simulation_root.cpp
   src/core/time_step.cpp
 )
 target_include_directories(rhizodem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -88,6 +93,7 @@ add_executable(rhizodem_cli
   src/cli/progress.cpp
   src/cli/commands.cpp
   src/cli/bench_run.cpp
+  src/cli/grow.cpp
 )
 target_link_libraries(rhizodem_cli rhizodem_io)
 set_target_properties(rhizodem_cli PROPERTIES

@@ -431,7 +431,8 @@ def code_version():
                            capture_output=True, text=True)
         if r.returncode == 0 and r.stdout.strip():
             return r.stdout.strip()
-        return "unknown (git describe: " + (r.stderr.strip().splitlines() or ["failed"])[-1] + ")"
+        return ("untracked (git describe failed: "
+                + (r.stderr.strip().splitlines() or ["?"])[-1].replace("fatal: ", "") + ")")
     except OSError:
         return "unknown (no git)"
 
@@ -488,6 +489,9 @@ def main():
     else:
         sizes = [1500] if a.quick else [1500, 6000, 24000]
     reps = a.reps
+    if reps < 3:
+        print(f"run_bench: warning: --reps {reps} < 3; medians of fewer than 3 runs are not a "
+              f"benchmark result", file=sys.stderr)
     out = os.path.abspath(a.out)
     os.makedirs(os.path.join(out, "logs"), exist_ok=True)
     if not os.path.isfile(a.cli):
@@ -584,21 +588,28 @@ def main():
             summary[n][case] = s
             say(f"{case:8s} N={n:<6d} median rhizodem {s['rhizodem_ns']:.1f} ns/ps, LAMMPS "
                 f"{s['lammps_ns']:.1f} ns/ps: ratio {s['ratio']:.2f}")
-        # Same-work check on the settled bed.
-        st = summary[n]["static"]
+        # Same-work check: contacts, neighbor builds, kinetic energy.
         g = 9.81
         mean_m = par["mean_mass"]
         d_mean = 2 * sum(p[2] for p in bed_pts) / len(bed_pts)
-        checks[n] = {
-            "z_start": 2.0 * pairs0 / n, "wall_contacts_start": walls0,
-            "z_end_rhizodem": [2.0 * c / n for c in st["rhizodem_contacts_end"]],
-            "z_end_lammps": st["lammps_z_end"],
-            "ke_end_lammps_per_particle": st["lammps_ke_end"],
-            "ke_scale_mgd": mean_m * g * d_mean,
-            "builds_rhizodem": st["rhizodem_builds"], "builds_lammps": st["lammps_builds"],
-        }
-        if "rhizodem_ke_end" in st:
-            checks[n]["ke_end_rhizodem_per_particle"] = st["rhizodem_ke_end"]
+        checks[n] = {}
+        for case in cases:
+            st = summary[n][case]
+            c = {
+                "z_start": 2.0 * pairs0 / n if case == "static" else 0.0,
+                "wall_contacts_start": walls0 if case == "static" else 0,
+                "z_end_rhizodem": [2.0 * k / n for k in st["rhizodem_contacts_end"]],
+                "z_end_lammps": st["lammps_z_end"],
+                "ke_end_lammps_per_particle": st["lammps_ke_end"],
+                # static: a grain's potential energy over one diameter;
+                # sediment: the free-fall KE after the timed window, 1/2 <m> (g S dt)^2
+                "ke_scale": (mean_m * g * d_mean if case == "static"
+                             else 0.5 * mean_m * (g * st["steps"] * DT) ** 2),
+                "builds_rhizodem": st["rhizodem_builds"], "builds_lammps": st["lammps_builds"],
+            }
+            if "rhizodem_ke_end" in st:
+                c["ke_end_rhizodem_per_particle"] = st["rhizodem_ke_end"]
+            checks[n][case] = c
 
         # Effect costs (rhizodem only), on the same bed as a lattice file so the
         # scene's effects apply (a --sample run uses the scene saved in the sample).
@@ -711,7 +722,8 @@ def report(R):
              f"{' (' + str(mc.get('threads_per_core')) + ' thread/core)' if mc.get('threads_per_core') else ''}"
              f", host {mc.get('host')} |")
     L.append(f"| date | {m['date']} |")
-    L.append(f"| code version | `{m['code_version']}` (git describe --always --dirty) |")
+    L.append(f"| code version | `{m['code_version']}` (git describe --always --dirty); "
+             f"rhizodem_cli sha256 {m.get('rhizodem_cli_sha256', '?')} |")
     L.append(f"| LAMMPS | {m['lammps_version']} (`{m['lammps_binary']}`), deck bench/lammps/in.bench2d |")
     L.append(f"| threads | {m['threads']} |")
     L.append(f"| load average (start → end) | {m['loadavg_start']} → {m['loadavg_end']} |")
@@ -786,21 +798,31 @@ def report(R):
             L.append(f"Linear in N? ns/particle-step at N={sc['n_large']} ÷ at N={sc['n_small']}: "
                      f"rhizodem {fmt(sc['rhizodem'])} ({verdict(sc['rhizodem'])}), "
                      f"LAMMPS {fmt(sc['lammps'])} ({verdict(sc['lammps'])}).\n")
-    L.append("## Same work? (settled bed)\n")
+    L.append("## Same work?\n")
     L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
-             "(from the bed's geometry) and at the end of each timed run; neighbor-list builds "
-             "during the timed run; LAMMPS's kinetic energy per particle at the end, against the "
-             "scale ⟨m⟩g⟨d⟩ of a grain's potential energy over one diameter.\n")
-    L.append("| N | Z start | Z end rhizodem | Z end LAMMPS | builds rhizodem | builds LAMMPS | "
-             "KE/particle end LAMMPS [J] | ⟨m⟩g⟨d⟩ [J] |")
-    L.append("|---|---|---|---|---|---|---|---|")
-    for n in sizes:
-        c = R["checks"][str(n)]
-        L.append(f"| {n} | {fmt(c['z_start'], 3)} | {fmt_list(c['z_end_rhizodem'], 3)} | "
-                 f"{fmt_list(c['z_end_lammps'], 3)} | {fmt_list(c['builds_rhizodem'], 0)} | "
-                 f"{fmt_list(c['builds_lammps'], 0)} | "
-                 f"{', '.join('%.2e' % x for x in c['ke_end_lammps_per_particle'] if x is not None)} | "
-                 f"{c['ke_scale_mgd']:.2e} |")
+             "(static: from the bed's geometry; sediment: the lattice has none) and at the end of "
+             "each timed run; neighbor-list builds during the timed run; kinetic energy per "
+             "particle at the end, against a scale: static, ⟨m⟩g⟨d⟩ (a grain's potential energy "
+             "over one diameter); sediment, ½⟨m⟩(g·S·δt)² (free fall over the timed window).\n")
+    have_rke = any("ke_end_rhizodem_per_particle" in c for n in sizes
+                   for c in R["checks"][str(n)].values())
+    L.append("| case | N | Z start | Z end rhizodem | Z end LAMMPS | builds rhizodem | builds LAMMPS | "
+             + ("KE/particle end rhizodem [J] | " if have_rke else "")
+             + "KE/particle end LAMMPS [J] | scale [J] |")
+    L.append("|---|---|---|---|---|---|---|---|---|" + ("---|" if have_rke else ""))
+
+    def es(xs):
+        return ", ".join("%.2e" % x for x in xs if x is not None) or "–"
+    for case in ("static", "sediment"):
+        for n in sizes:
+            c = R["checks"][str(n)].get(case)
+            if not c:
+                continue
+            L.append(f"| {case} | {n} | {fmt(c['z_start'], 3)} | {fmt_list(c['z_end_rhizodem'], 3)} | "
+                     f"{fmt_list(c['z_end_lammps'], 3)} | {fmt_list(c['builds_rhizodem'], 0)} | "
+                     f"{fmt_list(c['builds_lammps'], 0)} | "
+                     + (f"{es(c.get('ke_end_rhizodem_per_particle', []))} | " if have_rke else "")
+                     + f"{es(c['ke_end_lammps_per_particle'])} | {c['ke_scale']:.2e} |")
     L.append("")
     if R["effects"]:
         L.append("## Cost of effects (rhizodem alone, settled bed)\n")
@@ -817,6 +839,15 @@ def report(R):
                          f"{fmt(v['ns_per_particle_step'], 1)} | {fmt(v['forces_s'], 3)} | "
                          f"{fmt_list(zs, 2)} | {fmt_list(v['builds'], 0)} |")
         L.append("")
+        for n, e in R["effects"].items():
+            zf = median([2.0 * c / int(n) for c in e["full"]["contacts_end"]])
+            for name, fn, _ in EFFECT_VARIANTS[1:]:
+                z = median([2.0 * c / int(n) for c in e[name]["contacts_end"]])
+                if zf > 0 and abs(z - zf) > 0.1 * zf:
+                    L.append(f"Note (N={n}): with *{name}* the settled bed is not at rest (Z ends at "
+                             f"{z:.2f} instead of {zf:.2f}, {fmt_list(e[name]['builds'], 0)} neighbor "
+                             f"builds): the bed was settled with friction and damping, so the ratio "
+                             f"also contains that change of work.\n")
         L.append("| N | friction on/off | damping on/off | cohesion on/off |")
         L.append("|---|---|---|---|")
         for n, e in R["effects"].items():

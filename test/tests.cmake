@@ -4,6 +4,9 @@ set(RHIZODEM_TESTS
   test_effects
   test_neighbor_list
   test_packing
+  test_root
+  test_root_contact
+  test_root_stability
   test_sample_file
   test_scene_yaml
   test_sedimentation

@@ -109,6 +109,8 @@ std::string usage() {
          "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]\n"
          "                                           removal-relaxation: phi(N*) to CSV\n"
          "  summary FILE                             print a sample's summary\n"
+         "  grow SCENE.yaml --sample FILE -o OUTDIR [--quiet]\n"
+         "                                           grow a root (or push a penetrometer) through a sample\n"
          "  bench-run --scene SCENE.yaml (--lattice TXT --width W | --sample FILE)\n"
          "            --steps S [--dt DT] [--settle] [--save FILE] [--export-lammps DATA]\n"
          "                                           time S steps, print one JSON line\n";

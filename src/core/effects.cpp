@@ -13,7 +13,9 @@ const std::vector<std::pair<std::string, Effect>>& effectTable() {
   static const std::vector<std::pair<std::string, Effect>> table = {
       {"elastic", Effect::Elastic},   {"damping", Effect::Damping},
       {"friction", Effect::Friction}, {"cohesion", Effect::Cohesion},
-      {"gravity", Effect::Gravity},
+      {"gravity", Effect::Gravity},   {"root", Effect::Root},
+      {"root_self_contact", Effect::RootSelfContact},
+      {"root_gravity", Effect::RootGravity},
   };
   return table;
 }
@@ -59,6 +61,10 @@ void validateEffects(EffectSet set, const std::string& key) {
   if (!set.has(Effect::Elastic))
     throw ConfigError(key + ": effect 'elastic' is mandatory (the normal contact spring); got [" +
                       set.describe() + "]");
+  for (Effect e : {Effect::RootSelfContact, Effect::RootGravity})
+    if (set.has(e) && !set.has(Effect::Root))
+      throw ConfigError(key + ": effect '" + EffectSet().with(e).names().front() +
+                        "' needs effect 'root'; got [" + set.describe() + "]");
 }
 
 }  // namespace rhizodem

@@ -2,54 +2,11 @@
 // contact effects (damping, friction, cohesion).
 #include <cmath>
 
+#include "contact_force.h"
 #include "rhizodem/core/contact_law.h"
 
 namespace rhizodem {
 namespace {
-
-struct Acc {
-  double fx = 0, fy = 0, tq = 0;
-};
-
-// One contact between body i (radius ri, inverse mass imi) and either a
-// particle j or a wall (imj = 0, rj = 0, vj = 0, wj = 0). n points from j to i,
-// gap = δ_n. Returns the force on i along n and t, and updates `hist`.
-template <bool Damp, bool Fric, bool Coh>
-inline void contactForce(double gap, double nx, double ny, double dvx, double dvy, double ri,
-                         double rj, double wi, double wj, double inv_msum, double mu,
-                         double fc, const ContactCoefficients& c, double& hist, double& fn,
-                         double& ft, ForceStats& s) {
-  const double tx = -ny, ty = nx;
-  const double vn = dvx * nx + dvy * ny;
-  fn = 0.0;
-  double sqrt_meff = 0.0;
-  if constexpr (Damp) sqrt_meff = 1.0 / std::sqrt(inv_msum);
-  if (gap < 0.0) {
-    fn = -c.kn * gap;
-    if constexpr (Damp)
-      if (vn < 0.0) fn -= c.damp_n * sqrt_meff * vn;
-  }
-  ft = 0.0;
-  if constexpr (Fric) {
-    const double vt = dvx * tx + dvy * ty - (ri * wi + rj * wj);
-    hist += vt * c.dt;
-    double trial = -c.kt * hist;
-    if constexpr (Damp) trial -= c.damp_t * sqrt_meff * vt;
-    const double lim = mu * fn;
-    if (std::fabs(trial) >= lim) {
-      ft = std::copysign(lim, trial);
-      hist = -ft / c.kt;
-      ++s.sliding;
-    } else {
-      ft = trial;
-    }
-    ++s.friction_evals;
-  }
-  if constexpr (Coh) {
-    fn -= fc;
-    ++s.cohesion_evals;
-  }
-}
 
 template <bool Damp, bool Fric, bool Coh>
 void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients& c,
@@ -70,7 +27,7 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
 
   for (int i = 0; i < n; ++i) {
     const double xi = x[2 * i], yi = x[2 * i + 1], ri = r[i];
-    Acc a;
+    detail::Acc a;
     for (int k = rs[i]; k < rs[i + 1]; ++k) {
       const int j = nb[k];
       const double dx = xi - x[2 * j], dy = yi - x[2 * j + 1];
@@ -93,7 +50,7 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
       double fn, ft;
       double dummy_hist = 0.0;
       double& h = Fric ? hist[k] : dummy_hist;
-      contactForce<Damp, Fric, Coh>(gap, nx, ny, v[2 * i] - v[2 * j], v[2 * i + 1] - v[2 * j + 1],
+      detail::contactForce<Damp, Fric, Coh>(gap, nx, ny, v[2 * i] - v[2 * j], v[2 * i + 1] - v[2 * j + 1],
                                     ri, r[j], w[i], w[j], im[i] + im[j], c.mu, c.fc, c, h, fn, ft,
                                     s);
       const double fx = fn * nx - ft * ny, fy = fn * ny + ft * nx;
@@ -132,7 +89,7 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
       s.worst_j = -1 - wc.wall;
     }
     double fn, ft;
-    contactForce<Damp, Fric, false>(gap, nx, ny, v[2 * i], v[2 * i + 1], r[i], 0.0, w[i], 0.0,
+    detail::contactForce<Damp, Fric, false>(gap, nx, ny, v[2 * i], v[2 * i + 1], r[i], 0.0, w[i], 0.0,
                                     im[i], c.mu_wall, 0.0, c, h, fn, ft, s);
     f[2 * i] += fn * nx - ft * ny;
     f[2 * i + 1] += fn * ny + ft * nx;

@@ -81,6 +81,10 @@ void Simulation::forceStage() {
   counters_.friction_evals += s.friction_evals;
   counters_.cohesion_evals += s.cohesion_evals;
   counters_.contact_evals += s.pair_contacts + s.wall_contacts;
+  if (root_) {
+    root_stats_ = coupling_.forces(*root_, p_);
+    updateCapForce();
+  }
 }
 
 void Simulation::integrateFirstHalf() {
@@ -120,14 +124,23 @@ void Simulation::integrateSecondHalf() {
   }
 }
 
-void Simulation::updateNeighbors() {
-  if (nl_.needsRebuild(p_, step_)) nl_.build(p_);
+bool Simulation::updateNeighbors() {
+  const bool rebuild = nl_.needsRebuild(p_, step_);
+  if (rebuild) nl_.build(p_);
+  if (root_) coupling_.update(*root_, p_, rebuild);
+  return rebuild;
 }
 
 void Simulation::step() {
   auto t0 = Clock::now();
   integrateFirstHalf();
   times_.integrate += since(t0);
+
+  if (root_) {
+    t0 = Clock::now();
+    rootMotionStage();
+    times_.root += since(t0);
+  }
 
   t0 = Clock::now();
   updateNeighbors();
@@ -139,9 +152,14 @@ void Simulation::step() {
 
   t0 = Clock::now();
   integrateSecondHalf();
+  if (root_) root_->kickSlow(0.5 * dt_);
   times_.integrate += since(t0);
   ++step_;
   checkStability();
+  if (root_) {
+    if (new_element_ && root_observer_.on_new_element) root_observer_.on_new_element(step_, *root_);
+    if (root_observer_.on_cap && step_ % scene_.root.record_interval == 0) root_observer_.on_cap(cap_);
+  }
 }
 
 void Simulation::checkStability() const {
@@ -162,6 +180,7 @@ void Simulation::checkStability() const {
        << " s, stable bound " << stable_.bound << " s)";
     throw SimulationError(os.str());
   }
+  if (root_) checkRootStability();
 }
 
 void Simulation::failNonFinite() const {

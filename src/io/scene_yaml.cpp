@@ -53,6 +53,7 @@ struct Field {
 #define RHZ_REF(member) [](Scene& s) -> void* { return &s.member; }
 
 const std::vector<Field>& fields() {
+  constexpr std::uint32_t R = bit(Effect::Root);
   static const std::vector<Field> table = {
       {"", "gravity", Type::Real, 0, 1000, true, false, bit(Effect::Gravity), "m/s^2",
        RHZ_REF(gravity)},
@@ -115,6 +116,41 @@ const std::vector<Field>& fields() {
       {"removal", "removals", Type::Int, 0, 1e6, false, false, 0, "disks",
        RHZ_REF(removal.removals)},
       {"removal", "pour_mu", Type::Real, 0, 10, false, false, 0, "-", RHZ_REF(removal.pour_mu)},
+
+      {"root", "diameter", Type::Real, 0, 0.1, true, false, R, "m", RHZ_REF(root.diameter)},
+      {"root", "density", Type::Real, 0, 1e5, true, false, R, "kg/m^3", RHZ_REF(root.density)},
+      {"root", "gap_ratio", Type::Real, 0, 100, true, false, R, "- (s = d_root/d_gap)",
+       RHZ_REF(root.gap_ratio)},
+      {"root", "seed_x", Type::Real, 0, 1, true, true, R, "- (fraction of the box width)",
+       RHZ_REF(root.seed_x)},
+      {"root", "element_length", Type::Real, 0, 0.1, true, false, R, "m",
+       RHZ_REF(root.element_length)},
+      {"root", "tau_over_tg", Type::Real, 0, 1e6, true, false, R, "- (u_g = <d>/(tau_over_tg t_g))",
+       RHZ_REF(root.tau_over_tg)},
+      {"root", "growth_rate", Type::Real, 0, 10, false, false, R, "m/s (0 = from tau_over_tg)",
+       RHZ_REF(root.growth_rate)},
+      {"root", "kb", Type::Real, 0, 1e6, true, false, R, "N m/rad", RHZ_REF(root.kb)},
+      {"root", "kb_ratio", Type::Real, 1, 1e8, false, false, R, "- (K'_b/K_b)",
+       RHZ_REF(root.kb_ratio)},
+      {"root", "ke_over_kn", Type::Real, 0, 1e4, true, false, R, "- (K_e/K_n)",
+       RHZ_REF(root.ke_over_kn)},
+      {"root", "joint_alpha", Type::Real, 0, 1, false, false, R, "-", RHZ_REF(root.joint_alpha)},
+      {"root", "mu_cap", Type::Real, 0, 10, false, false, R, "-", RHZ_REF(root.mu_cap)},
+      {"root", "mu_mature", Type::Real, 0, 10, false, false, R, "-", RHZ_REF(root.mu_mature)},
+      {"root", "mass_scale", Type::Real, 1e-3, 1e9, false, false, R, "- (1 = off)",
+       RHZ_REF(root.mass_scale)},
+      {"root", "meristem_mass_follows_length", Type::Int, 0, 1, false, false, R,
+       "- (1: m, I follow the length; 0: fixed at l_g)", RHZ_REF(root.meristem_mass_follows_length)},
+      {"root", "max_depth", Type::Real, 0, 100, true, false, R, "m below the surface",
+       RHZ_REF(root.max_depth)},
+      {"root", "floor_margin_d", Type::Real, 0, 1000, false, false, R, "<d>",
+       RHZ_REF(root.floor_margin_d)},
+      {"root", "max_time", Type::Real, 0, 1e6, false, false, R, "s (0 = 3 max_depth/u_g)",
+       RHZ_REF(root.max_time)},
+      {"root", "substeps", Type::Int, 0, 100000, false, false, R, "- (0 = automatic)",
+       RHZ_REF(root.substeps)},
+      {"root", "record_interval", Type::Int, 1, 1e9, false, false, R, "steps",
+       RHZ_REF(root.record_interval)},
   };
   return table;
 }
@@ -123,7 +159,8 @@ const std::vector<Field>& fields() {
 
 const std::vector<std::string>& sectionNames() {
   static const std::vector<std::string> s = {"particles", "contact",     "box",    "time",
-                                             "neighbor",  "diagnostics", "settle", "removal"};
+                                             "neighbor",  "diagnostics", "settle", "removal",
+                                             "root"};
   return s;
 }
 
@@ -152,14 +189,33 @@ std::string pathOf(const Field& f) {
 
 const std::vector<std::pair<std::string, SceneKind>>& kindTable() {
   static const std::vector<std::pair<std::string, SceneKind>> t = {
-      {"sediment", SceneKind::Sediment}, {"removal", SceneKind::Removal}};
+      {"sediment", SceneKind::Sediment},
+      {"removal", SceneKind::Removal},
+      {"grow", SceneKind::Grow},
+      {"penetrometer", SceneKind::Penetrometer}};
   return t;
 }
 
-std::string kindName(SceneKind k) {
-  for (const auto& [name, kind] : kindTable())
-    if (kind == k) return name;
-  return "?";
+std::string kindName(SceneKind k) { return sceneKindName(k); }
+
+bool isRootKind(SceneKind k) { return k == SceneKind::Grow || k == SceneKind::Penetrometer; }
+
+// Sections that belong to some scene kinds only.
+// A grow/penetrometer scene runs in a prepared sample: the soil sections come
+// from the sample file, so giving them here would be silently ignored.
+bool sectionApplies(const std::string& section, SceneKind k) {
+  if (section == "removal") return k == SceneKind::Removal;
+  if (section == "root") return isRootKind(k);
+  if (section == "particles" || section == "contact" || section == "box" || section == "settle")
+    return !isRootKind(k);
+  return true;
+}
+
+std::string whereSectionApplies(const std::string& section) {
+  if (section == "root") return "'scene: grow' and 'scene: penetrometer' only";
+  if (section == "removal") return "'scene: removal' only";
+  return "scenes that make a sample (sediment, removal); a grow or penetrometer scene takes the "
+         "soil from its sample file";
 }
 
 // ---------------------------------------------------------------------------
@@ -410,9 +466,9 @@ struct Parser {
     if (!n.IsMap())
       fail(section + " is " + describeNode(n) + ", expected a map with keys " +
            join(keysOf(section)));
-    if (section == "removal" && scene.kind != SceneKind::Removal)
-      fail("removal: section is given but scene is '" + kindName(scene.kind) +
-           "' (it applies to 'scene: removal' only)");
+    if (!sectionApplies(section, scene.kind))
+      fail(section + ": section is given but scene is '" + kindName(scene.kind) + "' (it applies to " +
+           whereSectionApplies(section) + ")");
     forEachKey(n, section,
                [&](const std::string& key, const std::string& path, const YAML::Node& v) {
                  const Field* f = findField(section, key);
@@ -490,6 +546,12 @@ struct Parser {
       fail("effect 'cohesion' is in " + effectsText() +
            " but contact.cohesion_mg = " + shown("contact.cohesion_mg", 0.0) +
            " (the effect would do nothing); give contact.cohesion_mg > 0 or remove the effect");
+    if (isRootKind(s.kind) != s.effects.has(Effect::Root))
+      fail(isRootKind(s.kind)
+               ? "scene: " + kindName(s.kind) + " requires effect 'root', but it is not in " +
+                     effectsText()
+               : "effect 'root' is in " + effectsText() + " but scene is '" + kindName(s.kind) +
+                     "' (a root grows in 'scene: grow' or 'scene: penetrometer')");
     if (s.kind == SceneKind::Removal) {
       if (!s.effects.has(Effect::Friction))
         fail(
@@ -576,7 +638,7 @@ std::string sceneToYaml(const Scene& scene) {
   for (const auto& f : fields())
     if (!*f.section && applies(f)) out << line("", f, value(f));
   for (const auto& section : sectionNames()) {
-    if (section == "removal" && s.kind != SceneKind::Removal) continue;
+    if (!sectionApplies(section, s.kind)) continue;
     std::string body;
     for (const auto& f : fields())
       if (section == f.section && applies(f)) body += line("  ", f, value(f));

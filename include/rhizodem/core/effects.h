@@ -15,6 +15,9 @@ enum class Effect : std::uint32_t {
   Friction = 1u << 2,  // elastic-regularized Coulomb friction with history
   Cohesion = 1u << 3,  // constant adhesion between particles
   Gravity = 1u << 4,   // gravity on the particles
+  Root = 1u << 5,             // a growing root (or a penetrometer bar)
+  RootSelfContact = 1u << 6,  // contacts between non-adjacent root elements
+  RootGravity = 1u << 7,      // gravity on the root elements
 };
 
 class EffectSet {

@@ -34,6 +34,9 @@ class NeighborList {
   // Throws SimulationError on a non-finite position.
   bool needsRebuild(const Particles& p, std::int64_t step) const;
 
+  // Changes the skin; the next build carries the histories over.
+  void setSkin(double skin) { skin_ = skin; }
+
   // Forgets every list and history (after particles were added or removed).
   void reset();
 

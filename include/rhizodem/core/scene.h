@@ -67,7 +67,31 @@ struct RemovalOptions {
   double pour_mu = 0.0;      // friction while pouring the dense packing
 };
 
-enum class SceneKind { Sediment, Removal };
+// The root (MODEL.md §4): a chain of spherolines growing at its tip.
+struct RootOptions {
+  double diameter = 1e-3;        // d_root = 2 R_r [m]
+  double density = 1000.0;       // ρ_r [kg/m³]
+  double gap_ratio = 1.54;       // s = d_root / d_gap [-]
+  double seed_x = 0.5;           // seed position, fraction of the box width [-]
+  double element_length = 1e-3;  // ℓ_g [m]
+  double tau_over_tg = 50.0;     // u_g = ⟨d⟩ / (tau_over_tg · t_g) when growth_rate = 0 [-]
+  double growth_rate = 0.0;      // u_g [m/s]; 0 = from tau_over_tg
+  double kb = 1.0;               // K_b, meristem joint [N·m/rad]
+  double kb_ratio = 100.0;       // K'_b / K_b, older joints [-]
+  double ke_over_kn = 10.0;      // K_e / K_n, elongational joint spring [-]
+  double joint_alpha = 0.3;      // damping ratio of the joint springs [-]
+  double mu_cap = 0.0;           // particle–meristem friction [-]
+  double mu_mature = 0.4;        // particle–mature element friction [-]
+  double mass_scale = 1.0;       // root mass and inertia multiplier (1 = off) [-]
+  int meristem_mass_follows_length = 1;  // 1: meristem m, I follow its length; 0: fixed at ℓ_g
+  double max_depth = 0.03;       // stop when the tip is this far below the surface [m]
+  double floor_margin_d = 3.0;   // ... or within this many ⟨d⟩ of the floor [-]
+  double max_time = 0.0;         // give up after this simulated time [s]; 0 = 3 max_depth/u_g
+  int substeps = 0;              // joint sub-steps per step; 0 = from the joint stability bound
+  int record_interval = 1;       // cap-force record every k steps
+};
+
+enum class SceneKind { Sediment, Removal, Grow, Penetrometer };
 
 struct Scene {
   SceneKind kind = SceneKind::Sediment;
@@ -81,8 +105,19 @@ struct Scene {
   DiagnosticOptions diagnostics;
   SettleOptions settle;
   RemovalOptions removal;
+  RootOptions root;
 };
 
 std::string sceneKindName(SceneKind k);
+
+}  // namespace rhizodem
+
+namespace rhizodem {
+
+// The scene of a root run in a prepared sample: the soil (particles, contact
+// law, box, gravity) is the sample's; kind, root, time, neighbor and
+// diagnostics options are the grow scene's. The grow scene must list the
+// sample's soil effects (ConfigError otherwise) plus its root effects.
+Scene growScene(const Scene& sample, const Scene& grow);
 
 }  // namespace rhizodem

@@ -6,19 +6,29 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/diagnostics.h"
 #include "rhizodem/core/neighbor_list.h"
 #include "rhizodem/core/particles.h"
+#include "rhizodem/core/root.h"
+#include "rhizodem/core/root_coupling.h"
 #include "rhizodem/core/scene.h"
 #include "rhizodem/core/time_step.h"
 
 namespace rhizodem {
 
 struct StageTimes {
-  double integrate = 0, neighbors = 0, forces = 0;  // accumulated wall-clock [s]
-  double total() const { return integrate + neighbors + forces; }
+  double integrate = 0, neighbors = 0, forces = 0, root = 0;  // accumulated wall-clock [s]
+  double total() const { return integrate + neighbors + forces + root; }
+};
+
+// What the root stage reports to whoever listens (batch writer, ROS node, test).
+struct RootObserver {
+  std::function<void(const CapForce&)> on_cap;               // every record_interval steps
+  std::function<void(std::int64_t step, const Root&)> on_new_element;  // the root's shape
 };
 
 // Totals over the run of what the force passes did (see ForceStats).
@@ -75,12 +85,38 @@ class Simulation {
   // √(⟨d⟩/g): relaxation time of a dislodged grain.
   double relaxationTime() const;
 
+  // Takes a root run's scene (growScene of this one's): new kind, effects,
+  // root, time, neighbor and diagnostics options; the soil state, forces and
+  // contact histories are kept.
+  void adoptRunScene(const Scene& run_scene);
+
+  // Plants the scene's root (a penetrometer bar if `rigid`) with its seed
+  // resting on the sample's surface at root.seed_x of the box width (or at
+  // `seed` if given); depths are measured from the bottom of the seed.
+  // Re-chooses δt for the root contacts and the joint sub-steps for the
+  // joint springs (ConfigError if a user-given δt or sub-step count is above
+  // its bound).
+  void addRoot(bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt);
+  bool hasRoot() const { return root_.has_value(); }
+  const Root& root() const { return *root_; }
+  Root& mutableRoot() { return *root_; }
+  const CapForce& capForce() const { return cap_; }
+  const RootForceStats& lastRootStats() const { return root_stats_; }
+  const RootCoupling& rootCoupling() const { return coupling_; }
+  int rootSubsteps() const { return substeps_; }
+  double jointStepBound() const { return joint_bound_; }
+  double surfaceAtPlanting() const { return surface_; }
+  void setRootObserver(RootObserver obs) { root_observer_ = std::move(obs); }
+
  private:
   void integrateFirstHalf();
   void integrateSecondHalf();
-  void updateNeighbors();
+  bool updateNeighbors();
   void forceStage();
+  void rootMotionStage();
+  void updateCapForce();
   void checkStability() const;
+  void checkRootStability() const;
   [[noreturn]] void failNonFinite() const;
 
   Scene scene_;
@@ -98,6 +134,16 @@ class Simulation {
   StageTimes times_;
   EffectCounters counters_;
   Observer observer_;
+
+  std::optional<Root> root_;
+  RootCoupling coupling_;
+  RootForceStats root_stats_;
+  CapForce cap_;
+  RootObserver root_observer_;
+  int substeps_ = 0;
+  double joint_bound_ = 0;
+  double surface_ = 0;
+  bool new_element_ = false;
 };
 
 }  // namespace rhizodem

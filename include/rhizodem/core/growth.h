@@ -1,0 +1,43 @@
+// A root-growth (or penetrometer) run to its end, with running statistics of
+// the cap force (MODEL.md §6).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "rhizodem/core/simulation.h"
+
+namespace rhizodem {
+
+struct GrowthSummary {
+  std::string stop_reason;   // "depth", "floor", "max_time"
+  std::int64_t steps = 0;    // steps of the growth run
+  double time = 0;           // simulated growth time [s]
+  double tg = 0;             // t_g = √(⟨d⟩/g) [s]
+  double mg = 0;             // ⟨m⟩ g [N]
+  double growth_rate = 0;    // u_g [m/s]
+  double depth = 0;          // final tip depth below the surface [m]
+  int elements = 0;
+  std::int64_t samples = 0;  // cap-force records with the tip below the surface
+  double mean_f = 0, std_f = 0, max_f = 0;  // axial cap force over those records [N]
+  double mean_d = 0;         // ⟨d⟩ [m]
+};
+
+struct GrowthProgress {
+  CapForce cap;
+  double mean_f = 0;     // running ⟨F⟩ [N]
+  double fraction = 0;   // of the way to the stop depth
+  double wall_seconds = 0;
+  double steps_per_second = 0;
+};
+
+// Runs until the tip is root.max_depth below the surface, or within
+// root.floor_margin_d ⟨d⟩ of the floor, or root.max_time passed (stop_reason
+// says which). The observer sees every cap-force record (root.record_interval)
+// and every new element; the progress callback about every diagnostics interval.
+GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
+                        const std::function<void(const GrowthProgress&)>& progress);
+
+std::string formatGrowthSummary(const GrowthSummary& s);
+
+}  // namespace rhizodem

@@ -1,0 +1,102 @@
+// The root (MODEL.md §4): body 0 is the immobile seed (a disk of radius R_r),
+// bodies 1…n are spheroline elements, body n is the meristem (cap) that
+// elongates at its free end. Joint k joins the end of body k−1 to the start
+// of body k with an elongational spring K_e and a torsional spring
+// M = K (α_{k−1} − α_k − α⁰_k); K = K_b on the meristem joint, K'_b on older
+// ones. A penetrometer is the same root with one rigid, immobile bar.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "rhizodem/core/scene.h"
+
+namespace rhizodem {
+
+struct RootBody {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();  // centre [m]
+  double alpha = 0;   // axis direction, from start A to end B [rad]
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  double w = 0;
+  Eigen::Vector2d f_slow = Eigen::Vector2d::Zero();  // contacts, gravity [N]
+  double t_slow = 0;
+  Eigen::Vector2d f_joint = Eigen::Vector2d::Zero();  // joint springs [N]
+  double t_joint = 0;
+  double length = 0;
+  double mass = 0, inertia = 0, inv_mass = 0, inv_inertia = 0;
+
+  Eigen::Vector2d axis() const;
+  Eigen::Vector2d start() const;  // A
+  Eigen::Vector2d end() const;    // B
+  // Velocity of the body's material point at p (rigid motion only).
+  Eigen::Vector2d pointVelocity(const Eigen::Vector2d& p) const;
+};
+
+// Per-step measurement of the cap (MODEL.md §6).
+struct CapForce {
+  std::int64_t step = 0;
+  double time = 0;
+  double axial = 0;               // soil force on the meristem along −axis [N] (> 0 resists growth)
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();  // total soil force on the meristem [N]
+  int contacts = 0;               // particles touching the meristem
+  Eigen::Vector2d tip = Eigen::Vector2d::Zero();    // free end of the meristem [m]
+  double depth = 0;               // surface height − tip height [m]
+  int elements = 0;
+};
+
+struct StableStep;
+
+class Root {
+ public:
+  // `rigid`: a penetrometer bar (never bends, never splits, never moves but grows).
+  Root(const RootOptions& o, bool rigid, const Eigen::Vector2d& seed, double kn, double u_g);
+
+  std::vector<RootBody> bodies;   // [0] = seed
+  std::vector<double> rest;       // α⁰ of joint k (index k, rest[0] unused)
+  const RootOptions& options() const { return opt_; }
+  bool rigid() const { return rigid_; }
+  double radius() const { return radius_; }
+  double growthRate() const { return u_g_; }
+  int elements() const { return static_cast<int>(bodies.size()) - 1; }
+  const RootBody& meristem() const { return bodies.back(); }
+  std::size_t meristemIndex() const { return bodies.size() - 1; }
+  Eigen::Vector2d tip() const { return bodies.back().end(); }
+
+  // Joint stiffness of joint k (K_b for the meristem joint, K'_b otherwise).
+  double torsionalStiffness(std::size_t k) const;
+  double elongationalStiffness() const { return ke_; }
+
+  // Elongates the meristem by u_g·dt; creates a new meristem (and remodels
+  // the older joints) when its length reaches ℓ_g. Returns true if a new
+  // element was created.
+  bool grow(double dt);
+  // Joint forces/torques into f_joint/t_joint (zeroes them first).
+  void jointForces();
+  // RESPA inner loop: `n` velocity-Verlet sub-steps of the joint springs over dt.
+  void integrateJoints(double dt, int n);
+  // Half kick with the slow forces.
+  void kickSlow(double half_dt);
+
+  // Joint points (A₁ = seed, A₂, …, tip): the root's shape.
+  std::vector<Eigen::Vector2d> shape() const;
+
+  // Largest joint frequency (elongational + torsional modes of the lightest
+  // body) and the bound of velocity Verlet for it.
+  double jointOmega() const;
+  double jointStepBound() const;
+  // Lightest mass / inertia a root body can have during the run.
+  double minMass() const;
+
+ private:
+  void setMassFromLength(RootBody& b, double length) const;
+  void addJoint(std::size_t k);
+
+  RootOptions opt_;
+  bool rigid_;
+  double radius_;
+  double u_g_;
+  double ke_;
+};
+
+}  // namespace rhizodem

@@ -1,0 +1,70 @@
+// Forces between the root and everything else: soil particles (through a
+// Verlet list of particle–body pairs with their friction histories, using the
+// particles' reduced radius R'_p = R_p − d_gap/2), the box walls, the root
+// itself (non-adjacent elements, an optional effect) and gravity (optional).
+// The kernel is chosen once for the scene's effect set, like the soil's.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "rhizodem/core/contact_law.h"
+#include "rhizodem/core/effects.h"
+#include "rhizodem/core/particles.h"
+#include "rhizodem/core/root.h"
+
+namespace rhizodem {
+
+struct RootForceStats {
+  Eigen::Vector2d cap_force = Eigen::Vector2d::Zero();  // soil force on the meristem [N]
+  int cap_contacts = 0;
+  std::int64_t particle_contacts = 0;  // touching particle–body pairs
+  std::int64_t self_contacts = 0;
+  std::int64_t wall_contacts = 0;
+  double min_gap = 0;                  // most negative gap seen [m]
+  int worst_body = -1, worst_other = -1;  // other: particle index, −1 − wall, or −100 − body
+};
+
+class RootCoupling {
+ public:
+  // gap_shrink: d_gap / 2, subtracted from every particle radius for root contacts.
+  void configure(const ContactCoefficients& c, EffectSet effects, double gap_shrink,
+                 double mu_cap, double mu_mature, double skin, Eigen::Vector2d gravity);
+
+  // Rebuilds the pair list when the soil list was rebuilt, a body appeared,
+  // or a root point moved more than skin/2 since the last build.
+  void update(const Root& root, const Particles& p, bool soil_rebuilt);
+  void build(const Root& root, const Particles& p);
+
+  // Zeroes the root's slow forces, then adds gravity, particle, wall and
+  // self contacts; particle forces/torques are accumulated into `p`.
+  RootForceStats forces(Root& root, Particles& p);
+
+  std::size_t pairCount() const { return body_.size(); }
+  std::int64_t builds() const { return builds_; }
+  const std::vector<int>& pairBodies() const { return body_; }
+  const std::vector<int>& pairParticles() const { return part_; }
+  std::vector<double>& histories() { return hist_; }
+
+ private:
+  template <bool Damp, bool Fric>
+  void particleContacts(Root& root, Particles& p, RootForceStats& s);
+  template <bool Damp>
+  void wallAndSelfContacts(Root& root, RootForceStats& s);
+
+  using Kernel = void (RootCoupling::*)(Root&, Particles&, RootForceStats&);
+  Kernel particle_kernel_ = nullptr;
+  void (RootCoupling::*wall_kernel_)(Root&, RootForceStats&) = nullptr;
+
+  ContactCoefficients coef_;
+  double shrink_ = 0, mu_cap_ = 0, mu_mature_ = 0, skin_ = 0;
+  Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();
+  bool self_contact_ = false;
+  std::vector<int> body_, part_;
+  std::vector<double> hist_;
+  std::vector<Eigen::Vector2d> ref_a_, ref_b_;
+  std::int64_t builds_ = 0;
+};
+
+}  // namespace rhizodem

@@ -1,0 +1,137 @@
+// grow: one root (or penetrometer) run through a prepared sample, written as
+// CSV files: the cap-force series, the root's shape at every new element,
+// the final particles and root, and a summary.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.h"
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/growth.h"
+#include "rhizodem/io/sample_file.h"
+#include "rhizodem/io/scene_yaml.h"
+#include "rhizodem/io/version.h"
+
+namespace rhizodem::cli {
+namespace {
+
+std::ofstream openCsv(const std::string& path, const std::string& header) {
+  std::ofstream out(path);
+  if (!out) throw ConfigError("cannot write '" + path + "'");
+  out.precision(10);
+  out << header << "\n";
+  return out;
+}
+
+void writeFinalState(const Simulation& sim, const std::string& dir) {
+  std::ofstream pf = openCsv(dir + "/particles.csv", "x,y,r");
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    pf << p.x(0, i) << "," << p.x(1, i) << "," << p.radius[i] << "\n";
+  std::ofstream rf = openCsv(dir + "/root_final.csv", "body,ax,ay,bx,by,radius");
+  const Root& r = sim.root();
+  for (std::size_t b = 0; b < r.bodies.size(); ++b) {
+    const Eigen::Vector2d a = r.bodies[b].start(), e = r.bodies[b].end();
+    rf << b << "," << a.x() << "," << a.y() << "," << e.x() << "," << e.y() << "," << r.radius()
+       << "\n";
+  }
+}
+
+}  // namespace
+
+int grow(const Args& args) {
+  std::string scene_path, sample, out;
+  bool quiet = false;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    if (a == "--sample" && k + 1 < args.size()) sample = args[++k];
+    else if (a == "-o" && k + 1 < args.size()) out = args[++k];
+    else if (a == "--quiet") quiet = true;
+    else if (scene_path.empty() && a.rfind("-", 0) != 0) scene_path = a;
+    else throw ConfigError("grow: unexpected argument '" + a + "'\n" + usage());
+  }
+  if (scene_path.empty() || sample.empty() || out.empty())
+    throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR\n" + usage());
+  const Scene run = loadScene(scene_path);
+  if (run.kind != SceneKind::Grow && run.kind != SceneKind::Penetrometer)
+    throw ConfigError(scene_path + ": scene = " + sceneKindName(run.kind) +
+                      ", the grow command needs scene: grow or scene: penetrometer");
+  Simulation sim = loadSample(sample);
+  sim.adoptRunScene(run);
+  sim.addRoot(run.kind == SceneKind::Penetrometer);
+  std::filesystem::create_directories(out);
+
+  const double tg = sim.relaxationTime(), mg = sim.particles().meanMass() * sim.scene().gravity;
+  const Root& root = sim.root();
+  std::fprintf(stderr,
+               "[grow] %s in %s: %s, d_root %.3g m, s %.3g, u_g %.4g m/s (tau/t_g %.3g), "
+               "K_b %.3g N m, K'_b/K_b %.3g\n"
+               "[grow] dt %.3g s (bound %.3g s, %s), %d joint sub-steps (joint bound %.3g s)\n",
+               scene_path.c_str(), sample.c_str(), sceneKindName(run.kind).c_str(),
+               root.options().diameter, root.options().gap_ratio, root.growthRate(),
+               sim.particles().meanDiameter() / root.growthRate() / tg, root.options().kb,
+               root.options().kb_ratio, sim.dt(), sim.stableStep().bound,
+               sim.stableStep().limited_by.c_str(), sim.rootSubsteps(), sim.jointStepBound());
+
+  std::ofstream cap = openCsv(out + "/cap_force.csv",
+                              "step,time,time_tg,force_mg,fx,fy,contacts,tip_x,tip_y,depth,elements");
+  std::ofstream shape = openCsv(out + "/shape.csv", "step,joint,x,y");
+  RootObserver obs;
+  obs.on_cap = [&](const CapForce& c) {
+    cap << c.step << "," << c.time << "," << c.time / tg << "," << c.axial / mg << ","
+        << c.force.x() << "," << c.force.y() << "," << c.contacts << "," << c.tip.x() << ","
+        << c.tip.y() << "," << c.depth << "," << c.elements << "\n";
+  };
+  obs.on_new_element = [&](std::int64_t step, const Root& r) {
+    const auto pts = r.shape();
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      shape << step << "," << k << "," << pts[k].x() << "," << pts[k].y() << "\n";
+  };
+  const bool tty = isatty(fileno(stderr)) != 0;
+  auto last = std::chrono::steady_clock::now();
+  bool open_line = false;
+  const auto progress = [&](const GrowthProgress& p) {
+    if (quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last).count() < (tty ? 0.25 : 5.0)) return;
+    last = now;
+    const double eta = p.fraction > 0 ? p.wall_seconds * (1 - p.fraction) / p.fraction : 0.0;
+    std::fprintf(stderr, "%s[grow] depth %.2f mm (%.0f%%)  <F> %.2f <m>g  F %.2f <m>g  %d elements  %.0f steps/s  ETA %.0f s%s",
+                 tty ? "\r\033[K" : "", 1e3 * p.cap.depth, 100 * p.fraction, p.mean_f / mg,
+                 p.cap.axial / mg, p.cap.elements, p.steps_per_second, eta, tty ? "" : "\n");
+    open_line = tty;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  GrowthSummary summary;
+  try {
+    summary = runGrowth(sim, obs, progress);
+  } catch (const SimulationError&) {
+    if (open_line) std::fprintf(stderr, "\n");
+    cap.flush();
+    shape.flush();
+    writeFinalState(sim, out);
+    std::fprintf(stderr, "[grow] what was recorded so far is in %s/\n", out.c_str());
+    throw;
+  }
+  if (open_line) std::fprintf(stderr, "\n");
+  obs.on_new_element(sim.stepCount(), sim.root());
+  writeFinalState(sim, out);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string text = "# " + sceneKindName(run.kind) + " run of " + scene_path + " in " + sample +
+                     "\n" + formatGrowthSummary(summary);
+  char extra[512];
+  std::snprintf(extra, sizeof extra,
+                "dt: %.6g  # s\nsubsteps: %d\nwall_seconds: %.1f\nsteps_per_second: %.0f\n"
+                "code_version: %s\n",
+                sim.dt(), sim.rootSubsteps(), wall, summary.steps / wall, codeVersion());
+  text += extra;
+  std::ofstream(out + "/summary.yaml") << text;
+  std::printf("%s# outputs in %s/: cap_force.csv, shape.csv, particles.csv, root_final.csv, summary.yaml\n",
+              text.c_str(), out.c_str());
+  return 0;
+}
+
+}  // namespace rhizodem::cli

@@ -1,0 +1,87 @@
+#include "rhizodem/core/growth.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "rhizodem/core/errors.h"
+
+namespace rhizodem {
+
+GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
+                        const std::function<void(const GrowthProgress&)>& progress) {
+  if (!sim.hasRoot()) throw ConfigError("runGrowth: the simulation has no root (call addRoot)");
+  const RootOptions& o = sim.scene().root;
+  const Root& root = sim.root();
+  GrowthSummary s;
+  s.tg = sim.relaxationTime();
+  s.mean_d = sim.particles().meanDiameter();
+  s.mg = sim.particles().meanMass() * sim.scene().gravity;
+  s.growth_rate = root.growthRate();
+  const double max_time = o.max_time > 0 ? o.max_time : 3.0 * o.max_depth / s.growth_rate;
+  const double floor_y = o.floor_margin_d * s.mean_d;
+  const std::int64_t start = sim.stepCount();
+  const int interval = std::max(1, sim.scene().diagnostics.interval);
+  double mean = 0, m2 = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  RootObserver obs = user;
+  obs.on_cap = [&](const CapForce& c) {
+    if (user.on_cap) user.on_cap(c);
+    if (c.depth <= 0) return;
+    ++s.samples;
+    const double d = c.axial - mean;
+    mean += d / s.samples;
+    m2 += d * (c.axial - mean);
+    s.max_f = s.samples == 1 ? c.axial : std::max(s.max_f, c.axial);
+  };
+  sim.setRootObserver(obs);
+  for (;;) {
+    sim.step();
+    const CapForce& c = sim.capForce();
+    const double elapsed = sim.time() - start * sim.dt();
+    if (c.depth >= o.max_depth) s.stop_reason = "depth";
+    else if (c.tip.y() - root.radius() <= floor_y) s.stop_reason = "floor";
+    else if (elapsed >= max_time) s.stop_reason = "max_time";
+    if (progress && (sim.stepCount() % interval == 0 || !s.stop_reason.empty())) {
+      GrowthProgress p;
+      p.cap = c;
+      p.mean_f = mean;
+      p.fraction = std::clamp(c.depth / o.max_depth, 0.0, 1.0);
+      p.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      p.steps_per_second = (sim.stepCount() - start) / std::max(p.wall_seconds, 1e-9);
+      progress(p);
+    }
+    if (!s.stop_reason.empty()) break;
+  }
+  sim.setRootObserver({});
+  s.steps = sim.stepCount() - start;
+  s.time = s.steps * sim.dt();
+  s.depth = sim.capForce().depth;
+  s.elements = root.elements();
+  s.mean_f = mean;
+  s.std_f = s.samples > 1 ? std::sqrt(m2 / (s.samples - 1)) : 0.0;
+  return s;
+}
+
+std::string formatGrowthSummary(const GrowthSummary& s) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "stop_reason: " << s.stop_reason << "\n"
+     << "steps: " << s.steps << "\n"
+     << "time: " << s.time << "  # s\n"
+     << "time_tg: " << s.time / s.tg << "  # t / t_g\n"
+     << "growth_rate: " << s.growth_rate << "  # m/s (u_g)\n"
+     << "depth: " << s.depth << "  # m below the surface\n"
+     << "depth_d: " << s.depth / s.mean_d << "  # in <d>\n"
+     << "elements: " << s.elements << "\n"
+     << "records_below_surface: " << s.samples << "\n"
+     << "mean_force_mg: " << s.mean_f / s.mg << "  # <F> / <m>g\n"
+     << "std_force_mg: " << s.std_f / s.mg << "\n"
+     << "max_force_mg: " << s.max_f / s.mg << "\n"
+     << "mean_force: " << s.mean_f << "  # N per unit thickness\n"
+     << "mg: " << s.mg << "  # <m>g, N\n";
+  return os.str();
+}
+
+}  // namespace rhizodem

@@ -1,0 +1,177 @@
+#include "rhizodem/core/root.h"
+
+#include <cmath>
+
+#include "rhizodem/core/geometry.h"
+
+namespace rhizodem {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+Eigen::Vector2d perp(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a.y(), a.x()); }
+
+constexpr double kDown = -M_PI / 2;
+
+}  // namespace
+
+Eigen::Vector2d RootBody::axis() const { return Eigen::Vector2d(std::cos(alpha), std::sin(alpha)); }
+Eigen::Vector2d RootBody::start() const { return c - 0.5 * length * axis(); }
+Eigen::Vector2d RootBody::end() const { return c + 0.5 * length * axis(); }
+Eigen::Vector2d RootBody::pointVelocity(const Eigen::Vector2d& p) const {
+  return v + w * perp(p - c);
+}
+
+Root::Root(const RootOptions& o, bool rigid, const Eigen::Vector2d& seed, double kn, double u_g)
+    : opt_(o), rigid_(rigid), radius_(o.diameter / 2), u_g_(u_g), ke_(o.ke_over_kn * kn) {
+  RootBody s;
+  s.c = seed;
+  s.alpha = kDown;
+  setMassFromLength(s, 0.0);
+  s.inv_mass = s.inv_inertia = 0.0;  // the seed is immobile
+  bodies.push_back(s);
+  RootBody m = s;
+  setMassFromLength(m, 0.0);
+  if (rigid_) m.inv_mass = m.inv_inertia = 0.0;
+  bodies.push_back(m);
+  rest.assign(2, 0.0);
+}
+
+void Root::setMassFromLength(RootBody& b, double length) const {
+  const double l = opt_.meristem_mass_follows_length ? length : opt_.element_length;
+  b.length = length;
+  b.mass = opt_.mass_scale * spherolineMass(l, radius_, opt_.density);
+  b.inertia = opt_.mass_scale * spherolineInertia(l, radius_, opt_.density);
+  b.inv_mass = 1.0 / b.mass;
+  b.inv_inertia = 1.0 / b.inertia;
+}
+
+double Root::torsionalStiffness(std::size_t k) const {
+  return k == meristemIndex() ? opt_.kb : opt_.kb * opt_.kb_ratio;
+}
+
+bool Root::grow(double dt) {
+  RootBody& m = bodies.back();
+  const Eigen::Vector2d e = m.axis();
+  const Eigen::Vector2d a = m.start();
+  const double len = m.length + u_g_ * dt;
+  const bool fixed = m.inv_mass == 0.0;
+  if (rigid_ || len < opt_.element_length) {
+    const double inv_m = m.inv_mass, inv_i = m.inv_inertia;
+    setMassFromLength(m, len);
+    if (fixed) {
+      m.inv_mass = inv_m;
+      m.inv_inertia = inv_i;
+    }
+    m.c = a + 0.5 * len * e;
+    return false;
+  }
+  // The meristem matures at length ℓ_g; a new one starts at its end, in its
+  // direction, moving with that end point.
+  const double excess = len - opt_.element_length;
+  setMassFromLength(m, opt_.element_length);
+  m.c = a + 0.5 * opt_.element_length * e;
+  RootBody n = m;
+  const Eigen::Vector2d b = m.end();
+  n.v = m.pointVelocity(b);
+  setMassFromLength(n, excess);
+  n.c = b + 0.5 * excess * e;
+  n.f_slow.setZero();
+  n.t_slow = 0;
+  // Remodeling: every older joint's rest angle becomes its current angle.
+  for (std::size_t k = 1; k < bodies.size(); ++k) rest[k] = bodies[k - 1].alpha - bodies[k].alpha;
+  bodies.push_back(n);
+  rest.push_back(0.0);
+  return true;
+}
+
+void Root::jointForces() {
+  for (RootBody& b : bodies) {
+    b.f_joint.setZero();
+    b.t_joint = 0;
+  }
+  if (rigid_) return;
+  const double zeta = opt_.joint_alpha;
+  for (std::size_t k = 1; k < bodies.size(); ++k) {
+    RootBody& a = bodies[k - 1];
+    RootBody& b = bodies[k];
+    const Eigen::Vector2d p = a.end(), q = b.start();
+    const double inv_m = a.inv_mass + b.inv_mass;
+    const double ce = zeta > 0 ? 2 * zeta * std::sqrt(ke_ / inv_m) : 0.0;
+    const Eigen::Vector2d f = ke_ * (p - q) + ce * (a.pointVelocity(p) - b.pointVelocity(q));
+    b.f_joint += f;
+    b.t_joint += cross(q - b.c, f);
+    a.f_joint -= f;
+    a.t_joint -= cross(p - a.c, f);
+    const double kb = torsionalStiffness(k);
+    const double inv_i = a.inv_inertia + b.inv_inertia;
+    const double cb = zeta > 0 ? 2 * zeta * std::sqrt(kb / inv_i) : 0.0;
+    const double moment = kb * (a.alpha - b.alpha - rest[k]) + cb * (a.w - b.w);
+    a.t_joint -= moment;
+    b.t_joint += moment;
+  }
+}
+
+void Root::integrateJoints(double dt, int n) {
+  const double h = dt / n;
+  jointForces();
+  for (int s = 0; s < n; ++s) {
+    for (RootBody& b : bodies) {
+      b.v += 0.5 * h * b.inv_mass * b.f_joint;
+      b.w += 0.5 * h * b.inv_inertia * b.t_joint;
+      b.c += h * b.v;
+      b.alpha += h * b.w;
+    }
+    jointForces();
+    for (RootBody& b : bodies) {
+      b.v += 0.5 * h * b.inv_mass * b.f_joint;
+      b.w += 0.5 * h * b.inv_inertia * b.t_joint;
+    }
+  }
+}
+
+void Root::kickSlow(double half_dt) {
+  for (RootBody& b : bodies) {
+    b.v += half_dt * b.inv_mass * b.f_slow;
+    b.w += half_dt * b.inv_inertia * b.t_slow;
+  }
+}
+
+std::vector<Eigen::Vector2d> Root::shape() const {
+  std::vector<Eigen::Vector2d> pts;
+  for (std::size_t k = 1; k < bodies.size(); ++k) pts.push_back(bodies[k].start());
+  pts.push_back(tip());
+  return pts;
+}
+
+double Root::minMass() const {
+  const double l = opt_.meristem_mass_follows_length ? 0.0 : opt_.element_length;
+  return opt_.mass_scale * spherolineMass(l, radius_, opt_.density);
+}
+
+double Root::jointOmega() const {
+  if (rigid_) return 0.0;
+  const double lg = opt_.element_length;
+  const double l0 = opt_.meristem_mass_follows_length ? 0.0 : lg;
+  const double mg = opt_.mass_scale * spherolineMass(lg, radius_, opt_.density);
+  const double ig = opt_.mass_scale * spherolineInertia(lg, radius_, opt_.density);
+  const double m0 = opt_.mass_scale * spherolineMass(l0, radius_, opt_.density);
+  const double i0 = opt_.mass_scale * spherolineInertia(l0, radius_, opt_.density);
+  const double lever_g = 1.0 / mg + 0.25 * lg * lg / ig;
+  const double lever_0 = 1.0 / m0 + 0.25 * l0 * l0 / i0;
+  const double kb2 = opt_.kb * opt_.kb_ratio;
+  // A mature element between two stiff joints; the meristem on its soft one.
+  const double mature = 4.0 * kb2 / ig + 4.0 * ke_ * lever_g;
+  const double cap = opt_.kb * (1.0 / i0 + 1.0 / ig) + ke_ * (lever_0 + lever_g);
+  return std::sqrt(std::max(mature, cap));
+}
+
+double Root::jointStepBound() const {
+  const double w = jointOmega();
+  if (w == 0.0) return INFINITY;
+  const double z = opt_.joint_alpha;
+  return 2.0 / w * (std::sqrt(1.0 + z * z) - z);
+}
+
+}  // namespace rhizodem

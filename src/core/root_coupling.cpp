@@ -1,0 +1,229 @@
+#include "rhizodem/core/root_coupling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact_force.h"
+#include "rhizodem/core/geometry.h"
+#include "rhizodem/core/neighbor_list.h"
+
+namespace rhizodem {
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+Eigen::Vector2d perp(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a.y(), a.x()); }
+
+// Velocity of the root material at parameter t of body b: rigid motion plus,
+// on the meristem, the growth field (base fixed, free end at u_g).
+Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::Vector2d& p,
+                                  double t) {
+  const RootBody& body = root.bodies[b];
+  Eigen::Vector2d v = body.pointVelocity(p);
+  if (b == root.meristemIndex()) v += t * root.growthRate() * body.axis();
+  return v;
+}
+
+}  // namespace
+
+void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, double gap_shrink,
+                             double mu_cap, double mu_mature, double skin,
+                             Eigen::Vector2d gravity) {
+  coef_ = c;
+  shrink_ = gap_shrink;
+  mu_cap_ = mu_cap;
+  mu_mature_ = mu_mature;
+  skin_ = skin;
+  gravity_ = effects.has(Effect::RootGravity) ? gravity : Eigen::Vector2d::Zero();
+  self_contact_ = effects.has(Effect::RootSelfContact);
+  const bool d = effects.has(Effect::Damping), f = effects.has(Effect::Friction);
+  particle_kernel_ = d ? (f ? &RootCoupling::particleContacts<true, true>
+                            : &RootCoupling::particleContacts<true, false>)
+                       : (f ? &RootCoupling::particleContacts<false, true>
+                            : &RootCoupling::particleContacts<false, false>);
+  wall_kernel_ = d ? &RootCoupling::wallAndSelfContacts<true>
+                   : &RootCoupling::wallAndSelfContacts<false>;
+  body_.clear();
+  part_.clear();
+  hist_.clear();
+  ref_a_.clear();
+  ref_b_.clear();
+}
+
+void RootCoupling::update(const Root& root, const Particles& p, bool soil_rebuilt) {
+  bool rebuild = soil_rebuilt || ref_a_.size() != root.bodies.size();
+  const double lim = 0.25 * skin_ * skin_;
+  for (std::size_t b = 0; !rebuild && b < root.bodies.size(); ++b)
+    rebuild = (root.bodies[b].start() - ref_a_[b]).squaredNorm() > lim ||
+              (root.bodies[b].end() - ref_b_[b]).squaredNorm() > lim;
+  if (rebuild) build(root, p);
+}
+
+void RootCoupling::build(const Root& root, const Particles& p) {
+  const double rr = root.radius();
+  Eigen::Vector2d lo = root.bodies[0].c, hi = lo;
+  ref_a_.clear();
+  ref_b_.clear();
+  for (const RootBody& b : root.bodies) {
+    ref_a_.push_back(b.start());
+    ref_b_.push_back(b.end());
+    lo = lo.cwiseMin(ref_a_.back()).cwiseMin(ref_b_.back());
+    hi = hi.cwiseMax(ref_a_.back()).cwiseMax(ref_b_.back());
+  }
+  const double margin = rr + (p.size() ? p.maxRadius() : 0.0) + skin_;
+  lo.array() -= margin;
+  hi.array() += margin;
+
+  std::vector<int> old_body, old_part;
+  std::vector<double> old_hist;
+  old_body.swap(body_);
+  old_part.swap(part_);
+  old_hist.swap(hist_);
+  std::size_t o = 0;  // merge cursor: both lists are sorted by (particle, body)
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2d x = p.x.col(i);
+    if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+    const double reach = p.radius[i] - shrink_ + rr + skin_;
+    for (std::size_t b = 0; b < root.bodies.size(); ++b) {
+      const double t = closestOnSegment(ref_a_[b], ref_b_[b], x);
+      const Eigen::Vector2d q = ref_a_[b] + t * (ref_b_[b] - ref_a_[b]);
+      if ((x - q).squaredNorm() >= reach * reach) continue;
+      double h = 0.0;
+      while (o < old_part.size() &&
+             (old_part[o] < static_cast<int>(i) ||
+              (old_part[o] == static_cast<int>(i) && old_body[o] < static_cast<int>(b))))
+        ++o;
+      if (o < old_part.size() && old_part[o] == static_cast<int>(i) &&
+          old_body[o] == static_cast<int>(b))
+        h = old_hist[o];
+      part_.push_back(static_cast<int>(i));
+      body_.push_back(static_cast<int>(b));
+      hist_.push_back(h);
+    }
+  }
+  ++builds_;
+}
+
+RootForceStats RootCoupling::forces(Root& root, Particles& p) {
+  RootForceStats s;
+  for (RootBody& b : root.bodies) {
+    b.f_slow = b.inv_mass > 0 ? Eigen::Vector2d(b.mass * gravity_) : Eigen::Vector2d::Zero();
+    b.t_slow = 0;
+  }
+  (this->*particle_kernel_)(root, p, s);
+  (this->*wall_kernel_)(root, s);
+  return s;
+}
+
+template <bool Damp, bool Fric>
+void RootCoupling::particleContacts(Root& root, Particles& p, RootForceStats& s) {
+  const double rr = root.radius();
+  const std::size_t cap = root.meristemIndex();
+  ForceStats law_stats;
+  for (std::size_t k = 0; k < part_.size(); ++k) {
+    const int i = part_[k];
+    const std::size_t b = static_cast<std::size_t>(body_[k]);
+    RootBody& body = root.bodies[b];
+    const Eigen::Vector2d a = body.start(), e = body.end();
+    const Eigen::Vector2d x = p.x.col(i);
+    const double t = closestOnSegment(a, e, x);
+    const Eigen::Vector2d q = a + t * (e - a);
+    const Eigen::Vector2d d = x - q;
+    const double rp = p.radius[i] - shrink_;
+    const double dist = d.norm();
+    const double gap = dist - rp - rr;
+    if (gap >= 0.0) {
+      if constexpr (Fric) hist_[k] = 0.0;
+      continue;
+    }
+    if (gap < s.min_gap) {
+      s.min_gap = gap;
+      s.worst_body = static_cast<int>(b);
+      s.worst_other = i;
+    }
+    const Eigen::Vector2d n = d / dist;  // from the root to the particle
+    const Eigen::Vector2d c = q + rr * n;  // contact point on the root surface
+    const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t);
+    const double mu = b == cap ? mu_cap_ : mu_mature_;
+    double fn, ft, dummy = 0.0;
+    double& h = Fric ? hist_[k] : dummy;
+    detail::contactForce<Damp, Fric, false>(gap, n.x(), n.y(), dv.x(), dv.y(), rp, 0.0,
+                                            p.omega[i], 0.0, p.inv_mass[i] + body.inv_mass, mu,
+                                            0.0, coef_, h, fn, ft, law_stats);
+    const Eigen::Vector2d f = fn * n + ft * perp(n);  // on the particle
+    p.f.col(i) += f;
+    if constexpr (Fric) p.torque[i] -= rp * ft;
+    body.f_slow -= f;
+    body.t_slow -= cross(c - body.c, f);
+    ++s.particle_contacts;
+    if (b == cap) {
+      s.cap_force -= f;
+      ++s.cap_contacts;
+    }
+  }
+}
+
+template <bool Damp>
+void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
+  const double rr = root.radius(), w = coef_.box_width;
+  ForceStats law_stats;
+  const auto push = [&](std::size_t b, const Eigen::Vector2d& pt, const Eigen::Vector2d& n,
+                        double gap, double inv_m_other, const Eigen::Vector2d& v_other,
+                        int other) {
+    RootBody& body = root.bodies[b];
+    if (gap < s.min_gap) {
+      s.min_gap = gap;
+      s.worst_body = static_cast<int>(b);
+      s.worst_other = other;
+    }
+    const Eigen::Vector2d c = pt - rr * n;
+    const Eigen::Vector2d dv = body.pointVelocity(c) - v_other;
+    double fn, ft, h = 0.0;
+    detail::contactForce<Damp, false, false>(gap, n.x(), n.y(), dv.x(), dv.y(), 0.0, 0.0, 0.0,
+                                             0.0, body.inv_mass + inv_m_other, 0.0, 0.0, coef_, h,
+                                             fn, ft, law_stats);
+    const Eigen::Vector2d f = fn * n;
+    body.f_slow += f;
+    body.t_slow += cross(c - body.c, f);
+    return f;
+  };
+  // Walls: the two end caps of every movable body, frictionless.
+  for (std::size_t b = 1; b < root.bodies.size(); ++b) {
+    if (root.bodies[b].inv_mass == 0.0) continue;
+    for (const Eigen::Vector2d& pt : {root.bodies[b].start(), root.bodies[b].end()}) {
+      const double gaps[3] = {pt.y() - rr, pt.x() - rr, w - pt.x() - rr};
+      const Eigen::Vector2d normals[3] = {{0, 1}, {1, 0}, {-1, 0}};
+      for (int wall = 0; wall < 3; ++wall)
+        if (gaps[wall] < 0.0) {
+          push(b, pt, normals[wall], gaps[wall], 0.0, Eigen::Vector2d::Zero(), -1 - wall);
+          ++s.wall_contacts;
+        }
+    }
+  }
+  if (!self_contact_) return;
+  // Non-adjacent bodies (the seed included), frictionless.
+  for (std::size_t i = 0; i < root.bodies.size(); ++i)
+    for (std::size_t j = i + 2; j < root.bodies.size(); ++j) {
+      const RootBody& bi = root.bodies[i];
+      const RootBody& bj = root.bodies[j];
+      const double reach = 2 * rr + 0.5 * (bi.length + bj.length);
+      if ((bi.c - bj.c).squaredNorm() >= reach * reach) continue;
+      double si, tj;
+      const Eigen::Vector2d ai = bi.start(), ei = bi.end(), aj = bj.start(), ej = bj.end();
+      closestSegmentSegment(ai, ei, aj, ej, si, tj);
+      const Eigen::Vector2d pi = ai + si * (ei - ai), pj = aj + tj * (ej - aj);
+      const double dist = (pi - pj).norm();
+      const double gap = dist - 2 * rr;
+      if (gap >= 0.0 || dist == 0.0) continue;
+      const Eigen::Vector2d n = (pi - pj) / dist;  // from j to i
+      const Eigen::Vector2d cj = pj + rr * n;
+      const Eigen::Vector2d f =
+          push(i, pi, n, gap, bj.inv_mass, bj.pointVelocity(cj), -100 - static_cast<int>(j));
+      root.bodies[j].f_slow -= f;
+      root.bodies[j].t_slow -= cross(cj - bj.c, f);
+      ++s.self_contacts;
+    }
+}
+
+}  // namespace rhizodem

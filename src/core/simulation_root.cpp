@@ -1,0 +1,143 @@
+// The root stages of the step: RESPA sub-stepping of the stiff joints inside
+// the soil step, growth, and the cap force (MODEL.md §4–6).
+#include <cmath>
+#include <sstream>
+
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/simulation.h"
+
+namespace rhizodem {
+
+void Simulation::adoptRunScene(const Scene& run_scene) {
+  const Scene merged = growScene(scene_, run_scene);
+  scene_ = merged;
+  validateEffects(scene_.effects, "effects");
+  dt_ = chooseTimeStep(stable_, scene_.time.dt, scene_.time.safety);
+  coef_.dt = dt_;
+  nl_.setSkin(scene_.neighbor.skin);
+  nl_.build(p_);
+}
+
+namespace {
+
+// Height of the seed's centre when it rests on the disks under x.
+double seedRestingHeight(const Particles& p, double x, double r) {
+  double y = r;  // on the floor if nothing is below
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double reach = p.radius[i] + r, dx = p.x(0, i) - x;
+    if (std::fabs(dx) < reach) y = std::max(y, p.x(1, i) + std::sqrt(reach * reach - dx * dx));
+  }
+  return y;
+}
+
+}  // namespace
+
+void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
+  if (!scene_.effects.has(Effect::Root))
+    throw ConfigError("effects: a root needs effect 'root'; got [" + scene_.effects.describe() + "]");
+  const RootOptions& o = scene_.root;
+  const double d_gap = o.diameter / o.gap_ratio;
+  if (d_gap / 2 >= r_min_)
+    throw ConfigError("root.gap_ratio = " + std::to_string(o.gap_ratio) +
+                      " gives d_gap/2 = " + std::to_string(d_gap / 2) +
+                      " m, not less than the smallest particle radius " + std::to_string(r_min_) +
+                      " m (the reduced radius R_p − d_gap/2 must stay > 0)");
+  const double rr = o.diameter / 2;
+  const Eigen::Vector2d seed =
+      seed_at ? *seed_at
+              : Eigen::Vector2d(o.seed_x * box_width_,
+                                seedRestingHeight(p_, o.seed_x * box_width_, rr));
+  surface_ = seed.y() - rr;
+  const double u_g =
+      o.growth_rate > 0 ? o.growth_rate : p_.meanDiameter() / (o.tau_over_tg * relaxationTime());
+  root_.emplace(o, rigid, seed, coef_.kn, u_g);
+
+  // Root contacts: the lightest root body against the lightest disk, with the
+  // spin/lever term (~4/m for a spheroline) when friction is on.
+  const bool fric = scene_.effects.has(Effect::Friction);
+  const double inv_r = rigid ? 0.0 : 1.0 / root_->minMass();
+  const double w2 = coef_.kn * (fric ? 4.0 * inv_r + 3.0 / p_.minMass() : inv_r + 1.0 / p_.minMass());
+  const double zeta = scene_.effects.has(Effect::Damping) ? scene_.contact.alpha_n : 0.0;
+  const double root_bound = 2.0 / std::sqrt(w2) * (std::sqrt(1 + zeta * zeta) - zeta);
+  if (root_bound < stable_.bound) {
+    stable_.bound = root_bound;
+    stable_.omega_max = std::sqrt(w2);
+    stable_.limited_by = "root–particle contact on the lightest root body (mass " +
+                         std::to_string(rigid ? INFINITY : root_->minMass()) + " kg)";
+  }
+  dt_ = chooseTimeStep(stable_, scene_.time.dt, scene_.time.safety);
+  coef_.dt = dt_;
+  joint_bound_ = root_->jointStepBound();
+  if (o.substeps > 0) {
+    if (dt_ / o.substeps > joint_bound_) {
+      std::ostringstream os;
+      os << "root.substeps = " << o.substeps << " gives a joint step δt/substeps = "
+         << dt_ / o.substeps << " s above the joint stability bound " << joint_bound_
+         << " s (K'_b = " << o.kb * o.kb_ratio << " N·m, K_e = " << root_->elongationalStiffness()
+         << " N/m); use root.substeps >= " << std::ceil(dt_ / joint_bound_)
+         << " or 0 (automatic), or raise root.mass_scale";
+      throw ConfigError(os.str());
+    }
+    substeps_ = o.substeps;
+  } else {
+    substeps_ = std::isfinite(joint_bound_)
+                    ? std::max(1, static_cast<int>(std::ceil(dt_ / (scene_.time.safety * joint_bound_))))
+                    : 1;
+  }
+  coupling_.configure(coef_, scene_.effects, d_gap / 2, o.mu_cap, o.mu_mature,
+                      scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
+  coupling_.build(*root_, p_);
+  computeForces();
+}
+
+void Simulation::rootMotionStage() {
+  root_->kickSlow(0.5 * dt_);
+  if (!root_->rigid()) root_->integrateJoints(dt_, substeps_);
+  new_element_ = root_->grow(dt_);
+}
+
+void Simulation::updateCapForce() {
+  const RootBody& m = root_->meristem();
+  cap_.step = step_;
+  cap_.time = time();
+  cap_.force = root_stats_.cap_force;
+  cap_.axial = -root_stats_.cap_force.dot(m.axis());
+  cap_.contacts = root_stats_.cap_contacts;
+  cap_.tip = root_->tip();
+  cap_.depth = surface_ - cap_.tip.y();
+  cap_.elements = root_->elements();
+}
+
+void Simulation::checkRootStability() const {
+  for (std::size_t b = 0; b < root_->bodies.size(); ++b) {
+    const RootBody& body = root_->bodies[b];
+    if (!body.c.allFinite() || !std::isfinite(body.alpha) || !body.v.allFinite() ||
+        !std::isfinite(body.w)) {
+      std::ostringstream os;
+      os << "unstable run: non-finite state of root body " << b << " of " << root_->elements()
+         << " at step " << step_ << " (δt = " << dt_ << " s with " << substeps_
+         << " joint sub-steps; joint bound " << joint_bound_ << " s)";
+      throw SimulationError(os.str());
+    }
+  }
+  const double scale = std::min(r_min_, root_->radius());
+  const double overlap = -root_stats_.min_gap / scale;
+  if (overlap > scene_.diagnostics.max_overlap) {
+    std::ostringstream os;
+    os << "unstable run: at step " << step_ << " (t = " << time() << " s) root body "
+       << root_stats_.worst_body << " overlaps ";
+    const int o = root_stats_.worst_other;
+    if (o >= 0)
+      os << "particle " << o;
+    else if (o <= -100)
+      os << "root body " << (-100 - o);
+    else
+      os << (o == -1 - kFloor ? "the floor" : o == -1 - kLeftWall ? "the left wall" : "the right wall");
+    os << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
+       << scene_.diagnostics.max_overlap << " (the root pushes harder than K_n can hold: lower "
+       << "root.kb or the growth rate, or raise contact.kn)";
+    throw SimulationError(os.str());
+  }
+}
+
+}  // namespace rhizodem
