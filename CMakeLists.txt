@@ -7,6 +7,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Tuned for the CPU that builds it (FMA, AVX2…): ~25 % faster contact loop
+# (docs/PERFORMANCE.md). Runs stay deterministic for a given build; turn it
+# off for a binary that must run on another CPU.
+option(RHIZODEM_NATIVE "compile with -march=native" ON)
+if(RHIZODEM_NATIVE)
+  # GCC 12 reports false "maybe-uninitialized" warnings inside Eigen's AVX-512 code.
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
+endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -283,13 +283,21 @@ def snapshot_cli(cli, out):
     sys.exit(f"run_bench: {cli} does not run; build it first: scripts/rhizodem build")
 
 
+def scene_key(path):
+    """Hash of what makes a bed: the scene minus its settle/time/diagnostics options
+    (how long or how finely settling runs does not invalidate a cached bed)."""
+    sc = read_scene(path)
+    sc = {k: v for k, v in sc.items() if k not in ("settle", "time", "diagnostics")}
+    return hashlib.sha256(json.dumps(sc, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
 def make_bed(n, cli, lat_txt, W, out, resettle):
     """Settled bed of the lattice (rhizodem, automatic δt), cached in OUT."""
     sample = os.path.join(out, f"bed{n}.sample")
     data = os.path.join(out, f"bed{n}.data")
     txt = os.path.join(out, f"bed{n}.txt")
     meta_path = os.path.join(out, f"bed{n}.json")
-    key = {"lattice": sha(lat_txt), "scene": sha(FULL_SCENE), "width": W}
+    key = {"lattice": sha(lat_txt), "scene": scene_key(FULL_SCENE), "width": W}
     if not resettle and all(os.path.isfile(p) for p in (sample, data, txt, meta_path)):
         try:
             meta = json.load(open(meta_path))

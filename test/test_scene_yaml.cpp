@@ -29,6 +29,7 @@ using rhizodem::EffectSet;
 using rhizodem::loadScene;
 using rhizodem::parseScene;
 using rhizodem::Scene;
+using rhizodem::RootOptions;
 using rhizodem::SceneKind;
 using rhizodem::sceneToYaml;
 
@@ -93,6 +94,19 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.settle.check_tg, b.settle.check_tg);
   EXPECT_EQ(a.removal.removals, b.removal.removals);
   EXPECT_EQ(a.removal.pour_mu, b.removal.pour_mu);
+  const RootOptions &ra = a.root, &rb = b.root;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {ra.diameter, rb.diameter}, {ra.density, rb.density}, {ra.gap_ratio, rb.gap_ratio},
+           {ra.seed_x, rb.seed_x}, {ra.element_length, rb.element_length},
+           {ra.tau_over_tg, rb.tau_over_tg}, {ra.growth_rate, rb.growth_rate}, {ra.kb, rb.kb},
+           {ra.kb_ratio, rb.kb_ratio}, {ra.ke_over_kn, rb.ke_over_kn},
+           {ra.joint_alpha, rb.joint_alpha}, {ra.mu_cap, rb.mu_cap}, {ra.mu_mature, rb.mu_mature},
+           {ra.mass_scale, rb.mass_scale}, {ra.max_depth, rb.max_depth},
+           {ra.floor_margin_d, rb.floor_margin_d}, {ra.max_time, rb.max_time}})
+    EXPECT_EQ(x, y);
+  EXPECT_EQ(ra.meristem_mass_follows_length, rb.meristem_mass_follows_length);
+  EXPECT_EQ(ra.substeps, rb.substeps);
+  EXPECT_EQ(ra.record_interval, rb.record_interval);
 }
 
 fs::path sourceDir() { return fs::path(RHIZODEM_SOURCE_DIR); }
@@ -726,6 +740,7 @@ static void PrintTo(const Scene& s, std::ostream* os) {
   *os << (s.kind == SceneKind::Removal ? "removal" : "sediment") << " [" << s.effects.describe()
       << "] N = " << s.particles.count;
 }
+
 }  // namespace rhizodem
 
 class SceneYamlRoundTrip : public ::testing::TestWithParam<Scene> {};
@@ -884,3 +899,85 @@ TEST(ShippedSceneFiles, SceneKeysDocNamesEveryKey) {
   }
   EXPECT_GE(keys, 30);
 }
+
+// ---------------------------------------------------------------------------
+// Root scenes (grow, penetrometer).
+
+constexpr const char* kGrowHead = "scene: grow\neffects: [elastic, damping, friction, gravity, root]\n";
+
+TEST(SceneYamlRoot, GrowSceneReadsTheRootSection) {
+  const Scene s = parseScene(std::string(kGrowHead) + "root:\n  kb: 0.25\n  gap_ratio: 0.86\n", kOrigin);
+  EXPECT_EQ(s.kind, SceneKind::Grow);
+  EXPECT_TRUE(s.effects.has(Effect::Root));
+  EXPECT_EQ(s.root.kb, 0.25);
+  EXPECT_EQ(s.root.gap_ratio, 0.86);
+  EXPECT_EQ(s.root.kb_ratio, RootOptions().kb_ratio);
+}
+
+TEST(SceneYamlRoot, RootSectionOutsideARootSceneIsRefused) {
+  expectError("scene: sediment\nroot:\n  kb: 1\n", {"root", "grow", "penetrometer"});
+}
+
+TEST(SceneYamlRoot, SoilSectionsInAGrowSceneAreRefused) {
+  for (const char* section : {"contact:\n  kn: 1e6\n", "particles:\n  count: 10\n",
+                              "box:\n  width: 0.1\n", "settle:\n  hold_tg: 1\n"})
+    expectError(std::string(kGrowHead) + section, {"sample"});
+}
+
+TEST(SceneYamlRoot, GrowWithoutTheRootEffectAndRootEffectElsewhereAreRefused) {
+  expectError("scene: grow\neffects: [elastic, damping, friction, gravity]\n", {"requires effect 'root'"});
+  expectError("scene: sediment\neffects: [elastic, root]\n", {"effect 'root'", "sediment"});
+  expectError("scene: grow\neffects: [elastic, root_self_contact]\n",
+              {"root_self_contact", "needs effect 'root'"});
+}
+
+TEST(SceneYamlRoot, RootKeysAreRangeChecked) {
+  expectError(std::string(kGrowHead) + "root:\n  kb: -1\n", {"root.kb = -1", "(0, 1e6]"});
+  expectError(std::string(kGrowHead) + "root:\n  seed_x: 1\n", {"root.seed_x = 1", "(0, 1)"});
+  expectError(std::string(kGrowHead) + "root:\n  kb_ratio: 0.5\n", {"root.kb_ratio = 0.5", "[1,"});
+  expectError(std::string(kGrowHead) + "root:\n  substeps: 2.5\n", {"root.substeps"});
+  expectError(std::string(kGrowHead) + "root:\n  kbb: 1\n", {"root.kbb: unknown key", "kb_ratio"});
+}
+
+TEST(SceneYamlRoot, GrowAndPenetrometerScenesRoundTrip) {
+  for (SceneKind kind : {SceneKind::Grow, SceneKind::Penetrometer}) {
+    Scene s;
+    s.kind = kind;
+    s.effects = EffectSet::soilDefault().with(Effect::Root).with(Effect::RootSelfContact);
+    s.root.kb = 0.123456789012345;
+    s.root.max_depth = 0.02;
+    s.root.substeps = 7;
+    s.time.dt = 1e-6;
+    expectSameScene(parseScene(sceneToYaml(s), "round trip"), s);
+  }
+}
+
+TEST(ShippedSceneFiles, GrowDefaultIsTheDefaultRootExperiment) {
+  Scene expected;
+  expected.kind = SceneKind::Grow;
+  expected.effects = EffectSet::soilDefault().with(Effect::Root);
+  expected.root.record_interval = 10;
+  expectSameScene(loadScene((sourceDir() / "config/grow_default.yaml").string()), expected);
+}
+
+TEST(ShippedSceneFiles, SceneKeysDocNamesEveryRootKey) {
+  const std::string doc = readText(sourceDir() / "docs/SCENE_KEYS.md");
+  Scene s;
+  s.kind = SceneKind::Grow;
+  s.effects = EffectSet::soilDefault().with(Effect::Root);
+  std::istringstream in(sceneToYaml(s));
+  std::string line;
+  int keys = 0;
+  bool in_root = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("root:", 0) == 0) in_root = true;
+    else if (!line.empty() && line[0] != ' ') in_root = false;
+    else if (in_root && line.find(':') != std::string::npos) {
+      const std::string key = line.substr(2, line.find(':') - 2);
+      EXPECT_NE(doc.find("`root." + key + "`"), std::string::npos) << "root." << key;
+      ++keys;
+    }
+  }
+  EXPECT_GE(keys, 20);
+}
+
