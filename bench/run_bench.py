@@ -284,10 +284,8 @@ def snapshot_cli(cli, out):
 
 
 def scene_key(path):
-    """Hash of what makes a bed: the scene minus its settle/time/diagnostics options
-    (how long or how finely settling runs does not invalidate a cached bed)."""
+    """Hash of the parsed scene (comments and layout do not invalidate a cached bed)."""
     sc = read_scene(path)
-    sc = {k: v for k, v in sc.items() if k not in ("settle", "time", "diagnostics")}
     return hashlib.sha256(json.dumps(sc, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 

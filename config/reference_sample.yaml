@@ -1,7 +1,7 @@
 # Reference sedimentation sample (MODEL.md §1–3, §7): 1500 disks, R in [1, 2] mm
 # (R² uniform), dropped from a 29-column triangular lattice into a box (floor + two
 # side walls, no lid) and settled under gravity to equilibrium.
-# Every key is at its default and written out; the keys are listed in docs/SCENE_KEYS.md.
+# Every key is at its default and written out; the keys are listed in README.md, "Scene files".
 # This is the scene `scripts/rhizodem run` prepares.
 scene: sediment
 effects: [elastic, damping, friction, gravity]

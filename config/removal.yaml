@@ -2,7 +2,7 @@
 # reference material are poured with friction removal.pour_mu = 0 (densest state),
 # then friction is set to contact.mu and `removals` randomly chosen bulk disks are
 # removed one at a time, relaxing to equilibrium after each; Φ is recorded against
-# the number removed. Keys not listed are at their defaults (docs/SCENE_KEYS.md).
+# the number removed. Keys not listed are at their defaults (README.md, "Scene files").
 scene: removal
 effects: [elastic, damping, friction, gravity]   # removal needs friction
 gravity: 9.81                # acceleration of gravity g [m/s²]

@@ -1,6 +1,6 @@
 # Small, fast sedimentation scene for tests and demos: 200 disks of the reference
 # material on a 10-column lattice (box width 10·a + a/2 = 0.0441 m). Keys not listed
-# are at their defaults (docs/SCENE_KEYS.md).
+# are at their defaults (README.md, "Scene files").
 scene: sediment
 effects: [elastic, damping, friction, gravity]
 

@@ -844,7 +844,7 @@ INSTANTIATE_TEST_SUITE_P(ConfigDir, ShippedSceneFile, ::testing::ValuesIn(shippe
 
 TEST(ShippedSceneFiles, ReferenceSampleIsTheDefaultScene) {
   // reference_sample.yaml writes out every default; a changed default in
-  // scene.h must be carried into the file (and docs/SCENE_KEYS.md).
+  // scene.h must be carried into the file (and README.md).
   expectSameScene(loadScene((sourceDir() / "config/reference_sample.yaml").string()), Scene());
 }
 
@@ -873,7 +873,7 @@ TEST(ShippedSceneFiles, SmallSampleHas200DisksOn10Columns) {
 }
 
 TEST(ShippedSceneFiles, SceneKeysDocNamesEveryKey) {
-  const std::string doc = readText(sourceDir() / "docs/SCENE_KEYS.md");
+  const std::string doc = readText(sourceDir() / "README.md");
   ASSERT_FALSE(doc.empty());
   // Every key the writer knows, with all effects and the removal section on.
   Scene s;
@@ -894,7 +894,7 @@ TEST(ShippedSceneFiles, SceneKeysDocNamesEveryKey) {
       continue;
     }
     const std::string path = nested ? section + "." + key : key;
-    EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path << " not in SCENE_KEYS.md";
+    EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path << " not in README.md";
     ++keys;
   }
   EXPECT_GE(keys, 30);
@@ -961,7 +961,7 @@ TEST(ShippedSceneFiles, GrowDefaultIsTheDefaultRootExperiment) {
 }
 
 TEST(ShippedSceneFiles, SceneKeysDocNamesEveryRootKey) {
-  const std::string doc = readText(sourceDir() / "docs/SCENE_KEYS.md");
+  const std::string doc = readText(sourceDir() / "README.md");
   Scene s;
   s.kind = SceneKind::Grow;
   s.effects = EffectSet::soilDefault().with(Effect::Root);

@@ -24,6 +24,16 @@ contact:
 
 time:
   dt: 0                      # automatic (settling); bench-run --dt overrides for timing
+  safety: 0.25               # settling δt = 0.25 × stable bound (default 0.1): preparation only
+
+# Settling the benchmark beds (bench-run --settle). A bed whose mean speed stays below
+# 1e-3 √(g⟨d⟩) (≈ 1.7e-4 m/s) moves < 1e-6 m over a timed window: at rest for timing.
+# The study's 1e-4 takes > 10 s of simulated time at N = 24000 (a slowly damped
+# oscillation of the tall bed, period ≈ 0.45 s), i.e. about an hour on one core.
+settle:
+  speed_ratio: 1.0e-3
+  hold_tg: 3.0
+  max_time: 30.0
 
 neighbor:
   skin: 4.0e-4               # Verlet skin [m], as LAMMPS's `neighbor 4e-4 bin`

@@ -124,9 +124,10 @@ int grow(const Args& args) {
                      "\n" + formatGrowthSummary(summary);
   char extra[512];
   std::snprintf(extra, sizeof extra,
-                "dt: %.6g  # s\nsubsteps: %d\nwall_seconds: %.1f\nsteps_per_second: %.0f\n"
-                "code_version: %s\n",
-                sim.dt(), sim.rootSubsteps(), wall, summary.steps / wall, codeVersion());
+                "dt: %.6g  # s\nsubsteps: %d\nparticles: %zu\nbox_width: %.6g  # m\n"
+                "wall_seconds: %.1f\nsteps_per_second: %.0f\ncode_version: %s\n",
+                sim.dt(), sim.rootSubsteps(), sim.particles().size(), sim.boxWidth(), wall,
+                summary.steps / wall, codeVersion());
   text += extra;
   std::ofstream(out + "/summary.yaml") << text;
   std::printf("%s# outputs in %s/: cap_force.csv, shape.csv, particles.csv, root_final.csv, summary.yaml\n",

@@ -9,7 +9,8 @@ namespace {
 // ∫ √(R² − x²) dx = ½ (x √(R² − x²) + R² asin(x/R)).
 double halfChordPrimitive(double x, double r) {
   x = std::clamp(x, -r, r);
-  return 0.5 * (x * std::sqrt(std::max(0.0, r * r - x * x)) + r * r * std::asin(x / r));
+  // (r − x)(r + x), not r² − x²: exact at |x| = r, even with fused multiply-adds.
+  return 0.5 * (x * std::sqrt(std::max(0.0, (r - x) * (r + x))) + r * r * std::asin(x / r));
 }
 
 // Area of the centred disk of radius r inside {x ≤ a, y ≤ b}.
@@ -21,7 +22,7 @@ double quadrantArea(double a, double b, double r) {
   };
   if (b >= r) return 2.0 * s(-r, a);
   // chord length of the column at x: s(x) + min(b, s(x)) when b > −s(x).
-  const double xb = std::sqrt(r * r - b * b);
+  const double xb = std::sqrt(std::max(0.0, (r - b) * (r + b)));
   if (b >= 0.0) {
     // |x| < xb: s(x) > b → length b + s; |x| ≥ xb: length 2 s.
     double area = 2.0 * s(-r, std::min(a, -xb));

@@ -16,6 +16,7 @@ void Simulation::adoptRunScene(const Scene& run_scene) {
   coef_.dt = dt_;
   nl_.setSkin(scene_.neighbor.skin);
   nl_.build(p_);
+  step_ = 0;  // a new run, with its own δt: its clock starts at zero
 }
 
 namespace {

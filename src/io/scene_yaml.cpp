@@ -632,7 +632,7 @@ std::string sceneToYaml(const Scene& scene) {
   };
 
   std::ostringstream out;
-  out << "# rhizodem scene (keys: docs/SCENE_KEYS.md)\n";
+  out << "# rhizodem scene (keys: README.md, section Scene files)\n";
   out << "scene: " << kindName(s.kind) << "\n";
   out << "effects: [" << join(s.effects.names()) << "]\n";
   for (const auto& f : fields())

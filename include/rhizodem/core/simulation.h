@@ -87,7 +87,8 @@ class Simulation {
 
   // Takes a root run's scene (growScene of this one's): new kind, effects,
   // root, time, neighbor and diagnostics options; the soil state, forces and
-  // contact histories are kept.
+  // contact histories are kept. The step counter restarts at 0 (the run's
+  // own clock; the sample's step count stays in its file header).
   void adoptRunScene(const Scene& run_scene);
 
   // Plants the scene's root (a penetrometer bar if `rigid`) with its seed
