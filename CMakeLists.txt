@@ -71,15 +71,14 @@ foreach(f ${core_sources})
   endif()
 endforeach()
 
-# Version string compiled into samples and summaries.
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE RHIZODEM_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RHIZODEM_GIT_VERSION)
-  set(RHIZODEM_GIT_VERSION "unknown")
-endif()
-set_source_files_properties(src/io/version.cpp PROPERTIES
-  COMPILE_DEFINITIONS "RHIZODEM_VERSION=\"0.1.0+${RHIZODEM_GIT_VERSION}\"")
+# Version string compiled into samples and summaries, refreshed at every build.
+set(RHIZODEM_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/rhizodem_version.h)
+add_custom_target(rhizodem_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${RHIZODEM_VERSION_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${RHIZODEM_VERSION_HEADER})
+add_dependencies(rhizodem_io rhizodem_version)
+target_include_directories(rhizodem_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # ---------------------------------------------------------------------------
 # catkin: messages and the package's ROS side.

@@ -1,8 +1,6 @@
 #include "rhizodem/io/version.h"
 
-#ifndef RHIZODEM_VERSION
-#define RHIZODEM_VERSION "0.1.0+unknown"
-#endif
+#include "rhizodem_version.h"  // generated at build time by cmake/version.cmake
 
 namespace rhizodem {
 const char* codeVersion() { return RHIZODEM_VERSION; }
