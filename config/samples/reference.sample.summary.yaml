@@ -19,4 +19,4 @@ coordination: 3.474
 packing_fraction: 0.827184  # window 3 <d> from walls, floor and surface
 layer_packing_fractions: [0.833242, 0.838522, 0.821795, 0.823832, 0.827094, 0.821046, 0.833755, 0.818183]  # bottom to top
 neighbor_builds: 653
-code_version: 0.1.0+47ab47d-dirty
+code_version: 0.1.0+88a9e59
