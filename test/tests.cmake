@@ -6,6 +6,7 @@ set(RHIZODEM_TESTS
   test_packing
   test_root
   test_root_contact
+  test_root_effects
   test_root_stability
   test_sample_file
   test_scene_yaml
@@ -17,3 +18,7 @@ foreach(t ${RHIZODEM_TESTS})
   target_link_libraries(${t} rhizodem_io)
   target_compile_definitions(${t} PRIVATE RHIZODEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
+
+# Every launch file parses and names existing packages/nodes/args.
+find_package(roslaunch REQUIRED)
+roslaunch_add_file_check(launch)

@@ -21,8 +21,13 @@ int main(int argc, char** argv) {
     std::fputs(cli::usage().c_str(), stderr);
     return argc < 2 || std::string(argv[1]) == "help" ? 0 : 2;
   }
+  // roslaunch appends __name:=… and __log:=… when it starts the CLI as a node.
+  cli::Args args;
+  for (int k = 2; k < argc; ++k)
+    if (std::string(argv[k]).rfind("__", 0) != 0 || std::string(argv[k]).find(":=") == std::string::npos)
+      args.emplace_back(argv[k]);
   try {
-    return commands.at(argv[1])(cli::Args(argv + 2, argv + argc));
+    return commands.at(argv[1])(args);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "\nrhizodem: error: %s\n", e.what());
     return 2;
