@@ -2,6 +2,8 @@
 // cases (extreme polydispersity, strong cohesion) stay stable.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/lattice.h"
 #include "rhizodem/core/packing.h"
@@ -79,6 +81,36 @@ TEST(Sedimentation, NotSettlingInTimeIsAClearError) {
   } catch (const SimulationError& e) {
     EXPECT_NE(std::string(e.what()).find("settle.max_time"), std::string::npos) << e.what();
   }
+}
+
+TEST(Removal, RemovingADiskKeepsEveryOtherContactsSpring) {
+  Simulation sim = sediment(smallPile(), nullptr);
+  const Particles before = sim.particles();
+  const auto hist = sim.neighbors().pairHistories();
+  ASSERT_GT(hist.size(), 100u);
+  const std::size_t gone = 37;
+  sim.removeParticle(gone);
+  // Particles keep their positions; find each old pair by its centres.
+  const auto key = [](const Particles& p, int i) {
+    return std::make_pair(p.x(0, i), p.x(1, i));
+  };
+  std::map<std::pair<std::pair<double, double>, std::pair<double, double>>, double> after;
+  for (const PairHistory& h : sim.neighbors().pairHistories()) {
+    auto a = key(sim.particles(), h.i), b = key(sim.particles(), h.j);
+    if (b < a) std::swap(a, b);
+    after[std::make_pair(a, b)] = h.h;
+  }
+  int kept = 0;
+  for (const PairHistory& h : hist) {
+    if (h.i == static_cast<int>(gone) || h.j == static_cast<int>(gone)) continue;
+    auto a = key(before, h.i), b = key(before, h.j);
+    if (b < a) std::swap(a, b);
+    const auto it = after.find(std::make_pair(a, b));
+    ASSERT_TRUE(it != after.end()) << "pair " << h.i << "-" << h.j << " lost its spring";
+    EXPECT_EQ(it->second, h.h);
+    ++kept;
+  }
+  EXPECT_GT(kept, 100);
 }
 
 TEST(Removal, RecordsPhiAfterEachRemovalAndRelaxation) {

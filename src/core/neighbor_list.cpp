@@ -147,6 +147,39 @@ void NeighborList::build(const Particles& p) {
   ++builds;
 }
 
+std::vector<PairHistory> NeighborList::pairHistories() const {
+  std::vector<PairHistory> out;
+  for (std::size_t i = 0; i + 1 < row_start.size(); ++i)
+    for (int k = row_start[i]; k < row_start[i + 1]; ++k)
+      if (hist[k] != 0.0) out.push_back({static_cast<int>(i), nb[k], hist[k]});
+  return out;
+}
+
+std::vector<PairHistory> NeighborList::wallHistories() const {
+  std::vector<PairHistory> out;
+  for (std::size_t e = 0; e < wall_hist.size(); ++e)
+    if (wall_hist[e] != 0.0) out.push_back({static_cast<int>(e / 3), static_cast<int>(e % 3), wall_hist[e]});
+  return out;
+}
+
+bool NeighborList::restoreHistories(const std::vector<PairHistory>& pairs,
+                                    const std::vector<PairHistory>& walls) {
+  std::fill(hist.begin(), hist.end(), 0.0);
+  std::fill(wall_hist.begin(), wall_hist.end(), 0.0);
+  bool all = true;
+  for (const PairHistory& h : pairs) {
+    bool found = false;
+    for (int k = row_start[h.i]; k < row_start[h.i + 1] && !found; ++k)
+      if (nb[k] == h.j) {
+        hist[k] = h.h;
+        found = true;
+      }
+    all = all && found;
+  }
+  for (const PairHistory& h : walls) wall_hist[3 * h.i + h.j] = h.h;
+  return all;
+}
+
 std::vector<std::pair<int, int>> NeighborList::bruteForcePairs(const Particles& p, double reach) {
   std::vector<std::pair<int, int>> out;
   const int n = static_cast<int>(p.size());

@@ -56,9 +56,27 @@ void Simulation::setFriction(double mu) {
 }
 
 void Simulation::removeParticle(std::size_t i) {
+  // Keep every other contact's spring: the last particle takes index i, so
+  // its pairs are renumbered (δ_t does not depend on the pair's order).
+  const int gone = static_cast<int>(i), last = static_cast<int>(p_.size()) - 1;
+  const auto renumber = [&](int k) { return k == last ? gone : k; };
+  std::vector<PairHistory> pairs, walls;
+  for (PairHistory h : nl_.pairHistories()) {
+    if (h.i == gone || h.j == gone) continue;
+    h.i = renumber(h.i);
+    h.j = renumber(h.j);
+    if (h.i > h.j) std::swap(h.i, h.j);
+    pairs.push_back(h);
+  }
+  for (PairHistory h : nl_.wallHistories()) {
+    if (h.i == gone) continue;
+    h.i = renumber(h.i);
+    walls.push_back(h);
+  }
   p_.removeSwapLast(i);
   nl_.reset();
   nl_.build(p_);
+  nl_.restoreHistories(pairs, walls);
   computeForces();
 }
 
@@ -68,7 +86,14 @@ double Simulation::relaxationTime() const {
 
 void Simulation::computeForces() {
   updateNeighbors();
+  // A force pass advances the tangential springs by δ̇_t·δt; outside a step it
+  // must not, so the springs are put back as they were.
+  const std::vector<double> hist = nl_.hist, wall_hist = nl_.wall_hist;
+  const std::vector<double> root_hist = root_ ? coupling_.histories() : std::vector<double>();
   forceStage();
+  nl_.hist = hist;
+  nl_.wall_hist = wall_hist;
+  if (root_) coupling_.histories() = root_hist;
 }
 
 void Simulation::forceStage() {

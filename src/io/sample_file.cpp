@@ -107,13 +107,10 @@ void saveSample(const Simulation& sim, const std::string& path) {
     data.push_back(s);
   }
   std::vector<std::string> pairs, walls;
-  for (int i = 0; i < n; ++i)
-    for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
-      if (nl.hist[k] != 0.0)
-        pairs.push_back(std::to_string(i) + " " + std::to_string(nl.nb[k]) + " " + hex(nl.hist[k]));
-  for (std::size_t e = 0; e < nl.wall_hist.size(); ++e)
-    if (nl.wall_hist[e] != 0.0)
-      walls.push_back(std::to_string(e / 3) + " " + std::to_string(e % 3) + " " + hex(nl.wall_hist[e]));
+  for (const PairHistory& h : nl.pairHistories())
+    pairs.push_back(std::to_string(h.i) + " " + std::to_string(h.j) + " " + hex(h.h));
+  for (const PairHistory& h : nl.wallHistories())
+    walls.push_back(std::to_string(h.i) + " " + std::to_string(h.j) + " " + hex(h.h));
   data.push_back("pairs " + std::to_string(pairs.size()));
   data.insert(data.end(), pairs.begin(), pairs.end());
   data.push_back("walls " + std::to_string(walls.size()));
@@ -198,8 +195,7 @@ Simulation loadSample(const std::string& path, SampleInfo* info) {
     p.v(0, i) = v[3]; p.v(1, i) = v[4]; p.omega[i] = v[5];
     saved_f(0, i) = v[6]; saved_f(1, i) = v[7]; saved_torque[i] = v[8];
   }
-  struct Hist { long i, j; double h; };
-  std::vector<Hist> pairs, walls;
+  std::vector<PairHistory> pairs, walls;
   for (const char* key : {"pairs", "walls"}) {
     const long m = r.count(r.next(key), key);
     for (long k = 0; k < m; ++k) {
@@ -212,7 +208,7 @@ Simulation loadSample(const std::string& path, SampleInfo* info) {
       const bool pair = std::string(key) == "pairs";
       if (i < 0 || i >= n || (pair ? (j <= i || j >= n) : (j < 0 || j > 2)))
         r.fail(std::string("index out of range in ") + key);
-      (pair ? pairs : walls).push_back({i, j, hv[0]});
+      (pair ? pairs : walls).push_back({static_cast<int>(i), static_cast<int>(j), hv[0]});
     }
   }
   const std::string sum = r.checksum();
@@ -227,18 +223,9 @@ Simulation loadSample(const std::string& path, SampleInfo* info) {
   Particles& q = sim.mutableParticles();
   q.f = saved_f;
   q.torque = saved_torque;
-  NeighborList& nl = sim.mutableNeighbors();
-  std::fill(nl.hist.begin(), nl.hist.end(), 0.0);
-  std::fill(nl.wall_hist.begin(), nl.wall_hist.end(), 0.0);
-  for (const Hist& h : pairs) {
-    bool ok = false;
-    for (int k = nl.row_start[h.i]; k < nl.row_start[h.i + 1]; ++k)
-      if (nl.nb[k] == h.j) { nl.hist[k] = h.h; ok = true; }
-    if (!ok)
-      throw ConfigError("sample file '" + path + "': pair history " + std::to_string(h.i) + "-" +
-                        std::to_string(h.j) + " for particles that are not neighbors (corrupt sample)");
-  }
-  for (const Hist& h : walls) nl.wall_hist[3 * h.i + h.j] = h.h;
+  if (!sim.mutableNeighbors().restoreHistories(pairs, walls))
+    throw ConfigError("sample file '" + path +
+                      "': a pair history names particles that are not neighbors (corrupt sample)");
   sim.setStepCount(si.step);
   if (info) *info = si;
   return sim;

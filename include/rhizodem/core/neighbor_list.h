@@ -23,6 +23,12 @@ struct WallCandidate {
   int wall;
 };
 
+// The tangential spring of one touching pair (i < j) or wall (j = wall id).
+struct PairHistory {
+  int i, j;
+  double h;
+};
+
 class NeighborList {
  public:
   // reach: pairs are listed while |xi − xj| < ri + rj + reach_extra + skin.
@@ -33,6 +39,13 @@ class NeighborList {
   // True when some particle moved more than skin/2 since the last build.
   // Throws SimulationError on a non-finite position.
   bool needsRebuild(const Particles& p, std::int64_t step) const;
+
+  // Non-zero histories of listed pairs and of walls.
+  std::vector<PairHistory> pairHistories() const;
+  std::vector<PairHistory> wallHistories() const;
+  // Sets them on a freshly built list; false if a pair is not listed.
+  bool restoreHistories(const std::vector<PairHistory>& pairs,
+                        const std::vector<PairHistory>& walls);
 
   // Changes the skin; the next build carries the histories over.
   void setSkin(double skin) { skin_ = skin; }

@@ -79,7 +79,8 @@ class Simulation {
   void setFriction(double mu);
   // Removes particle i (last one takes its index); forces are recomputed.
   void removeParticle(std::size_t i);
-  // Recomputes forces from the current state (after set-up).
+  // Recomputes forces from the current state (after set-up); leaves the
+  // contact springs (friction histories) unchanged.
   void computeForces();
 
   // √(⟨d⟩/g): relaxation time of a dislodged grain.
