@@ -1,6 +1,7 @@
 #include "rhizodem/core/sedimentation.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 
@@ -90,11 +91,15 @@ std::vector<RemovalRecord> removalRelaxation(
     Simulation& sim, const ProgressFn& progress,
     const std::function<void(const RemovalRecord&)>& row) {
   const Scene& scene = sim.scene();
-  const double mu = scene.contact.mu;
+  const double mu = scene.contact.mu, mu_wall = scene.contact.mu_wall;
   std::vector<RemovalRecord> out;
-  sim.setFriction(scene.removal.pour_mu);
-  settle(sim, "pour (mu = " + std::to_string(scene.removal.pour_mu) + ")", progress);
-  sim.setFriction(mu);
+  // Pour without friction anywhere (walls included: a frictional wall would
+  // spin disks up, and frictionless neighbours could never stop them).
+  sim.setFriction(scene.removal.pour_mu, scene.removal.pour_mu);
+  char phase[64];
+  std::snprintf(phase, sizeof phase, "pour (mu = %g)", scene.removal.pour_mu);
+  settle(sim, phase, progress);
+  sim.setFriction(mu, mu_wall);
   settle(sim, "friction on", progress);
   out.push_back(measurePacking(sim, 0));
   if (row) row(out.back());

@@ -50,9 +50,11 @@ void Simulation::stateChanged() {
   computeForces();
 }
 
-void Simulation::setFriction(double mu) {
+void Simulation::setFriction(double mu, double mu_wall) {
   coef_.mu = mu;
+  coef_.mu_wall = mu_wall;
   scene_.contact.mu = mu;
+  scene_.contact.mu_wall = mu_wall;
 }
 
 void Simulation::removeParticle(std::size_t i) {

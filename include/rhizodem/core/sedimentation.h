@@ -40,7 +40,8 @@ struct RemovalRecord {
   double settle_time = 0;    // relaxation time after this removal [s]
 };
 
-// Pours with μ = pour_mu, settles, sets μ = contact.mu, then removes one
+// Pours with μ = pour_mu (particles and walls), settles, restores contact.mu
+// and contact.mu_wall, then removes one
 // random disk at a time and relaxes; records Φ(N*) (row 0 = before removal).
 std::vector<RemovalRecord> removalRelaxation(Simulation& sim, const ProgressFn& progress,
                                              const std::function<void(const RemovalRecord&)>& row);

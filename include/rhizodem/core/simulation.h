@@ -75,8 +75,9 @@ class Simulation {
   // Gravity vector [m/s²]; (0, −g) from the scene, or (0, 0) without the effect.
   void setGravity(const Eigen::Vector2d& g) { gravity_ = g; }
   const Eigen::Vector2d& gravity() const { return gravity_; }
-  // Changes μ between particles (the removal protocol pours with μ = 0).
-  void setFriction(double mu);
+  // Changes μ between particles and with the walls (the removal protocol
+  // pours with μ = 0 everywhere).
+  void setFriction(double mu, double mu_wall);
   // Removes particle i (last one takes its index); forces are recomputed.
   void removeParticle(std::size_t i);
   // Recomputes forces from the current state (after set-up); leaves the
