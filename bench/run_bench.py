@@ -478,6 +478,8 @@ def main():
     ap.add_argument("--report", default=None, help="also copy the Markdown report to this path")
     ap.add_argument("--no-effects", action="store_true", help="skip the effect-cost runs")
     ap.add_argument("--no-sediment", action="store_true", help="skip the sedimentation runs")
+    ap.add_argument("--no-control", action="store_true",
+                    help="skip the tiled-bed control of the scaling in N")
     ap.add_argument("--resettle", action="store_true", help="re-settle the beds (ignore the cache)")
     ap.add_argument("--cli", default=DEFAULT_CLI, help="rhizodem_cli binary")
     ap.add_argument("--lmp", default=shutil.which("lmp", path="/usr/bin:" + os.environ.get("PATH", "")) or "lmp",
@@ -521,13 +523,14 @@ def main():
         f"sizes {sizes}, {reps} reps; load {meta['loadavg_start']}")
 
     scene = read_scene(FULL_SCENE)
-    runs, summary, checks, effects, params_by_n = [], {}, {}, {}, {}
+    runs, summary, checks, effects, params_by_n, beds, control = [], {}, {}, {}, {}, {}, {}
     cases = ["static"] + ([] if a.no_sediment else ["sediment"])
 
     for n in sizes:
         lat_txt, lat_data, W = gen_lattice(n, out, gen)
         sample, bed_data, bed_txt, bed_meta = make_bed(n, cli, lat_txt, W, out, a.resettle)
         Wb, bed_pts = read_lammps_data(bed_data)
+        beds[n] = (bed_txt, Wb, bed_pts)
         mean_r2 = sum(p[2] ** 2 for p in bed_pts) / len(bed_pts)
         par = lammps_params(scene, mean_r2)
         params_by_n[n] = par
@@ -657,6 +660,58 @@ def main():
                 f"damping {e['ratios']['damping_on_over_off']:.2f}, "
                 f"cohesion {e['ratios']['cohesion_on_over_off']:.2f}")
 
+    # Control of the scaling in N (rhizodem alone): the large bed against a bed of
+    # the same size made of copies of the smallest bed (mirrored side by side, so the
+    # side-wall contacts become contacts between copies). Same memory footprint and
+    # contacts per particle; only the number of distinct contacts differs.
+    n0 = min(sizes)
+    if not a.no_control and "static" in cases:
+        for n in sizes:
+            if n == n0 or n % n0:
+                continue
+            copies = n // n0
+            txt0, W0, pts0 = beds[n0]
+            tile = os.path.join(out, f"tile{n}_from{n0}.txt")
+            with open(tile, "w") as f:
+                for c in range(copies):
+                    for x, y, r in pts0:
+                        xx = c * W0 + (W0 - x if c % 2 else x)
+                        f.write(f"{xx!r} {y!r} 0.0 {r!r}\n")
+            Wt = copies * W0
+            steps = steps_for(n, a.quick, a.steps)
+            bed_txt, Wb, _ = beds[n]
+            srcs = {"bed": ["--lattice", bed_txt, "--width", repr(Wb)],
+                    "tiled": ["--lattice", tile, "--width", repr(Wt)],
+                    "small": ["--lattice", txt0, "--width", repr(W0)]}
+            nsteps = {"bed": steps, "tiled": steps, "small": steps_for(n0, a.quick, a.steps)}
+            res = {"bed": [], "tiled": [], "small": []}
+            for k in range(1, reps + 1):
+                for name in (("bed", "tiled", "small") if k % 2 else ("small", "tiled", "bed")):
+                    say(f"control  N={n:<6d} {name:5s} ({copies} copies of N={n0} for 'tiled', "
+                        f"N={n0} for 'small') rep {k}/{reps}: {nsteps[name]} steps ...")
+                    log = os.path.join(out, "logs", f"control_{name}_{n}_rep{k}.log")
+                    r = run_rhizodem(cli, FULL_SCENE, srcs[name], nsteps[name], log)
+                    r.update({"code": "rhizodem", "case": "control:" + name, "rep": k})
+                    runs.append(r)
+                    res[name].append(r)
+                    say(f"control  N={n:<6d} {name:5s} rep {k}/{reps}: {r['seconds']:.3f} s, "
+                        f"{r['ns_per_particle_step']:.1f} ns/particle-step, contacts {r['contacts']}")
+            control[n] = {
+                "copies": copies, "from_n": n0, "steps": steps, "tile_file": tile,
+                "bed_ns": median([r["ns_per_particle_step"] for r in res["bed"]]),
+                "tiled_ns": median([r["ns_per_particle_step"] for r in res["tiled"]]),
+                "bed_forces_ns": median([r["forces_s"] for r in res["bed"]]) / (steps * n) * 1e9,
+                "tiled_forces_ns": median([r["forces_s"] for r in res["tiled"]]) / (steps * n) * 1e9,
+                "small_forces_ns": median([r["forces_s"] for r in res["small"]]) / (nsteps["small"] * n0) * 1e9,
+                "bed_contacts": [r["contacts"] for r in res["bed"]],
+                "tiled_contacts": [r["contacts"] for r in res["tiled"]],
+                "small_ns": median([r["ns_per_particle_step"] for r in res["small"]]),
+                "small_steps": nsteps["small"],
+            }
+            say(f"control  N={n}: real bed {control[n]['bed_ns']:.1f} ns/ps, {copies} copies of the "
+                f"N={n0} bed {control[n]['tiled_ns']:.1f} ns/ps (N={n0} itself: "
+                f"{control[n]['small_ns']:.1f})")
+
     meta["loadavg_end"] = loadavg()
     meta["total_wall_s"] = time.time() - T0
     scaling = {}
@@ -672,7 +727,8 @@ def main():
                "summary": {str(n): v for n, v in summary.items()},
                "checks": {str(n): v for n, v in checks.items()},
                "effects": {str(n): v for n, v in effects.items()},
-               "scaling": scaling, "runs": runs}
+               "scaling": scaling, "control": {str(n): v for n, v in control.items()},
+               "runs": runs}
     with open(os.path.join(out, "results.json"), "w") as f:
         json.dump(results, f, indent=1)
     md = report(results)
@@ -862,6 +918,42 @@ def report(R):
                      f"{fmt(r['cohesion_on_over_off'])} |")
         L.append("\n(time with the effect ÷ time without; baseline = elastic+damping+friction+gravity, "
                  "cohesion f_c = 2⟨m⟩g.)\n")
+    if R.get("control"):
+        L.append("## Control: why the cost per particle grows with N (rhizodem)\n")
+        L.append("The large bed is timed against a bed of the same N made of mirrored copies of the "
+                 "smallest bed, placed side by side. It has the same memory footprint, the same "
+                 "kind of contacts and about the same contacts per particle, but only the smallest "
+                 "bed's contacts, repeated. All three (real bed, copies, small bed) are read as lattice "
+                 "files (zero velocities, no spring history), with the same δt; medians of the reps, "
+                 "interleaved.\n")
+        L.append("| N | steps | real bed ns/particle-step (forces) | copies of the small bed ns/particle-step (forces) | "
+                 "small bed itself ns/particle-step (forces) | contacts real / copies |")
+        L.append("|---|---|---|---|---|---|")
+        for n, c in R["control"].items():
+            L.append(f"| {n} | {c['steps']} | {fmt(c['bed_ns'], 1)} ({fmt(c['bed_forces_ns'], 1)}) | "
+                     f"{fmt(c['tiled_ns'], 1)} ({fmt(c['tiled_forces_ns'], 1)}), {c['copies']} × N={c['from_n']} | "
+                     f"{fmt(c['small_ns'], 1)} ({fmt(c.get('small_forces_ns'), 1)}), N={c['from_n']}, {c.get('small_steps', '?')} steps | "
+                     f"{int(median(c['bed_contacts']))} / {int(median(c['tiled_contacts']))} |")
+        L.append("")
+        for n, c in R["control"].items():
+            if c["bed_ns"] < 1.3 * c["small_ns"]:
+                L.append(f"N={n}: the real bed costs less than 1.3× the small bed per particle-step; "
+                         f"the control says nothing at this size (the differences are within the "
+                         f"machine's noise).\n")
+            elif c["tiled_ns"] < 0.7 * c["bed_ns"] and c["tiled_ns"] < 1.3 * c["small_ns"]:
+                L.append(f"N={n}: the copies run at the small bed's speed and the real bed does not, "
+                         f"so the growth with N is not a memory or cache effect. It follows the "
+                         f"number of distinct contacts. This fits the CPU learning the branch "
+                         f"outcomes of the force loop (contact or not, approach or not, slip or "
+                         f"not), which repeat step after step on a bed at rest, when the pattern "
+                         f"is short enough. A small static bed therefore flatters any code whose "
+                         f"force loop branches on contact data.\n")
+            elif c["tiled_ns"] >= 0.9 * c["bed_ns"]:
+                L.append(f"N={n}: the copies cost about as much as the real bed, so the growth with "
+                         f"N comes with the size of the data (memory), not with the contact pattern.\n")
+            else:
+                L.append(f"N={n}: the copies fall between the small bed and the real bed: "
+                         f"inconclusive.\n")
     L.append("## Result\n")
     L.append("```")
     for n in sizes:
