@@ -93,12 +93,41 @@ EnergyRun bouncingDisks(double safety) {
   return out;
 }
 
-TEST(Energy, ConservedWithoutDampingToSecondOrderInTheStep) {
-  // 24 disks bouncing in a box under gravity for 0.5 s, elastic contacts only.
-  const EnergyRun coarse = bouncingDisks(0.1), fine = bouncingDisks(0.05);
-  EXPECT_GT(coarse.contacts, 100) << "the disks must collide for this test to mean anything";
-  EXPECT_LT(coarse.worst, 5e-3) << "relative energy error at the default step";
-  EXPECT_LT(fine.worst, coarse.worst / 3) << "halving dt must cut the error ~4x (velocity Verlet)";
+TEST(Energy, ConservedWithoutDampingOverManyCollisions) {
+  // 24 disks bouncing in a box under gravity for 0.5 s, elastic contacts
+  // only: no drift, the error stays at the level of one collision's.
+  // (The trajectories are chaotic, so the error's size is a sample.)
+  const EnergyRun run = bouncingDisks(0.1);
+  EXPECT_GT(run.contacts, 100) << "the disks must collide for this test to mean anything";
+  EXPECT_LT(run.worst, 5e-3) << "relative energy error at the default step";
+}
+
+// Largest relative energy error of one disk bouncing on the floor for 0.5 s,
+// averaged over 8 drop heights: each bounce's error depends on where the
+// contact starts within a step, so one height alone is a lucky or unlucky draw.
+double bouncingDiskError(double safety) {
+  double sum = 0;
+  for (int h = 0; h < 8; ++h) {
+    Scene s = sceneWith(effects({Effect::Gravity}));
+    s.time.safety = safety;
+    Simulation sim(s, disks({{0.5, 0.01 + 0.00037 * h, 1.5e-3}}), 1.0);
+    const double e0 = totalEnergy(sim);
+    double worst = 0;
+    const auto chunk = std::max<std::int64_t>(1, static_cast<std::int64_t>(0.5 / sim.dt() / 2000));
+    for (int k = 0; k < 2000; ++k) {
+      sim.run(chunk);
+      worst = std::max(worst, std::fabs(totalEnergy(sim) - e0) / e0);
+    }
+    sum += worst;
+  }
+  return sum / 8;
+}
+
+TEST(Energy, ErrorIsSecondOrderInTheStep) {
+  const double coarse = bouncingDiskError(0.1), fine = bouncingDiskError(0.05);
+  EXPECT_LT(coarse, 1e-2) << "about 20 bounces at the default step";
+  EXPECT_GT(coarse / fine, 2.5) << "velocity Verlet: halving δt cuts the error ~4x ("
+                                << coarse << " -> " << fine << ")";
 }
 
 // A disk resting on the floor under gravity tilted by θ (an inclined wall).

@@ -9,10 +9,6 @@
 namespace rhizodem {
 namespace detail {
 
-struct Acc {
-  double fx = 0, fy = 0, tq = 0;
-};
-
 // One contact between body i (radius ri, inverse mass imi) and either a
 // particle j or a wall (imj = 0, rj = 0, vj = 0, wj = 0). n points from j to i,
 // gap = δ_n. Returns the force on i along n and t, and updates `hist`.

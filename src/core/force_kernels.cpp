@@ -1,6 +1,8 @@
 // Contact force kernels, one instantiation per combination of the optional
 // contact effects (damping, friction, cohesion).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "contact_force.h"
 #include "rhizodem/core/contact_law.h"
@@ -8,67 +10,90 @@
 namespace rhizodem {
 namespace {
 
+// Particle pairs: one flat loop over the neighbor list (no row ends to
+// mispredict), skipping pairs that do not touch, and branch-free in what
+// flips at random from step to step in a packing at rest (approaching or
+// not, sticking or slipping): with tens of thousands of contacts the branch
+// predictor cannot learn those outcomes (docs/PERFORMANCE.md: ~2x at N = 24000).
 template <bool Damp, bool Fric, bool Coh>
 void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients& c,
                        ForceStats& s) {
-  const int n = static_cast<int>(p.size());
   double* __restrict f = p.f.data();
   double* __restrict tq = p.torque.data();
   const double* __restrict x = p.x.data();
   const double* __restrict v = p.v.data();
   const double* __restrict w = p.omega.data();
   const double* __restrict r = p.radius.data();
-  const double* __restrict im = p.inv_mass.data();
-  const int* __restrict rs = nl.row_start.data();
-  const int* __restrict nb = nl.nb.data();
+  const int* __restrict pi = nl.pair_i.data();
+  const int* __restrict pj = nl.nb.data();
+  const double* __restrict sm = nl.sqrt_meff.data();
   double* __restrict hist = nl.hist.data();
   const double reach_extra = Coh ? c.debond : 0.0;
+  const std::size_t m = nl.nb.size();
   double min_gap = s.min_gap;
+  std::size_t worst = m;
+  std::int64_t contacts = 0, sliding = 0;
 
-  for (int i = 0; i < n; ++i) {
-    const double xi = x[2 * i], yi = x[2 * i + 1], ri = r[i];
-    detail::Acc a;
-    for (int k = rs[i]; k < rs[i + 1]; ++k) {
-      const int j = nb[k];
-      const double dx = xi - x[2 * j], dy = yi - x[2 * j + 1];
-      const double sum_r = ri + r[j];
-      const double reach = sum_r + reach_extra;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 >= reach * reach) {
-        if constexpr (Fric) hist[k] = 0.0;
-        continue;
-      }
-      const double d = std::sqrt(d2);
-      const double inv_d = 1.0 / d;
-      const double nx = dx * inv_d, ny = dy * inv_d;
-      const double gap = d - sum_r;
-      if (gap < min_gap) {
-        min_gap = gap;
-        s.worst_i = i;
-        s.worst_j = j;
-      }
-      double fn, ft;
-      double dummy_hist = 0.0;
-      double& h = Fric ? hist[k] : dummy_hist;
-      detail::contactForce<Damp, Fric, Coh>(gap, nx, ny, v[2 * i] - v[2 * j], v[2 * i + 1] - v[2 * j + 1],
-                                    ri, r[j], w[i], w[j], im[i] + im[j], c.mu, c.fc, c, h, fn, ft,
-                                    s);
-      const double fx = fn * nx - ft * ny, fy = fn * ny + ft * nx;
-      a.fx += fx;
-      a.fy += fy;
-      f[2 * j] -= fx;
-      f[2 * j + 1] -= fy;
-      if constexpr (Fric) {
-        a.tq -= ri * ft;
-        tq[j] -= r[j] * ft;
-      }
-      ++s.pair_contacts;
+  for (std::size_t k = 0; k < m; ++k) {
+    const int i = pi[k], j = pj[k];
+    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+    const double sum_r = r[i] + r[j];
+    const double reach = sum_r + reach_extra;
+    const double d2 = dx * dx + dy * dy;
+    if (!(d2 < reach * reach)) {
+      if constexpr (Fric) hist[k] = 0.0;
+      continue;
     }
-    f[2 * i] += a.fx;
-    f[2 * i + 1] += a.fy;
-    if constexpr (Fric) tq[i] += a.tq;
+    const double d = std::sqrt(d2);
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
+    const double gap = d - sum_r;
+    if (gap < min_gap) {  // rare: a new largest overlap
+      min_gap = gap;
+      worst = k;
+    }
+    const double overlap = std::max(-gap, 0.0);
+    const double dvx = v[2 * i] - v[2 * j], dvy = v[2 * i + 1] - v[2 * j + 1];
+    double fn = c.kn * overlap;
+    if constexpr (Damp) {
+      const double vn = dvx * nx + dvy * ny;
+      fn -= (overlap > 0.0 ? c.damp_n * sm[k] : 0.0) * std::min(vn, 0.0);
+    }
+    double ft = 0.0;
+    if constexpr (Fric) {
+      const double vt = -dvx * ny + dvy * nx - (r[i] * w[i] + r[j] * w[j]);
+      double h = hist[k] + vt * c.dt;
+      double trial = -c.kt * h;
+      if constexpr (Damp) trial -= c.damp_t * sm[k] * vt;
+      const double lim = c.mu * fn;
+      ft = std::clamp(trial, -lim, lim);
+      const bool slide = std::fabs(trial) >= lim;
+      h = slide ? -ft * c.inv_kt : h;
+      hist[k] = h;
+      sliding += slide;
+    }
+    if constexpr (Coh) fn -= c.fc;
+    const double fx = fn * nx - ft * ny, fy = fn * ny + ft * nx;
+    f[2 * i] += fx;
+    f[2 * i + 1] += fy;
+    f[2 * j] -= fx;
+    f[2 * j + 1] -= fy;
+    if constexpr (Fric) {
+      tq[i] -= r[i] * ft;
+      tq[j] -= r[j] * ft;
+    }
+    ++contacts;
+  }
+  s.pair_contacts += contacts;
+  s.sliding += sliding;
+  if constexpr (Fric) s.friction_evals += contacts;
+  if constexpr (Coh) s.cohesion_evals += contacts;
+  if (worst < m) {
+    s.worst_i = pi[worst];
+    s.worst_j = pj[worst];
   }
 
+  const double* __restrict im = p.inv_mass.data();
   // Walls: infinite mass, frictional, cohesionless.
   for (const WallCandidate& wc : nl.walls) {
     const int i = wc.i;

@@ -18,6 +18,8 @@ void NeighborList::configure(double skin, double reach_extra, double box_width) 
 void NeighborList::reset() {
   row_start.clear();
   nb.clear();
+  pair_i.clear();
+  sqrt_meff.clear();
   hist.clear();
   walls.clear();
   wall_hist.clear();
@@ -92,6 +94,8 @@ void NeighborList::build(const Particles& p) {
 
   row_start.assign(n + 1, 0);
   nb.clear();
+  pair_i.clear();
+  sqrt_meff.clear();
   hist.clear();
   for (int i = 0; i < n; ++i) {
     const int cx = cell_of_[i] % ncx, cy = cell_of_[i] / ncx;
@@ -129,6 +133,9 @@ void NeighborList::build(const Particles& p) {
         if (dx * dx + dy * dy < rs * rs) ++dangerous_builds;
       }
       hist.push_back(h);
+      pair_i.push_back(i);
+      const double inv = p.inv_mass[i] + p.inv_mass[nb[e]];
+      sqrt_meff.push_back(inv > 0.0 ? 1.0 / std::sqrt(inv) : 0.0);
     }
     row_start[i + 1] = static_cast<int>(nb.size());
   }

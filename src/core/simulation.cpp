@@ -27,6 +27,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, double box_width
   r_min_ = p_.minRadius();
   coef_.kn = c.kn;
   coef_.kt = c.kn * c.kt_over_kn;
+  coef_.inv_kt = 1.0 / coef_.kt;
   coef_.damp_n = e.has(Effect::Damping) ? 2.0 * c.alpha_n * std::sqrt(coef_.kn) : 0.0;
   coef_.damp_t =
       e.has(Effect::Damping) ? c.gamma_t_factor * 2.0 * c.alpha_n * std::sqrt(coef_.kt) : 0.0;

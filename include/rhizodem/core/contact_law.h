@@ -13,7 +13,7 @@ namespace rhizodem {
 
 // Coefficients derived once from the scene (units SI).
 struct ContactCoefficients {
-  double kn = 0, kt = 0;
+  double kn = 0, kt = 0, inv_kt = 0;
   double damp_n = 0;   // 2 α_n √K_n: f_d = −damp_n √m_eff δ̇_n
   double damp_t = 0;   // γ_t factor · 2 α_n √K_t
   double mu = 0, mu_wall = 0;

@@ -35,6 +35,7 @@ class NeighborList {
   void configure(double skin, double reach_extra, double box_width);
 
   // Rebuilds the list from the current positions, carrying histories over.
+  // Masses are read here: after changing one, rebuild.
   void build(const Particles& p);
   // True when some particle moved more than skin/2 since the last build.
   // Throws SimulationError on a non-finite position.
@@ -55,6 +56,8 @@ class NeighborList {
 
   std::vector<int> row_start;   // size n + 1
   std::vector<int> nb;          // j of each entry (j > i)
+  std::vector<int> pair_i;      // i of each entry (the flat form of row_start)
+  std::vector<double> sqrt_meff;  // √(m_i m_j / (m_i + m_j)) of each entry (0 if both fixed)
   std::vector<double> hist;     // tangential spring elongation per entry [m]
   std::vector<WallCandidate> walls;  // (particle, wall) pairs within reach
   std::vector<double> wall_hist;     // 3 per particle [m]
