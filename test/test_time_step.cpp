@@ -62,6 +62,7 @@ TEST(TimeStep, AnUnstableRunStopsWithADiagnosisInsteadOfNaNs) {
   Simulation sim(s, p, 1.0);
   sim.mutableParticles().inv_mass[1] *= 1e6;
   sim.mutableParticles().inv_inertia[1] *= 1e6;
+  sim.stateChanged();
   try {
     sim.run(100000);
     FAIL() << "the unstable run did not stop";

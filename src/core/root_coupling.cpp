@@ -102,7 +102,6 @@ void RootCoupling::build(const Root& root, const Particles& p) {
       hist_.push_back(h);
     }
   }
-  ++builds_;
 }
 
 RootForceStats RootCoupling::forces(Root& root, Particles& p) {

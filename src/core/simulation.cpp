@@ -272,14 +272,4 @@ Diagnostics Simulation::diagnostics() const {
   return d;
 }
 
-std::string formatDiagnostics(const Diagnostics& d) {
-  std::ostringstream os;
-  os.precision(4);
-  os << "step " << d.step << "  t " << d.time << " s  KE " << d.kinetic_energy
-     << " J  <v>/sqrt(g<d>) " << d.mean_speed_ratio << "  overlap/Rmin " << d.max_overlap_ratio
-     << "  contacts " << d.contacts << "  Z " << d.coordination << "  phi "
-     << d.packing_fraction;
-  return os.str();
-}
-
 }  // namespace rhizodem

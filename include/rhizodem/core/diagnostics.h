@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 
 namespace rhizodem {
 
@@ -20,7 +19,5 @@ struct Diagnostics {
   std::int64_t dangerous_builds = 0;
   int particles = 0;
 };
-
-std::string formatDiagnostics(const Diagnostics& d);
 
 }  // namespace rhizodem

@@ -41,10 +41,6 @@ class RootCoupling {
   // self contacts; particle forces/torques are accumulated into `p`.
   RootForceStats forces(Root& root, Particles& p);
 
-  std::size_t pairCount() const { return body_.size(); }
-  std::int64_t builds() const { return builds_; }
-  const std::vector<int>& pairBodies() const { return body_; }
-  const std::vector<int>& pairParticles() const { return part_; }
   std::vector<double>& histories() { return hist_; }
 
  private:
@@ -64,7 +60,6 @@ class RootCoupling {
   std::vector<int> body_, part_;
   std::vector<double> hist_;
   std::vector<Eigen::Vector2d> ref_a_, ref_b_;
-  std::int64_t builds_ = 0;
 };
 
 }  // namespace rhizodem
