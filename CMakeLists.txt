@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 # ---------------------------------------------------------------------------
 # The physics core: ROS-free, links Eigen only (checked below).
 add_library(rhizodem_core
+  src/core/contact_report.cpp
   src/core/effects.cpp
   src/core/force_kernels.cpp
   src/core/geometry.cpp

@@ -61,9 +61,29 @@ def spheroline(ax_, ay, bx, by, r, n=12):
 def plot_sample(run, out_png, summary):
     parts = read_csv(os.path.join(run, "particles.csv"))
     root = read_csv(os.path.join(run, "root_final.csv"))
-    fig, ax = plt.subplots(figsize=(7, 7))
+    fig, ax = plt.subplots(figsize=(7.6, 7))
     circles = [Circle((float(p["x"]), float(p["y"])), float(p["r"])) for p in parts]
-    ax.add_collection(PatchCollection(circles, facecolor="#d9c9a3", edgecolor="#8a7550", linewidths=0.3))
+    mg = float(summary.get("mg", 1.0)) if summary else 1.0
+    if "mean_fn" in parts[0]:
+        # Particles coloured by the mean normal force they carry (MODEL.md §6).
+        coll = PatchCollection(circles, cmap="YlOrBr", edgecolor="#8a7550", linewidths=0.2)
+        coll.set_array([float(p["mean_fn"]) / mg for p in parts])
+        ax.add_collection(coll)
+        fig.colorbar(coll, ax=ax, fraction=0.04, label="mean normal force / <m>g")
+    else:
+        ax.add_collection(PatchCollection(circles, facecolor="#d9c9a3", edgecolor="#8a7550", linewidths=0.3))
+    chains = os.path.join(run, "contacts.csv")
+    if os.path.exists(chains):
+        # Force chains: lines between centres, width in classes of the normal force.
+        cs = read_csv(chains)
+        mean = sum(float(c["fn"]) for c in cs) / len(cs)
+        for c in cs:
+            fn = float(c["fn"])
+            if fn < mean:
+                continue
+            a, b = parts[int(c["i"])], parts[int(c["j"])]
+            ax.plot([float(a["x"]), float(b["x"])], [float(a["y"]), float(b["y"])], color="#5b2c06",
+                    lw=0.4 * min(fn / mean, 6.0), solid_capstyle="round")
     bodies = [spheroline(float(b["ax"]), float(b["ay"]), float(b["bx"]), float(b["by"]), float(b["radius"]))
               for b in root]
     ax.add_collection(PatchCollection(bodies[1:], facecolor="#2e8b57", edgecolor="#1b5e3a", linewidths=0.3))
@@ -77,7 +97,8 @@ def plot_sample(run, out_png, summary):
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(f"root after {summary.get('time_tg', '?')} t_g, depth {float(summary.get('depth', 0)) * 1e3:.1f} mm, "
-                 f"{summary.get('elements', '?')} elements\n{len(parts)} particles, drawn to scale")
+                 f"{summary.get('elements', '?')} elements\n{len(parts)} particles, drawn to scale; "
+                 f"force chains above the mean normal force")
     fig.tight_layout()
     fig.savefig(out_png, dpi=150)
     plt.close(fig)

@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/lattice.h"
 #include "rhizodem/core/packing.h"
@@ -39,6 +40,26 @@ TEST(Sedimentation, APileComesToRestInTheBox) {
   const RemovalRecord pk = measurePacking(sim, 0);
   EXPECT_GT(pk.phi, 0.75);
   EXPECT_LT(pk.phi, 0.9);
+}
+
+TEST(Sedimentation, ContactNetworkCarriesMoreForceDeeperInThePile) {
+  const Simulation sim = sediment(smallPile(), nullptr);
+  const auto contacts = contactNetwork(sim);
+  EXPECT_EQ(static_cast<std::int64_t>(contacts.size()), sim.lastForceStats().pair_contacts);
+  for (const ContactRecord& c : contacts) ASSERT_GT(c.fn, 0.0);
+  // The weight above grows with depth: the bottom third carries more.
+  const auto mean = meanNormalForce(sim, contacts);
+  const double top = surfaceHeight(sim.particles());
+  double low = 0, high = 0;
+  int nl = 0, nh = 0;
+  for (std::size_t i = 0; i < mean.size(); ++i) {
+    const double y = sim.particles().x(1, i);
+    if (y < top / 3) low += mean[i], ++nl;
+    if (y > 2 * top / 3) high += mean[i], ++nh;
+  }
+  ASSERT_GT(nl, 0);
+  ASSERT_GT(nh, 0);
+  EXPECT_GT(low / nl, 2.0 * high / nh);
 }
 
 TEST(Sedimentation, SameSceneAndSeedGiveTheSameFinalState) {

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "commands.h"
+#include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth.h"
 #include "rhizodem/io/sample_file.h"
@@ -27,10 +28,15 @@ std::ofstream openCsv(const std::string& path, const std::string& header) {
 }
 
 void writeFinalState(const Simulation& sim, const std::string& dir) {
-  std::ofstream pf = openCsv(dir + "/particles.csv", "x,y,r");
+  const auto contacts = contactNetwork(sim);
+  const auto mean_fn = meanNormalForce(sim, contacts);
+  std::ofstream pf = openCsv(dir + "/particles.csv", "x,y,r,mean_fn");
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
-    pf << p.x(0, i) << "," << p.x(1, i) << "," << p.radius[i] << "\n";
+    pf << p.x(0, i) << "," << p.x(1, i) << "," << p.radius[i] << "," << mean_fn[i] << "\n";
+  std::ofstream cf = openCsv(dir + "/contacts.csv", "i,j,fn,ft,cx,cy");
+  for (const ContactRecord& c : contacts)
+    cf << c.i << "," << c.j << "," << c.fn << "," << c.ft << "," << c.cx << "," << c.cy << "\n";
   std::ofstream rf = openCsv(dir + "/root_final.csv", "body,ax,ay,bx,by,radius");
   const Root& r = sim.root();
   for (std::size_t b = 0; b < r.bodies.size(); ++b) {
@@ -130,7 +136,7 @@ int grow(const Args& args) {
                 summary.steps / wall, codeVersion());
   text += extra;
   std::ofstream(out + "/summary.yaml") << text;
-  std::printf("%s# outputs in %s/: cap_force.csv, shape.csv, particles.csv, root_final.csv, summary.yaml\n",
+  std::printf("%s# outputs in %s/: cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",
               text.c_str(), out.c_str());
   return 0;
 }
