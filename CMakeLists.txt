@@ -84,14 +84,27 @@ target_include_directories(rhizodem_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gener
 # ---------------------------------------------------------------------------
 # catkin: messages and the package's ROS side.
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs message_generation)
-add_message_files(FILES SoilDiagnostics.msg)
+add_message_files(FILES
+  ContactForces.msg
+  ParticleStates.msg
+  RootCapForce.msg
+  RootState.msg
+  SoilDiagnostics.msg
+)
 generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rhizodem_core rhizodem_io
+  LIBRARIES rhizodem_core rhizodem_io rhizodem_ros
   CATKIN_DEPENDS roscpp std_msgs message_runtime
 )
-set_target_properties(rhizodem_core rhizodem_io PROPERTIES
+
+# The ROS side: message conversion (the one seam); the nodes build on it.
+add_library(rhizodem_ros src/ros/msg_conversion.cpp)
+target_include_directories(rhizodem_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION} ${catkin_INCLUDE_DIRS})
+target_link_libraries(rhizodem_ros PUBLIC rhizodem_core ${catkin_LIBRARIES})
+add_dependencies(rhizodem_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+set_target_properties(rhizodem_core rhizodem_io rhizodem_ros PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -107,7 +120,7 @@ target_link_libraries(rhizodem_cli rhizodem_io)
 set_target_properties(rhizodem_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS rhizodem_core rhizodem_io rhizodem_cli
+install(TARGETS rhizodem_core rhizodem_io rhizodem_ros rhizodem_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

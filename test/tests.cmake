@@ -19,6 +19,10 @@ foreach(t ${RHIZODEM_TESTS})
   target_compile_definitions(${t} PRIVATE RHIZODEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
 
+# Core <-> message conversion (the ROS side).
+catkin_add_gtest(test_msg_conversion test/test_msg_conversion.cpp test/test_main.cpp)
+target_link_libraries(test_msg_conversion rhizodem_ros rhizodem_io)
+
 # Every launch file parses and names existing packages/nodes/args.
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch)

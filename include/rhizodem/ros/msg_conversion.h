@@ -1,0 +1,36 @@
+// The one seam between the ROS-free core and ROS messages: every conversion
+// lives here (cartographer_ros msg_conversion pattern), with round-trip tests.
+#pragma once
+
+#include <ros/time.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "rhizodem/ContactForces.h"
+#include "rhizodem/ParticleStates.h"
+#include "rhizodem/RootCapForce.h"
+#include "rhizodem/RootState.h"
+#include "rhizodem/core/contact_report.h"
+#include "rhizodem/core/particles.h"
+#include "rhizodem/core/root.h"
+
+namespace rhizodem {
+
+// Sim time of a step: step·δt, never zero (ROS reads a zero time as "unset").
+ros::Time simTime(std::int64_t step, double dt);
+
+ParticleStates toMsg(const Particles& p, std::int64_t step, const ros::Time& stamp);
+// Positions, rotations, velocities, spins and radii; masses from `density`.
+Particles fromMsg(const ParticleStates& m, double density);
+
+ContactForces toMsg(const std::vector<ContactRecord>& c, std::int64_t step,
+                    const ros::Time& stamp);
+std::vector<ContactRecord> fromMsg(const ContactForces& m);
+
+RootCapForce toMsg(const CapForce& c, const ros::Time& stamp);
+CapForce fromMsg(const RootCapForce& m, double time);
+
+RootState toMsg(const Root& r, std::int64_t step, const ros::Time& stamp);
+
+}  // namespace rhizodem
