@@ -110,6 +110,7 @@ set_target_properties(rhizodem_core rhizodem_io rhizodem_ros PROPERTIES
 
 # The ROS-free batch front end.
 add_executable(rhizodem_cli
+  src/cli/args.cpp
   src/cli/main.cpp
   src/cli/progress.cpp
   src/cli/commands.cpp

@@ -3,11 +3,11 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <sstream>
 
 #include "commands.h"
+#include "args.h"
 #include "progress.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/sedimentation.h"
@@ -65,48 +65,36 @@ void exportLammps(const Simulation& sim, const std::string& path) {
 }  // namespace
 
 int benchRun(const Args& args) {
-  std::map<std::string, std::string> opt;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    if (a == "--settle") {
-      opt["settle"] = "1";
-    } else if (a.rfind("--", 0) == 0 && k + 1 < args.size()) {
-      opt[a.substr(2)] = args[++k];
-    } else {
-      throw ConfigError("bench-run: unexpected argument '" + a + "'\n" + usage());
-    }
-  }
-  for (const auto& [k, v] : opt)
-    if (k != "scene" && k != "lattice" && k != "width" && k != "sample" && k != "steps" &&
-        k != "dt" && k != "settle" && k != "save" && k != "export-lammps")
-      throw ConfigError("bench-run: unknown option '--" + k + "'\n" + usage());
-  if (!opt.count("scene")) throw ConfigError("bench-run: --scene SCENE.yaml is required");
-  Scene scene = loadScene(opt["scene"]);
-  const long steps = opt.count("steps") ? std::stol(opt["steps"]) : 0;
+  const Parsed a = parse(args, {"scene", "lattice", "width", "sample", "steps", "dt", "save",
+                                 "export-lammps"},
+                         {"settle"}, 0, "bench-run");
+  if (!a.has("scene")) throw ConfigError("bench-run: --scene SCENE.yaml is required");
+  Scene scene = loadScene(a.get("scene"));
+  const long steps = static_cast<long>(a.num("steps", 0));
 
   std::unique_ptr<Simulation> sim;
-  if (opt.count("sample")) {
-    sim = std::make_unique<Simulation>(loadSample(opt["sample"]));
-  } else if (opt.count("lattice")) {
-    if (!opt.count("width")) throw ConfigError("bench-run: --lattice needs --width W");
-    Particles p = readLattice(opt["lattice"], scene.particles.density);
-    sim = std::make_unique<Simulation>(scene, std::move(p), std::stod(opt["width"]));
+  if (a.has("sample")) {
+    sim = std::make_unique<Simulation>(loadSample(a.get("sample")));
+  } else if (a.has("lattice")) {
+    if (!a.has("width")) throw ConfigError("bench-run: --lattice needs --width W");
+    Particles p = readLattice(a.get("lattice"), scene.particles.density);
+    sim = std::make_unique<Simulation>(scene, std::move(p), a.num("width", 0));
   } else {
     throw ConfigError("bench-run: give --lattice TXT --width W or --sample FILE");
   }
-  if (opt.count("settle")) {
+  if (a.has("settle")) {
     ProgressLine progress(false);
     settle(*sim, "settle", std::ref(progress));
     progress.finish();
   }
-  if (opt.count("save")) saveSample(*sim, opt["save"]);
-  if (opt.count("export-lammps")) exportLammps(*sim, opt["export-lammps"]);
+  if (a.has("save")) saveSample(*sim, a.get("save"));
+  if (a.has("export-lammps")) exportLammps(*sim, a.get("export-lammps"));
   if (steps <= 0) return 0;
 
-  if (opt.count("dt")) {
+  if (a.has("dt")) {
     // Re-time the same state with another δt (checked against the bound).
     Scene s = sim->scene();
-    s.time.dt = std::stod(opt["dt"]);
+    s.time.dt = a.num("dt", 0);
     Simulation timed(s, sim->particles(), sim->boxWidth());
     sim = std::make_unique<Simulation>(std::move(timed));
   }

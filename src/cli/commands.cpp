@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <sstream>
 
+#include "args.h"
 #include "progress.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/lattice.h"
@@ -18,49 +18,6 @@
 
 namespace rhizodem::cli {
 namespace {
-
-// Positional arguments and --key value / --flag options; unknown options are errors.
-struct Parsed {
-  std::vector<std::string> pos;
-  std::map<std::string, std::string> opt;
-  bool has(const std::string& k) const { return opt.count(k) != 0; }
-  std::string get(const std::string& k, const std::string& def = "") const {
-    return has(k) ? opt.at(k) : def;
-  }
-  double num(const std::string& k, double def) const {
-    if (!has(k)) return def;
-    char* end = nullptr;
-    const double v = std::strtod(opt.at(k).c_str(), &end);
-    if (end == opt.at(k).c_str() || *end)
-      throw ConfigError("option --" + k + " = '" + opt.at(k) + "' is not a number");
-    return v;
-  }
-};
-
-Parsed parse(const Args& args, const std::vector<std::string>& valued,
-             const std::vector<std::string>& flags, std::size_t npos, const char* cmd) {
-  Parsed p;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    std::string key = a == "-o" ? "out" : (a.rfind("--", 0) == 0 ? a.substr(2) : "");
-    if (key.empty()) {
-      p.pos.push_back(a);
-      continue;
-    }
-    if (std::find(flags.begin(), flags.end(), key) != flags.end()) {
-      p.opt[key] = "1";
-    } else if (std::find(valued.begin(), valued.end(), key) != valued.end()) {
-      if (k + 1 >= args.size()) throw ConfigError(std::string(cmd) + ": option " + a + " needs a value");
-      p.opt[key] = args[++k];
-    } else {
-      throw ConfigError(std::string(cmd) + ": unknown option '" + a + "'\n" + usage());
-    }
-  }
-  if (p.pos.size() != npos)
-    throw ConfigError(std::string(cmd) + ": expected " + std::to_string(npos) +
-                      " positional argument(s), got " + std::to_string(p.pos.size()) + "\n" + usage());
-  return p;
-}
 
 std::string sampleSummary(const Simulation& sim) {
   const Particles& p = sim.particles();

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "args.h"
 #include "commands.h"
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
@@ -49,18 +50,11 @@ void writeFinalState(const Simulation& sim, const std::string& dir) {
 }  // namespace
 
 int grow(const Args& args) {
-  std::string scene_path, sample, out;
-  bool quiet = false;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    if (a == "--sample" && k + 1 < args.size()) sample = args[++k];
-    else if (a == "-o" && k + 1 < args.size()) out = args[++k];
-    else if (a == "--quiet") quiet = true;
-    else if (scene_path.empty() && a.rfind("-", 0) != 0) scene_path = a;
-    else throw ConfigError("grow: unexpected argument '" + a + "'\n" + usage());
-  }
-  if (scene_path.empty() || sample.empty() || out.empty())
+  const Parsed a = parse(args, {"sample", "out"}, {"quiet"}, 1, "grow");
+  if (!a.has("sample") || !a.has("out"))
     throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR\n" + usage());
+  const std::string scene_path = a.pos[0], sample = a.get("sample"), out = a.get("out");
+  const bool quiet = a.has("quiet");
   const Scene run = loadScene(scene_path);
   if (run.kind != SceneKind::Grow && run.kind != SceneKind::Penetrometer)
     throw ConfigError(scene_path + ": scene = " + sceneKindName(run.kind) +

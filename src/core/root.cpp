@@ -7,11 +7,6 @@
 namespace rhizodem {
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-Eigen::Vector2d perp(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a.y(), a.x()); }
-
 constexpr double kDown = -M_PI / 2;
 
 }  // namespace

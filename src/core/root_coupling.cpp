@@ -10,11 +10,6 @@
 namespace rhizodem {
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-Eigen::Vector2d perp(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a.y(), a.x()); }
-
 // Velocity of the root material at parameter t of body b: rigid motion plus,
 // on the meristem, the growth field (base fixed, free end at u_g).
 Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::Vector2d& p,

@@ -6,6 +6,18 @@
 #include "rhizodem/core/errors.h"
 
 namespace rhizodem {
+namespace {
+
+// Every message: sim-time stamp in the fixed frame `map`.
+template <class Msg>
+Msg stamped(const ros::Time& stamp) {
+  Msg m;
+  m.header.stamp = stamp;
+  m.header.frame_id = "map";
+  return m;
+}
+
+}  // namespace
 
 ros::Time simTime(std::int64_t step, double dt) {
   ros::Time t;
@@ -15,9 +27,7 @@ ros::Time simTime(std::int64_t step, double dt) {
 }
 
 ParticleStates toMsg(const Particles& p, std::int64_t step, const ros::Time& stamp) {
-  ParticleStates m;
-  m.header.stamp = stamp;
-  m.header.frame_id = "map";
+  ParticleStates m = stamped<ParticleStates>(stamp);
   m.step = step;
   const std::size_t n = p.size();
   for (auto* v : {&m.x, &m.y, &m.theta, &m.vx, &m.vy, &m.omega, &m.radius}) v->resize(n);
@@ -55,9 +65,7 @@ Particles fromMsg(const ParticleStates& m, double density) {
 
 ContactForces toMsg(const std::vector<ContactRecord>& c, std::int64_t step,
                     const ros::Time& stamp) {
-  ContactForces m;
-  m.header.stamp = stamp;
-  m.header.frame_id = "map";
+  ContactForces m = stamped<ContactForces>(stamp);
   m.step = step;
   for (const ContactRecord& r : c) {
     m.i.push_back(r.i);
@@ -82,9 +90,7 @@ std::vector<ContactRecord> fromMsg(const ContactForces& m) {
 }
 
 RootCapForce toMsg(const CapForce& c, const ros::Time& stamp) {
-  RootCapForce m;
-  m.header.stamp = stamp;
-  m.header.frame_id = "map";
+  RootCapForce m = stamped<RootCapForce>(stamp);
   m.step = c.step;
   m.axial = c.axial;
   m.force_x = c.force.x();
@@ -111,9 +117,7 @@ CapForce fromMsg(const RootCapForce& m, double time) {
 }
 
 RootState toMsg(const Root& r, std::int64_t step, const ros::Time& stamp) {
-  RootState m;
-  m.header.stamp = stamp;
-  m.header.frame_id = "map";
+  RootState m = stamped<RootState>(stamp);
   m.step = step;
   m.elements = r.elements();
   m.radius = r.radius();

@@ -5,6 +5,12 @@
 
 namespace rhizodem {
 
+// z-component of a × b, and a turned by +90°.
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+inline Eigen::Vector2d perp(const Eigen::Vector2d& a) { return Eigen::Vector2d(-a.y(), a.x()); }
+
 // Parameter t ∈ [0, 1] of the point of segment [a, b] closest to p.
 double closestOnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                         const Eigen::Vector2d& p);

@@ -1,0 +1,47 @@
+#include "args.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "commands.h"
+#include "rhizodem/core/errors.h"
+
+namespace rhizodem::cli {
+
+double Parsed::num(const std::string& k, double def) const {
+  if (!has(k)) return def;
+  const std::string& s = opt.at(k);
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end) throw ConfigError("option --" + k + " = '" + s + "' is not a number");
+  return v;
+}
+
+Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
+             const std::vector<std::string>& flags, std::size_t npos, const char* cmd) {
+  Parsed p;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    const std::string key = a == "-o" ? "out" : (a.rfind("--", 0) == 0 ? a.substr(2) : "");
+    if (key.empty()) {
+      p.pos.push_back(a);
+      continue;
+    }
+    if (std::find(flags.begin(), flags.end(), key) != flags.end()) {
+      p.opt[key] = "1";
+    } else if (std::find(valued.begin(), valued.end(), key) != valued.end()) {
+      if (k + 1 >= args.size())
+        throw ConfigError(std::string(cmd) + ": option " + a + " needs a value");
+      p.opt[key] = args[++k];
+    } else {
+      throw ConfigError(std::string(cmd) + ": unknown option '" + a + "'\n" + usage());
+    }
+  }
+  if (p.pos.size() != npos)
+    throw ConfigError(std::string(cmd) + ": expected " + std::to_string(npos) +
+                      " positional argument(s), got " + std::to_string(p.pos.size()) + "\n" +
+                      usage());
+  return p;
+}
+
+}  // namespace rhizodem::cli

@@ -1,0 +1,27 @@
+// Command-line arguments of the batch subcommands: positional arguments,
+// `--key value` options, `--flag`s and `-o FILE`; unknown options are errors.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rhizodem::cli {
+
+struct Parsed {
+  std::vector<std::string> pos;
+  std::map<std::string, std::string> opt;
+  bool has(const std::string& k) const { return opt.count(k) != 0; }
+  std::string get(const std::string& k, const std::string& def = "") const {
+    return has(k) ? opt.at(k) : def;
+  }
+  // A number option; ConfigError naming the option and the value if it is not one.
+  double num(const std::string& k, double def) const;
+};
+
+// `valued`: options that take a value ("out" is -o); `flags`: options without.
+// `npos`: the number of positional arguments required.
+Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
+             const std::vector<std::string>& flags, std::size_t npos, const char* cmd);
+
+}  // namespace rhizodem::cli
