@@ -20,10 +20,10 @@
 namespace rhizodem::cli {
 namespace {
 
-std::ofstream openCsv(const std::string& path, const std::string& header) {
+std::ofstream openCsv(const std::string& path, const std::string& header, int digits = 10) {
   std::ofstream out(path);
   if (!out) throw ConfigError("cannot write '" + path + "'");
-  out.precision(10);
+  out.precision(digits);
   out << header << "\n";
   return out;
 }
@@ -76,13 +76,16 @@ int grow(const Args& args) {
                root.options().kb_ratio, sim.dt(), sim.stableStep().bound,
                sim.stableStep().limited_by.c_str(), sim.rootSubsteps(), sim.jointStepBound());
 
+  // Every double of the cap force to the last bit (17 digits), so the ROS
+  // graph's bag can be compared with it exactly.
   std::ofstream cap = openCsv(out + "/cap_force.csv",
-                              "step,time,time_tg,force_mg,fx,fy,contacts,tip_x,tip_y,depth,elements");
+                              "step,time,time_tg,force_mg,axial,fx,fy,contacts,tip_x,tip_y,depth,elements",
+                              17);
   std::ofstream shape = openCsv(out + "/shape.csv", "step,joint,x,y");
   RootObserver obs;
   obs.on_cap = [&](const CapForce& c) {
-    cap << c.step << "," << c.time << "," << c.time / tg << "," << c.axial / mg << ","
-        << c.force.x() << "," << c.force.y() << "," << c.contacts << "," << c.tip.x() << ","
+    cap << c.step << "," << c.time << "," << c.time / tg << "," << c.axial / mg << "," << c.axial
+        << "," << c.force.x() << "," << c.force.y() << "," << c.contacts << "," << c.tip.x() << ","
         << c.tip.y() << "," << c.depth << "," << c.elements << "\n";
   };
   obs.on_new_element = [&](std::int64_t step, const Root& r) {

@@ -1,7 +1,9 @@
 #include "rhizodem/core/root.h"
 
 #include <cmath>
+#include <sstream>
 
+#include "rhizodem/core/errors.h"
 #include "rhizodem/core/geometry.h"
 
 namespace rhizodem {
@@ -31,6 +33,7 @@ Root::Root(const RootOptions& o, bool rigid, const Eigen::Vector2d& seed, double
   if (rigid_) m.inv_mass = m.inv_inertia = 0.0;
   bodies.push_back(m);
   rest.assign(2, 0.0);
+  stiffness_ = {0.0, o.kb};
 }
 
 void Root::setMassFromLength(RootBody& b, double length) const {
@@ -42,11 +45,46 @@ void Root::setMassFromLength(RootBody& b, double length) const {
   b.inv_inertia = 1.0 / b.inertia;
 }
 
-double Root::torsionalStiffness(std::size_t k) const {
-  return k == meristemIndex() ? opt_.kb : opt_.kb * opt_.kb_ratio;
+GrowthRequest Root::request(GrowthRequest::Kind kind, std::int64_t step) const {
+  GrowthRequest r;
+  r.kind = kind;
+  r.step = step;
+  for (const RootBody& b : bodies) r.angle.push_back(b.alpha);
+  return r;
 }
 
-bool Root::grow(double dt) {
+void Root::check(const GrowthCommand& c, std::size_t joints) const {
+  std::ostringstream os;
+  os << "growth command for step " << c.step << ": ";
+  if (c.rest.size() != joints + 1 || c.stiffness.size() != joints + 1) {
+    os << c.rest.size() << " rest angles and " << c.stiffness.size()
+       << " stiffnesses, the root has " << joints << " joints (expected " << joints + 1 << " each)";
+    throw ConfigError(os.str());
+  }
+  if (!std::isfinite(c.growth_rate) || c.growth_rate <= 0) {
+    os << "growth_rate = " << c.growth_rate << " m/s, must be finite and > 0";
+    throw ConfigError(os.str());
+  }
+  for (std::size_t k = 1; k <= joints; ++k) {
+    const double limit = k == joints ? opt_.kb : opt_.kb * opt_.kb_ratio;
+    if (!std::isfinite(c.rest[k]) || !(c.stiffness[k] >= 0) || c.stiffness[k] > limit) {
+      os << "joint " << k << " has rest angle " << c.rest[k] << " rad and stiffness "
+         << c.stiffness[k] << " N·m/rad; allowed: a finite angle and 0 ≤ K ≤ " << limit
+         << " N·m/rad (" << (k == joints ? "root.kb" : "root.kb · root.kb_ratio")
+         << ", what δt and the joint sub-steps were chosen for)";
+      throw ConfigError(os.str());
+    }
+  }
+}
+
+void Root::apply(const GrowthCommand& c) {
+  check(c, bodies.size() - 1);
+  u_g_ = c.growth_rate;
+  rest = c.rest;
+  stiffness_ = c.stiffness;
+}
+
+bool Root::elongate(double dt) {
   RootBody& m = bodies.back();
   const Eigen::Vector2d e = m.axis();
   const Eigen::Vector2d a = m.start();
@@ -62,22 +100,35 @@ bool Root::grow(double dt) {
     m.c = a + 0.5 * len * e;
     return false;
   }
-  // The meristem matures at length ℓ_g; a new one starts at its end, in its
-  // direction, moving with that end point.
-  const double excess = len - opt_.element_length;
+  excess_ = len - opt_.element_length;
   setMassFromLength(m, opt_.element_length);
   m.c = a + 0.5 * opt_.element_length * e;
+  return true;
+}
+
+void Root::mature(const GrowthCommand& c) {
+  check(c, bodies.size());
+  // The new meristem starts at the mature element's end, in its direction,
+  // moving with that end point.
+  const RootBody& m = bodies.back();
   RootBody n = m;
   const Eigen::Vector2d b = m.end();
   n.v = m.pointVelocity(b);
-  setMassFromLength(n, excess);
-  n.c = b + 0.5 * excess * e;
+  setMassFromLength(n, excess_);
+  n.c = b + 0.5 * excess_ * m.axis();
   n.f_slow.setZero();
   n.t_slow = 0;
-  // Remodeling: every older joint's rest angle becomes its current angle.
-  for (std::size_t k = 1; k < bodies.size(); ++k) rest[k] = bodies[k - 1].alpha - bodies[k].alpha;
   bodies.push_back(n);
-  rest.push_back(0.0);
+  u_g_ = c.growth_rate;
+  rest = c.rest;
+  stiffness_ = c.stiffness;
+}
+
+bool Root::grow(double dt) {
+  if (!elongate(dt)) return false;
+  GrowthCommand c = GrowthRules(opt_).decide(request(GrowthRequest::Kind::Mature, 0));
+  c.growth_rate = u_g_;
+  mature(c);
   return true;
 }
 

@@ -49,9 +49,8 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
               : Eigen::Vector2d(o.seed_x * box_width_,
                                 seedRestingHeight(p_, o.seed_x * box_width_, rr));
   surface_ = seed.y() - rr;
-  const double u_g =
-      o.growth_rate > 0 ? o.growth_rate : p_.meanDiameter() / (o.tau_over_tg * relaxationTime());
-  root_.emplace(o, rigid, seed, coef_.kn, u_g);
+  root_.emplace(o, rigid, seed, coef_.kn, 0.0);
+  root_->apply(askGrowthRules(GrowthRequest::Kind::Start));
 
   // Root contacts: the lightest root body against the lightest disk, with the
   // spin/lever term (~4/m for a spheroline) when friction is on.
@@ -94,7 +93,19 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
 void Simulation::rootMotionStage() {
   root_->kickSlow(0.5 * dt_);
   if (!root_->rigid()) root_->integrateJoints(dt_, substeps_);
-  new_element_ = root_->grow(dt_);
+  new_element_ = root_->elongate(dt_);
+  if (new_element_) root_->mature(askGrowthRules(GrowthRequest::Kind::Mature));
+}
+
+GrowthCommand Simulation::askGrowthRules(GrowthRequest::Kind kind) const {
+  GrowthRequest r = root_->request(kind, step_);
+  r.mean_diameter = p_.meanDiameter();
+  r.relaxation_time = relaxationTime();
+  GrowthCommand c = growth_controller_ ? growth_controller_(r) : GrowthRules(scene_.root).decide(r);
+  if (c.step != r.step)
+    throw ConfigError("growth command for step " + std::to_string(c.step) +
+                      " answers the request of step " + std::to_string(r.step));
+  return c;
 }
 
 void Simulation::updateCapForce() {

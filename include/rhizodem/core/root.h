@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "rhizodem/core/growth_rules.h"
 #include "rhizodem/core/scene.h"
 
 namespace rhizodem {
@@ -63,13 +64,24 @@ class Root {
   std::size_t meristemIndex() const { return bodies.size() - 1; }
   Eigen::Vector2d tip() const { return bodies.back().end(); }
 
-  // Joint stiffness of joint k (K_b for the meristem joint, K'_b otherwise).
-  double torsionalStiffness(std::size_t k) const;
+  // Joint stiffness of joint k (K_b for the meristem joint, K'_b otherwise,
+  // as the growth rules last said).
+  double torsionalStiffness(std::size_t k) const { return stiffness_[k]; }
   double elongationalStiffness() const { return ke_; }
 
-  // Elongates the meristem by u_g·dt; creates a new meristem (and remodels
-  // the older joints) when its length reaches ℓ_g. Returns true if a new
-  // element was created.
+  // What the growth rules need to decide: the body angles at `step`.
+  GrowthRequest request(GrowthRequest::Kind kind, std::int64_t step) const;
+  // Applies a Start command (growth rate, the one joint's stiffness).
+  // ConfigError if it does not fit this root or asks for a joint stiffer
+  // than the one δt was chosen for (root.kb, root.kb · root.kb_ratio).
+  void apply(const GrowthCommand& c);
+  // Elongates the meristem by u_g·dt. Returns true when it reached ℓ_g: it
+  // is then a mature element of length ℓ_g, and `mature` must be called
+  // with the rules' answer to start the new meristem.
+  bool elongate(double dt);
+  // A Mature command: remodeled rest angles, stiffnesses, the new meristem.
+  void mature(const GrowthCommand& c);
+  // elongate + mature with this root's own GrowthRules (tests, tools).
   bool grow(double dt);
   // Joint forces/torques into f_joint/t_joint (zeroes them first).
   void jointForces();
@@ -90,13 +102,15 @@ class Root {
 
  private:
   void setMassFromLength(RootBody& b, double length) const;
-  void addJoint(std::size_t k);
+  void check(const GrowthCommand& c, std::size_t joints) const;
 
   RootOptions opt_;
   bool rigid_;
   double radius_;
   double u_g_;
   double ke_;
+  std::vector<double> stiffness_;  // K of joint k (index 0 unused)
+  double excess_ = 0;  // length grown past ℓ_g, for the next meristem
 };
 
 }  // namespace rhizodem

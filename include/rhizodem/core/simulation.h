@@ -110,6 +110,9 @@ class Simulation {
   double jointStepBound() const { return joint_bound_; }
   double surfaceAtPlanting() const { return surface_; }
   void setRootObserver(RootObserver obs) { root_observer_ = std::move(obs); }
+  // Who answers the root's growth requests (default: GrowthRules of the
+  // scene's root options, in-process). Set it before addRoot.
+  void setGrowthController(GrowthController c) { growth_controller_ = std::move(c); }
 
  private:
   void integrateFirstHalf();
@@ -120,6 +123,7 @@ class Simulation {
   void updateCapForce();
   void checkStability() const;
   void checkRootStability() const;
+  GrowthCommand askGrowthRules(GrowthRequest::Kind kind) const;
   [[noreturn]] void failNonFinite() const;
 
   Scene scene_;
@@ -143,6 +147,7 @@ class Simulation {
   RootForceStats root_stats_;
   CapForce cap_;
   RootObserver root_observer_;
+  GrowthController growth_controller_;
   int substeps_ = 0;
   double joint_bound_ = 0;
   double surface_ = 0;
