@@ -84,19 +84,23 @@ target_include_directories(rhizodem_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gener
 
 # ---------------------------------------------------------------------------
 # catkin: messages and the package's ROS side.
-find_package(catkin REQUIRED COMPONENTS roscpp std_msgs message_generation)
+find_package(catkin REQUIRED COMPONENTS roscpp std_msgs rosgraph_msgs rosbag nodelet pluginlib
+  message_generation)
 add_message_files(FILES
   ContactForces.msg
+  RootGrowthCommand.msg
+  RootGrowthRequest.msg
   ParticleStates.msg
   RootCapForce.msg
   RootState.msg
+  RunEnd.msg
   SoilDiagnostics.msg
 )
 generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rhizodem_core rhizodem_io rhizodem_ros
-  CATKIN_DEPENDS roscpp std_msgs message_runtime
+  LIBRARIES rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets
+  CATKIN_DEPENDS roscpp std_msgs rosgraph_msgs rosbag nodelet pluginlib message_runtime
 )
 
 # The ROS side: message conversion (the one seam); the nodes build on it.
@@ -105,7 +109,26 @@ target_include_directories(rhizodem_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
   ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION} ${catkin_INCLUDE_DIRS})
 target_link_libraries(rhizodem_ros PUBLIC rhizodem_core ${catkin_LIBRARIES})
 add_dependencies(rhizodem_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-set_target_properties(rhizodem_core rhizodem_io rhizodem_ros PROPERTIES
+
+# The nodes: one class each (src/ros/*_node.cpp), a thin main each, and the
+# same classes as nodelets.
+add_library(rhizodem_nodes
+  src/ros/experiment_params.cpp
+  src/ros/params.cpp
+  src/ros/recorder_node.cpp
+  src/ros/root_growth_node.cpp
+  src/ros/soil_sim_node.cpp
+)
+target_link_libraries(rhizodem_nodes PUBLIC rhizodem_ros rhizodem_io)
+add_library(rhizodem_nodelets src/ros/nodelets.cpp)
+target_link_libraries(rhizodem_nodelets rhizodem_nodes)
+foreach(node soil_sim root_growth recorder)
+  add_executable(${node} src/ros/nodes/${node}_main.cpp)
+  target_link_libraries(${node} rhizodem_nodes)
+  set_target_properties(${node} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+set_target_properties(rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -122,12 +145,14 @@ target_link_libraries(rhizodem_cli rhizodem_io)
 set_target_properties(rhizodem_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS rhizodem_core rhizodem_io rhizodem_ros rhizodem_cli
+install(TARGETS rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets
+  rhizodem_cli soil_sim root_growth recorder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/rhizodem/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

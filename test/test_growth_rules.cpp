@@ -115,5 +115,21 @@ TEST(GrowthController, AnAnswerToAnotherStepOrWithTheWrongJointCountIsRefused) {
       ConfigError);
 }
 
+TEST(RootObserver, CapRecordsCarryTheStepAndTimeOfTheStateTheyMeasure) {
+  Simulation sim = bentRootRun();
+  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  int records = 0;
+  RootObserver obs;
+  obs.on_cap = [&](const CapForce& c) {
+    ++records;
+    EXPECT_EQ(c.step, sim.stepCount());
+    EXPECT_EQ(c.step % sim.scene().root.record_interval, 0);
+    EXPECT_EQ(c.time, sim.time());
+  };
+  sim.setRootObserver(obs);
+  for (int k = 0; k < 100; ++k) sim.step();
+  EXPECT_EQ(records, 100 / sim.scene().root.record_interval);
+}
+
 }  // namespace
 }  // namespace rhizodem

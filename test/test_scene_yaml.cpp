@@ -981,3 +981,17 @@ TEST(ShippedSceneFiles, SceneKeysDocNamesEveryRootKey) {
   EXPECT_GE(keys, 20);
 }
 
+TEST(SceneOverrides, ReplaceKeysBeforeValidationAndAreCheckedLikeTheFile) {
+  const std::string text = readText(sourceDir() / "config" / "grow_default.yaml");
+  const Scene s = parseScene(text, "grow_default.yaml", {{"root.kb", 0.25}, {"root.seed_x", 0.3}});
+  EXPECT_EQ(s.root.kb, 0.25);
+  EXPECT_EQ(s.root.seed_x, 0.3);
+  EXPECT_EQ(s.root.gap_ratio, 1.54);
+  try {
+    parseScene(text, "grow_default.yaml", {{"root.kb", -1.0}});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("root.kb"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseScene(text, "grow_default.yaml", {{"root.stiffness", 1.0}}), ConfigError);
+}

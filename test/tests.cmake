@@ -27,3 +27,9 @@ target_link_libraries(test_msg_conversion rhizodem_ros rhizodem_io)
 # Every launch file parses and names existing packages/nodes/args.
 find_package(roslaunch REQUIRED)
 roslaunch_add_file_check(launch)
+
+# The node graph (rostest): rates, the bag, batch equality, bad parameters,
+# SIGINT and SIGKILL (test/graph_checks.py).
+find_package(rostest REQUIRED)
+add_rostest(test/graph_rates.test)
+add_rostest(test/graph_run.test)

@@ -17,6 +17,22 @@ double Parsed::num(const std::string& k, double def) const {
   return v;
 }
 
+SceneOverrides Parsed::overrides() const {
+  SceneOverrides o;
+  std::string list = get("set");
+  while (!list.empty()) {
+    const std::string item = list.substr(0, list.find(','));
+    list = item.size() < list.size() ? list.substr(item.size() + 1) : "";
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw ConfigError("option --set: '" + item + "' is not section.key=value");
+    Parsed one;
+    one.opt["set " + item.substr(0, eq)] = item.substr(eq + 1);
+    o.emplace_back(item.substr(0, eq), one.num("set " + item.substr(0, eq), 0.0));
+  }
+  return o;
+}
+
 Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
              const std::vector<std::string>& flags, std::size_t npos, const char* cmd) {
   Parsed p;

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "rhizodem/io/scene_yaml.h"
+
 namespace rhizodem::cli {
 
 struct Parsed {
@@ -17,6 +19,8 @@ struct Parsed {
   }
   // A number option; ConfigError naming the option and the value if it is not one.
   double num(const std::string& k, double def) const;
+  // --set section.key=value[,section.key=value…] as scene overrides.
+  SceneOverrides overrides() const;
 };
 
 // `valued`: options that take a value ("out" is -o); `flags`: options without.

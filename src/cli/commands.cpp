@@ -66,7 +66,7 @@ std::string usage() {
          "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]\n"
          "                                           removal-relaxation: phi(N*) to CSV\n"
          "  summary FILE                             print a sample's summary\n"
-         "  grow SCENE.yaml --sample FILE -o OUTDIR [--quiet]\n"
+         "  grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,root.max_depth=0.01] [--quiet]\n"
          "                                           grow a root (or push a penetrometer) through a sample\n"
          "  bench-run --scene SCENE.yaml (--lattice TXT --width W | --sample FILE)\n"
          "            --steps S [--dt DT] [--settle] [--save FILE] [--export-lammps DATA]\n"

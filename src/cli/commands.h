@@ -12,7 +12,7 @@ int prepare(const Args& args);   // prepare SCENE.yaml -o FILE [--quiet]
 int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]
 int summary(const Args& args);   // summary FILE
 int benchRun(const Args& args);  // bench-run ... (see usage)
-int grow(const Args& args);      // grow SCENE.yaml --sample FILE -o OUTDIR [--quiet]
+int grow(const Args& args);      // grow SCENE.yaml --sample FILE -o OUTDIR [--set K=V,…] [--quiet]
 
 std::string usage();
 

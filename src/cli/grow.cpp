@@ -50,12 +50,12 @@ void writeFinalState(const Simulation& sim, const std::string& dir) {
 }  // namespace
 
 int grow(const Args& args) {
-  const Parsed a = parse(args, {"sample", "out"}, {"quiet"}, 1, "grow");
+  const Parsed a = parse(args, {"sample", "out", "set"}, {"quiet"}, 1, "grow");
   if (!a.has("sample") || !a.has("out"))
-    throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR\n" + usage());
+    throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,…]\n" + usage());
   const std::string scene_path = a.pos[0], sample = a.get("sample"), out = a.get("out");
   const bool quiet = a.has("quiet");
-  const Scene run = loadScene(scene_path);
+  const Scene run = loadScene(scene_path, a.overrides());
   if (run.kind != SceneKind::Grow && run.kind != SceneKind::Penetrometer)
     throw ConfigError(scene_path + ": scene = " + sceneKindName(run.kind) +
                       ", the grow command needs scene: grow or scene: penetrometer");

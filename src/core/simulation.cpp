@@ -185,6 +185,9 @@ void Simulation::step() {
   ++step_;
   checkStability();
   if (root_) {
+    // The forces were computed at the new positions: they belong to the new step.
+    cap_.step = step_;
+    cap_.time = time();
     if (new_element_ && root_observer_.on_new_element) root_observer_.on_new_element(step_, *root_);
     if (root_observer_.on_cap && step_ % scene_.root.record_interval == 0) root_observer_.on_cap(cap_);
   }

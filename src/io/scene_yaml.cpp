@@ -569,7 +569,8 @@ struct Parser {
 
 // ---------------------------------------------------------------------------
 
-Scene parseScene(const std::string& yaml_text, const std::string& origin) {
+Scene parseScene(const std::string& yaml_text, const std::string& origin,
+                 const SceneOverrides& overrides) {
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(yaml_text);
@@ -586,6 +587,14 @@ Scene parseScene(const std::string& yaml_text, const std::string& origin) {
   if (docs.size() > 1)
     throw ConfigError(origin + ": holds " + std::to_string(docs.size()) +
                       " YAML documents; a scene file holds one");
+  for (const auto& [path, value] : overrides) {
+    const auto dot = path.find('.');
+    if (dot == std::string::npos || !findField(path.substr(0, dot), path.substr(dot + 1)))
+      throw ConfigError(origin + ": override of unknown key '" + path + "'");
+    if (!docs[0].IsMap())
+      throw ConfigError(origin + ": the scene is not a map of keys, cannot override " + path);
+    docs[0][path.substr(0, dot)][path.substr(dot + 1)] = value;
+  }
   Parser p;
   try {
     p.read(docs[0]);
@@ -597,7 +606,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& origin) {
   return p.scene;
 }
 
-Scene loadScene(const std::string& path) {
+Scene loadScene(const std::string& path, const SceneOverrides& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError("cannot read scene file '" + path + "': it is a directory");
@@ -606,7 +615,7 @@ Scene loadScene(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ConfigError("cannot read scene file '" + path + "': read error");
-  return parseScene(text.str(), path);
+  return parseScene(text.str(), path, overrides);
 }
 
 std::string sceneToYaml(const Scene& scene) {

@@ -129,4 +129,54 @@ RootState toMsg(const Root& r, std::int64_t step, const ros::Time& stamp) {
   return m;
 }
 
+SoilDiagnostics toMsg(const Diagnostics& d, const ros::Time& stamp) {
+  SoilDiagnostics m = stamped<SoilDiagnostics>(stamp);
+  m.step = d.step;
+  m.kinetic_energy = d.kinetic_energy;
+  m.mean_speed_ratio = d.mean_speed_ratio;
+  m.max_overlap_ratio = d.max_overlap_ratio;
+  m.contacts = d.contacts;
+  m.coordination = d.coordination;
+  m.packing_fraction = d.packing_fraction;
+  return m;
+}
+
+RootGrowthRequest toMsg(const GrowthRequest& r, const ros::Time& stamp) {
+  RootGrowthRequest m = stamped<RootGrowthRequest>(stamp);
+  m.kind = r.kind == GrowthRequest::Kind::Start ? RootGrowthRequest::START : RootGrowthRequest::MATURE;
+  m.step = r.step;
+  m.angle = r.angle;
+  m.mean_diameter = r.mean_diameter;
+  m.relaxation_time = r.relaxation_time;
+  return m;
+}
+
+GrowthRequest fromMsg(const RootGrowthRequest& m) {
+  GrowthRequest r;
+  r.kind = m.kind == RootGrowthRequest::START ? GrowthRequest::Kind::Start : GrowthRequest::Kind::Mature;
+  r.step = m.step;
+  r.angle = m.angle;
+  r.mean_diameter = m.mean_diameter;
+  r.relaxation_time = m.relaxation_time;
+  return r;
+}
+
+RootGrowthCommand toMsg(const GrowthCommand& c, const ros::Time& stamp) {
+  RootGrowthCommand m = stamped<RootGrowthCommand>(stamp);
+  m.step = c.step;
+  m.growth_rate = c.growth_rate;
+  m.rest_angle = c.rest;
+  m.stiffness = c.stiffness;
+  return m;
+}
+
+GrowthCommand fromMsg(const RootGrowthCommand& m) {
+  GrowthCommand c;
+  c.step = m.step;
+  c.growth_rate = m.growth_rate;
+  c.rest = m.rest_angle;
+  c.stiffness = m.stiffness;
+  return c;
+}
+
 }  // namespace rhizodem

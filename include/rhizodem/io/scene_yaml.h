@@ -6,16 +6,23 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rhizodem/core/scene.h"
 
 namespace rhizodem {
 
+// Numbers that replace (or add) keys before the scene is validated, as
+// {"section.key", value}: e.g. {"root.kb", 0.1} from a launch argument.
+using SceneOverrides = std::vector<std::pair<std::string, double>>;
+
 // Parses YAML text; `origin` names it in error messages (a path or "<string>").
-Scene parseScene(const std::string& yaml_text, const std::string& origin);
+Scene parseScene(const std::string& yaml_text, const std::string& origin,
+                 const SceneOverrides& overrides = {});
 
 // Reads and parses a file; a missing/unreadable file is a ConfigError.
-Scene loadScene(const std::string& path);
+Scene loadScene(const std::string& path, const SceneOverrides& overrides = {});
 
 // Writes every key of the scene (only the sections that apply to its kind and
 // effects) so that parseScene(sceneToYaml(s)) reproduces s exactly

@@ -8,10 +8,15 @@
 #include <vector>
 
 #include "rhizodem/ContactForces.h"
+#include "rhizodem/RootGrowthCommand.h"
+#include "rhizodem/RootGrowthRequest.h"
 #include "rhizodem/ParticleStates.h"
 #include "rhizodem/RootCapForce.h"
 #include "rhizodem/RootState.h"
+#include "rhizodem/SoilDiagnostics.h"
 #include "rhizodem/core/contact_report.h"
+#include "rhizodem/core/diagnostics.h"
+#include "rhizodem/core/growth_rules.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
 
@@ -32,5 +37,13 @@ RootCapForce toMsg(const CapForce& c, const ros::Time& stamp);
 CapForce fromMsg(const RootCapForce& m, double time);
 
 RootState toMsg(const Root& r, std::int64_t step, const ros::Time& stamp);
+
+SoilDiagnostics toMsg(const Diagnostics& d, const ros::Time& stamp);
+
+// The soil_sim <-> root_growth protocol.
+RootGrowthRequest toMsg(const GrowthRequest& r, const ros::Time& stamp);
+GrowthRequest fromMsg(const RootGrowthRequest& m);
+RootGrowthCommand toMsg(const GrowthCommand& c, const ros::Time& stamp);
+GrowthCommand fromMsg(const RootGrowthCommand& m);
 
 }  // namespace rhizodem

@@ -1,0 +1,75 @@
+// soil_sim: the DEM of the soil and the root's mechanics, as a ROS node (or
+// nodelet). Loads a prepared sample and a grow/penetrometer scene, plants the
+// root and runs it to its stop depth in a worker thread; publishes /clock
+// from its step counter, the cap force every root.record_interval steps,
+// particle states, contact forces, the root state and diagnostics at their
+// decimation. It asks root_growth (growth_request → growth_command) at the
+// start and at each new element, and waits for the answer, so the run is the
+// batch run whatever the scheduling.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "rhizodem/RootGrowthCommand.h"
+#include "rhizodem/core/growth.h"
+#include "rhizodem/ros/experiment_params.h"
+
+namespace rhizodem {
+
+struct SoilSimOptions {
+  std::string sample;
+  ExperimentScene experiment;
+  int particles_interval = 0, contacts_interval = 0, root_state_interval = 0;
+  int clock_interval = 0, diagnostics_interval = 0;
+  double command_timeout = 0, progress_period = 0, linger = 0;
+  bool wait_for_recorder = true, exit_when_done = true;
+};
+
+class SoilSimNode {
+ public:
+  // Reads and validates every parameter and loads the sample (ParamError
+  // on any problem, before anything is advertised), then starts the run.
+  SoilSimNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~SoilSimNode();
+  SoilSimNode(const SoilSimNode&) = delete;
+  SoilSimNode& operator=(const SoilSimNode&) = delete;
+
+  // The run stopped on an error (the process should exit non-zero).
+  bool failed() const { return failed_; }
+
+ private:
+  void run();
+  bool waitForPeers();
+  GrowthCommand askRootGrowth(const GrowthRequest& r);
+  void onCommand(const RootGrowthCommand::ConstPtr& m);
+  void onCap(const CapForce& c);
+  void publishSnapshot(std::int64_t step, bool everything);
+  void progress(const GrowthProgress& p);
+  void finish(const std::string& status, const std::string& reason, const std::string& summary);
+
+  ros::NodeHandle nh_, pnh_;
+  SoilSimOptions opt_;
+  std::optional<Simulation> sim_;
+  double mg_ = 0;
+  ros::Publisher clock_, particles_, contacts_, root_state_, cap_, diagnostics_, request_,
+      run_end_, scene_;
+  ros::Subscriber command_sub_;
+  std::int64_t n_cap_ = 0, n_root_ = 0, n_particles_ = 0, n_contacts_ = 0, n_diag_ = 0;
+  double last_progress_ = -1e300;
+
+  std::mutex mutex_;
+  std::condition_variable answered_;
+  std::int64_t awaiting_ = -1;
+  std::optional<GrowthCommand> command_;
+
+  std::atomic<bool> stop_{false}, failed_{false};
+  std::thread worker_;
+};
+
+}  // namespace rhizodem

@@ -1,0 +1,12 @@
+# soil_sim's last word (latched): why the run ended, how many messages of
+# each recorded topic it published, and the run summary (YAML text).
+std_msgs/Header header
+int64 step
+string status               # "done" or "failed"
+string reason               # stop reason ("depth", "floor", "max_time") or the error
+int64 cap_force_count
+int64 root_state_count
+int64 particles_count
+int64 contacts_count
+int64 diagnostics_count
+string summary              # YAML: the batch run's summary.yaml fields

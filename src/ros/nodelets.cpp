@@ -1,0 +1,36 @@
+// The three node classes as nodelets, so the graph can run in one process
+// with zero-copy message passing (launch/experiment.launch nodelets:=true).
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <memory>
+
+#include "rhizodem/ros/recorder_node.h"
+#include "rhizodem/ros/root_growth_node.h"
+#include "rhizodem/ros/soil_sim_node.h"
+
+namespace rhizodem {
+
+template <class Node>
+class NodeletOf : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    try {
+      node_ = std::make_unique<Node>(getNodeHandle(), getPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      ros::requestShutdown();
+    }
+  }
+  std::unique_ptr<Node> node_;
+};
+
+class SoilSimNodelet : public NodeletOf<SoilSimNode> {};
+class RootGrowthNodelet : public NodeletOf<RootGrowthNode> {};
+class RecorderNodelet : public NodeletOf<RecorderNode> {};
+
+}  // namespace rhizodem
+
+PLUGINLIB_EXPORT_CLASS(rhizodem::SoilSimNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(rhizodem::RootGrowthNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(rhizodem::RecorderNodelet, nodelet::Nodelet)

@@ -1,0 +1,276 @@
+#include "rhizodem/ros/soil_sim_node.h"
+
+#include <rosgraph_msgs/Clock.h>
+#include <std_msgs/String.h>
+
+#include <boost/make_shared.hpp>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "rhizodem/ContactForces.h"
+#include "rhizodem/ParticleStates.h"
+#include "rhizodem/RootCapForce.h"
+#include "rhizodem/RootGrowthRequest.h"
+#include "rhizodem/RootState.h"
+#include "rhizodem/RunEnd.h"
+#include "rhizodem/SoilDiagnostics.h"
+#include "rhizodem/core/contact_report.h"
+#include "rhizodem/core/errors.h"
+#include "rhizodem/io/sample_file.h"
+#include "rhizodem/io/version.h"
+#include "rhizodem/ros/msg_conversion.h"
+
+namespace rhizodem {
+namespace {
+
+struct Interrupted {};
+
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// An interval in steps that must be a multiple of the cap-force interval
+// (everything is published from the cap-force record).
+int interval(ParamReader& r, const std::string& key, int def, int record) {
+  const int rounded = (def + record - 1) / record * record;
+  const int v = r.integer(key, rounded, 1, 1000000000);
+  if (v % record != 0)
+    throw ParamError("parameter " + key + " = " + std::to_string(v) +
+                     ": must be a multiple of the scene's root.record_interval = " +
+                     std::to_string(record) + " steps");
+  return v;
+}
+
+SoilSimOptions readOptions(ParamReader& r) {
+  SoilSimOptions o;
+  o.sample = r.existingFile("sample");
+  o.experiment = readExperimentScene(r);
+  const int rec = o.experiment.scene.root.record_interval;
+  o.particles_interval = interval(r, "particles_interval", 20000, rec);
+  o.contacts_interval = interval(r, "contacts_interval", o.particles_interval, rec);
+  o.diagnostics_interval = interval(r, "diagnostics_interval", o.particles_interval, rec);
+  o.root_state_interval = interval(r, "root_state_interval", 1000, rec);
+  o.clock_interval = interval(r, "clock_interval", 100, rec);
+  o.command_timeout = r.number("command_timeout", 60.0, 0.1, 86400.0, "s (wall clock)");
+  o.progress_period = r.number("progress_period", 10.0, 0.1, 1e6, "s (wall clock)");
+  o.linger = r.number("linger", 30.0, 0.0, 86400.0, "s (wall clock)");
+  o.wait_for_recorder = r.flag("wait_for_recorder", true);
+  o.exit_when_done = r.flag("exit_when_done", true);
+  r.rejectUnknown();
+  return o;
+}
+
+template <class M>
+void put(ros::Publisher& pub, M&& msg, std::int64_t& count) {
+  pub.publish(boost::make_shared<std::decay_t<M>>(std::forward<M>(msg)));
+  ++count;
+}
+
+}  // namespace
+
+SoilSimNode::SoilSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  ParamReader params(pnh_);
+  opt_ = readOptions(params);
+  const Scene& run_scene = opt_.experiment.scene;
+  try {
+    sim_.emplace(loadSample(opt_.sample));
+  } catch (const ConfigError& e) {
+    throw ParamError("parameter " + pnh_.resolveName("sample") + " = '" + opt_.sample + "': " + e.what());
+  }
+  try {
+    sim_->adoptRunScene(run_scene);
+    Simulation probe = *sim_;  // plants the root once here, so a bad root fails before advertising
+    probe.addRoot(run_scene.kind == SceneKind::Penetrometer);
+  } catch (const ConfigError& e) {
+    throw ParamError("parameter " + pnh_.resolveName("scene") + " = '" + opt_.experiment.path +
+                     "' with sample '" + opt_.sample + "': " + e.what());
+  }
+  mg_ = sim_->particles().meanMass() * sim_->scene().gravity;
+
+  const std::uint32_t big = 1000000;  // no drops: the recorder must get every message
+  clock_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
+  cap_ = nh_.advertise<RootCapForce>("cap_force", big);
+  root_state_ = nh_.advertise<RootState>("root_state", big);
+  particles_ = nh_.advertise<ParticleStates>("particles", 10000);
+  contacts_ = nh_.advertise<ContactForces>("contacts", 10000);
+  diagnostics_ = nh_.advertise<SoilDiagnostics>("diagnostics", 10000);
+  request_ = nh_.advertise<RootGrowthRequest>("growth_request", 100);
+  run_end_ = nh_.advertise<RunEnd>("run_end", 1, true);
+  scene_ = nh_.advertise<std_msgs::String>("run_scene", 1, true);
+  command_sub_ = nh_.subscribe("growth_command", 100, &SoilSimNode::onCommand, this);
+  worker_ = std::thread([this] { run(); });
+}
+
+SoilSimNode::~SoilSimNode() {
+  stop_ = true;
+  answered_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+bool SoilSimNode::waitForPeers() {
+  double last_log = -1e300;
+  for (;;) {
+    if (stop_ || !ros::ok()) return false;
+    std::string missing;
+    if (request_.getNumSubscribers() == 0 || command_sub_.getNumPublishers() == 0)
+      missing = "root_growth (" + request_.getTopic() + " / " + command_sub_.getTopic() + ")";
+    if (opt_.wait_for_recorder &&
+        (run_end_.getNumSubscribers() == 0 || cap_.getNumSubscribers() == 0 ||
+         root_state_.getNumSubscribers() == 0 || particles_.getNumSubscribers() == 0 ||
+         contacts_.getNumSubscribers() == 0 || diagnostics_.getNumSubscribers() == 0))
+      missing += std::string(missing.empty() ? "" : " and ") + "the recorder (~wait_for_recorder)";
+    if (missing.empty()) return true;
+    if (wallNow() - last_log > 5.0) {
+      ROS_INFO("soil_sim: waiting for %s", missing.c_str());
+      last_log = wallNow();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    awaiting_ = r.step;
+    command_.reset();
+  }
+  request_.publish(boost::make_shared<RootGrowthRequest>(toMsg(r, simTime(r.step, sim_->dt()))));
+  std::unique_lock<std::mutex> lock(mutex_);
+  const double deadline = wallNow() + opt_.command_timeout;
+  while (!command_) {
+    if (stop_ || !ros::ok()) throw Interrupted{};
+    if (wallNow() > deadline) {
+      std::ostringstream os;
+      os << "no growth command from root_growth on " << command_sub_.getTopic() << " for step "
+         << r.step << " within ~command_timeout = " << opt_.command_timeout
+         << " s (is root_growth running?)";
+      throw SimulationError(os.str());
+    }
+    answered_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+  GrowthCommand c = *command_;
+  awaiting_ = -1;
+  return c;
+}
+
+void SoilSimNode::onCommand(const RootGrowthCommand::ConstPtr& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (m->step != awaiting_) {
+    ROS_WARN("soil_sim: ignoring a growth command for step %ld (waiting for %ld)",
+             static_cast<long>(m->step), static_cast<long>(awaiting_));
+    return;
+  }
+  command_ = fromMsg(*m);
+  answered_.notify_all();
+}
+
+void SoilSimNode::publishSnapshot(std::int64_t step, bool everything) {
+  const Simulation& s = *sim_;
+  const ros::Time t = simTime(step, s.dt());
+  if (everything || step % opt_.particles_interval == 0)
+    put(particles_, toMsg(s.particles(), step, t), n_particles_);
+  if (everything || step % opt_.contacts_interval == 0)
+    put(contacts_, toMsg(contactNetwork(s), step, t), n_contacts_);
+  if (everything || step % opt_.diagnostics_interval == 0)
+    put(diagnostics_, toMsg(s.diagnostics(), t), n_diag_);
+  if (everything || step % opt_.root_state_interval == 0)
+    put(root_state_, toMsg(s.root(), step, t), n_root_);
+}
+
+void SoilSimNode::onCap(const CapForce& c) {
+  if (stop_ || !ros::ok()) throw Interrupted{};
+  const ros::Time t = simTime(c.step, sim_->dt());
+  if (c.step % opt_.clock_interval == 0) {
+    rosgraph_msgs::Clock clock;
+    clock.clock = t;
+    clock_.publish(clock);
+  }
+  put(cap_, toMsg(c, t), n_cap_);
+  publishSnapshot(c.step, false);
+}
+
+void SoilSimNode::progress(const GrowthProgress& p) {
+  const double now = wallNow();
+  if (now - last_progress_ < opt_.progress_period) return;
+  last_progress_ = now;
+  const double rtf = p.steps_per_second * sim_->dt();
+  ROS_INFO("soil_sim: depth %.2f mm (%.0f%%)  <F> %.2f <m>g  F %.2f <m>g  %d elements  "
+           "%.0f steps/s  real-time factor %.3g",
+           1e3 * p.cap.depth, 100 * p.fraction, p.mean_f / mg_, p.cap.axial / mg_, p.cap.elements,
+           p.steps_per_second, rtf);
+}
+
+void SoilSimNode::run() {
+  std::string status = "failed", reason, summary;
+  try {
+    if (!waitForPeers()) throw Interrupted{};
+    Simulation& sim = *sim_;
+    sim.setGrowthController([this](const GrowthRequest& r) { return askRootGrowth(r); });
+    sim.addRoot(opt_.experiment.scene.kind == SceneKind::Penetrometer);
+    std::ostringstream info;
+    info << "# the run as soil_sim planted it\nsample: '" << opt_.sample << "'\nscene_file: '"
+         << opt_.experiment.path << "'\n";
+    for (const auto& [key, v] : opt_.experiment.overrides) info << "# override " << key << ": " << v << "\n";
+    info << "dt: " << sim.dt() << "\nsubsteps: " << sim.rootSubsteps()
+         << "\ncode_version: " << codeVersion() << "\n" << sceneToYaml(sim.scene());
+    std_msgs::String scene_msg;
+    scene_msg.data = info.str();
+    scene_.publish(scene_msg);
+    ROS_INFO("soil_sim: %zu disks, u_g %.4g m/s, K_b %.3g N m, dt %.3g s, %d joint sub-steps; "
+             "growing to %.1f mm",
+             sim.particles().size(), sim.root().growthRate(), sim.root().options().kb, sim.dt(),
+             sim.rootSubsteps(), 1e3 * sim.scene().root.max_depth);
+    publishSnapshot(sim.stepCount(), true);
+    RootObserver obs;
+    obs.on_cap = [this](const CapForce& c) { onCap(c); };
+    obs.on_new_element = [this](std::int64_t step, const Root& r) {
+      put(root_state_, toMsg(r, step, simTime(step, sim_->dt())), n_root_);
+    };
+    const double t0 = wallNow();
+    const GrowthSummary s =
+        runGrowth(sim, obs, [this](const GrowthProgress& p) { progress(p); });
+    publishSnapshot(sim.stepCount(), true);
+    std::ostringstream text;
+    text << formatGrowthSummary(s) << "dt: " << sim.dt() << "  # s\nsubsteps: " << sim.rootSubsteps()
+         << "\nparticles: " << sim.particles().size() << "\nbox_width: " << sim.boxWidth()
+         << "  # m\ncode_version: " << codeVersion() << "\n";
+    summary = text.str();
+    status = "done";
+    reason = s.stop_reason;
+    ROS_INFO("soil_sim: run done (%s) after %ld steps in %.1f s wall: <F> = %.4g <m>g",
+             reason.c_str(), static_cast<long>(s.steps), wallNow() - t0, s.mean_f / mg_);
+  } catch (const Interrupted&) {
+    status = "interrupted";
+    reason = "shutdown before the run ended";
+  } catch (const std::exception& e) {
+    reason = e.what();
+    failed_ = true;
+    ROS_ERROR("soil_sim: %s", e.what());
+  }
+  finish(status, reason, summary);
+}
+
+void SoilSimNode::finish(const std::string& status, const std::string& reason,
+                         const std::string& summary) {
+  RunEnd end;
+  end.header.stamp = simTime(sim_->stepCount(), sim_->dt());
+  end.step = sim_->stepCount();
+  end.status = status;
+  end.reason = reason;
+  end.cap_force_count = n_cap_;
+  end.root_state_count = n_root_;
+  end.particles_count = n_particles_;
+  end.contacts_count = n_contacts_;
+  end.diagnostics_count = n_diag_;
+  end.summary = summary;
+  run_end_.publish(end);
+  if (status == "interrupted") return;
+  // The recorder unsubscribes once it holds everything; wait for that.
+  const double t0 = wallNow();
+  while (!stop_ && ros::ok() && run_end_.getNumSubscribers() > 0 && wallNow() - t0 < opt_.linger)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (opt_.exit_when_done) ros::requestShutdown();
+}
+
+}  // namespace rhizodem
