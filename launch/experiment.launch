@@ -26,6 +26,8 @@
   <arg name="required" default="true" doc="end the launch when soil_sim or the recorder ends"/>
 
   <param name="/use_sim_time" value="true"/>
+  <!-- progress lines reach a log file or pipe as they are written -->
+  <env name="ROSCONSOLE_STDOUT_LINE_BUFFERED" value="1"/>
 
   <arg name="manager" value="rhizodem_manager"/>
   <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"

@@ -10,3 +10,4 @@ int64 particles_count
 int64 contacts_count
 int64 diagnostics_count
 string summary              # YAML: the batch run's summary.yaml fields
+float64 wall_seconds        # wall-clock time of the growth loop [s] (not part of the run's result)

@@ -238,8 +238,9 @@ void SoilSimNode::run() {
     summary = text.str();
     status = "done";
     reason = s.stop_reason;
+    wall_seconds_ = wallNow() - t0;
     ROS_INFO("soil_sim: run done (%s) after %ld steps in %.1f s wall: <F> = %.4g <m>g",
-             reason.c_str(), static_cast<long>(s.steps), wallNow() - t0, s.mean_f / mg_);
+             reason.c_str(), static_cast<long>(s.steps), wall_seconds_, s.mean_f / mg_);
   } catch (const Interrupted&) {
     status = "interrupted";
     reason = "shutdown before the run ended";
@@ -264,6 +265,7 @@ void SoilSimNode::finish(const std::string& status, const std::string& reason,
   end.contacts_count = n_contacts_;
   end.diagnostics_count = n_diag_;
   end.summary = summary;
+  end.wall_seconds = wall_seconds_;
   run_end_.publish(end);
   if (status == "interrupted") return;
   // The recorder unsubscribes once it holds everything; wait for that.

@@ -62,6 +62,7 @@ class SoilSimNode {
   ros::Subscriber command_sub_;
   std::int64_t n_cap_ = 0, n_root_ = 0, n_particles_ = 0, n_contacts_ = 0, n_diag_ = 0;
   double last_progress_ = -1e300;
+  double wall_seconds_ = 0;
 
   std::mutex mutex_;
   std::condition_variable answered_;
