@@ -83,7 +83,7 @@ target_include_directories(rhizodem_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gener
 
 # ---------------------------------------------------------------------------
 # catkin: messages and the package's ROS side.
-find_package(catkin REQUIRED COMPONENTS roscpp std_msgs message_generation)
+find_package(catkin REQUIRED COMPONENTS roscpp std_msgs message_generation visualization_msgs)
 add_message_files(FILES
   ContactForces.msg
   ParticleStates.msg
@@ -95,7 +95,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rhizodem_core rhizodem_io rhizodem_ros
-  CATKIN_DEPENDS roscpp std_msgs message_runtime
+  CATKIN_DEPENDS roscpp std_msgs message_runtime visualization_msgs
 )
 
 # The ROS side: message conversion (the one seam); the nodes build on it.
@@ -120,6 +120,8 @@ add_executable(rhizodem_cli
 target_link_libraries(rhizodem_cli rhizodem_io)
 set_target_properties(rhizodem_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+include(cmake/viz.cmake)
 
 install(TARGETS rhizodem_core rhizodem_io rhizodem_ros rhizodem_cli
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

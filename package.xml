@@ -13,10 +13,12 @@
 
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <build_depend>eigen</build_depend>
   <depend>yaml-cpp</depend>
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

@@ -1,0 +1,21 @@
+# The rviz side (included from CMakeLists.txt after the batch front end):
+# markers built from the node graph's messages and their test.
+add_library(rhizodem_viz
+  src/ros/marker_builder.cpp
+)
+target_include_directories(rhizodem_viz PUBLIC ${visualization_msgs_INCLUDE_DIRS})
+target_link_libraries(rhizodem_viz PUBLIC rhizodem_ros ${visualization_msgs_LIBRARIES})
+add_dependencies(rhizodem_viz ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+set_target_properties(rhizodem_viz PROPERTIES
+  ARCHIVE_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION})
+
+install(TARGETS rhizodem_viz
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_markers test/test_markers.cpp test/test_main.cpp)
+  target_link_libraries(test_markers rhizodem_viz)
+endif()
