@@ -1,7 +1,8 @@
 # The rviz side (included from CMakeLists.txt after the batch front end):
-# markers built from the node graph's messages and their test.
+# markers built from the node graph's messages, the `markers` node and its test.
 add_library(rhizodem_viz
   src/ros/marker_builder.cpp
+  src/ros/marker_node.cpp
 )
 target_include_directories(rhizodem_viz PUBLIC ${visualization_msgs_INCLUDE_DIRS})
 target_link_libraries(rhizodem_viz PUBLIC rhizodem_ros ${visualization_msgs_LIBRARIES})
@@ -10,7 +11,12 @@ set_target_properties(rhizodem_viz PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION})
 
-install(TARGETS rhizodem_viz
+add_executable(markers src/ros/markers_main.cpp)
+target_link_libraries(markers rhizodem_viz)
+set_target_properties(markers PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS rhizodem_viz markers
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
