@@ -21,6 +21,20 @@ std::string show(double v) {
   return s.str();
 }
 
+// A parameter value as the user wrote it, with its type: `"abc" (a string)`.
+std::string describe(XmlRpc::XmlRpcValue v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeString:
+      return '"' + static_cast<std::string>(v) + "\" (a string)";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return show(static_cast<double>(v)) + " (a real number)";
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return std::string(static_cast<bool>(v) ? "true" : "false") + " (a boolean)";
+    default:
+      return v.toXml();
+  }
+}
+
 // An interval with open or closed ends, and the unit of its values.
 struct Range {
   double lo, hi;
@@ -47,7 +61,7 @@ double readDouble(const ros::NodeHandle& pnh, const std::string& name, double de
       x = static_cast<int>(v);
     else
       throw ConfigError("parameter " + pnh.resolveName(name) + " must be a number in " + r.text() +
-                        ", got " + v.toXml());
+                        ", got " + describe(v));
   }
   if (!r.contains(x))
     throw ConfigError("parameter " + pnh.resolveName(name) + " = " + show(x) +
@@ -62,7 +76,7 @@ int readInt(const ros::NodeHandle& pnh, const std::string& name, int def, int lo
   if (pnh.getParam(name, v)) {
     if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
       throw ConfigError("parameter " + pnh.resolveName(name) + " must be an integer in " + range +
-                        ", got " + v.toXml());
+                        ", got " + describe(v));
     x = static_cast<int>(v);
   }
   if (x < lo || x > hi)
@@ -76,7 +90,7 @@ std::string readFrame(const ros::NodeHandle& pnh, const std::string& name, const
   if (!pnh.getParam(name, v)) return def;
   if (v.getType() != XmlRpc::XmlRpcValue::TypeString || static_cast<std::string>(v).empty())
     throw ConfigError("parameter " + pnh.resolveName(name) +
-                      " must be a non-empty frame name, got " + v.toXml());
+                      " must be a non-empty frame name, got " + describe(v));
   return static_cast<std::string>(v);
 }
 

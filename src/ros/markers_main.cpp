@@ -8,9 +8,11 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "markers");
+  // Held here: the last node handle going away shuts ROS (and its logging) down.
+  ros::NodeHandle nh, pnh("~");
   std::unique_ptr<rhizodem::MarkerNode> node;
   try {
-    node = std::make_unique<rhizodem::MarkerNode>(ros::NodeHandle(), ros::NodeHandle("~"));
+    node = std::make_unique<rhizodem::MarkerNode>(nh, pnh);
   } catch (const std::exception& e) {
     ROS_FATAL("%s", e.what());
     return 1;
