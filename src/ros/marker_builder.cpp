@@ -13,10 +13,12 @@ namespace {
 using visualization_msgs::Marker;
 
 // Layer heights [m] (top-down view: a larger z is drawn over a smaller one).
+// Far apart: the depth buffer of rviz's orthographic camera is coarse (1 mm
+// steps put the force chains under the disks).
 constexpr double kZParticles = 0.0;
-constexpr double kZChains = 1e-3;
-constexpr double kZRoot = 2e-3;
-constexpr double kZArrow = 3e-3;
+constexpr double kZChains = 0.02;
+constexpr double kZRoot = 0.04;
+constexpr double kZArrow = 0.06;
 
 constexpr double kBoxLineWidth = 5e-4;     // [m]
 constexpr double kArrowShaft = 6e-4;       // [m] diameter
@@ -222,7 +224,7 @@ std::vector<Marker> rootMarkers(const RootState& r, const MarkerOptions& o) {
   for (std::size_t k = 1; k < n; ++k)
     addDisk(joints, r.joint_x[k], r.joint_y[k], r.radius, o.disk_segments, kRootColor, kRootColor);
   Marker seed = makeMarker(r.header, o, marker_ns::kRoot, 2, Marker::TRIANGLE_LIST);
-  seed.pose.position.z = kZRoot + 1e-4;
+  seed.pose.position.z = kZRoot + 0.01;
   addDisk(seed, r.joint_x[0], r.joint_y[0], r.radius, o.disk_segments, kSeedColor, kSeedColor);
   return {strip, joints, seed};
 }
