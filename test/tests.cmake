@@ -23,6 +23,7 @@ endforeach()
 catkin_add_gtest(test_msg_conversion test/test_msg_conversion.cpp test/test_main.cpp)
 target_link_libraries(test_msg_conversion rhizodem_ros rhizodem_io)
 
-# Every launch file parses and names existing packages/nodes/args.
+# Every launch file parses and names existing packages/nodes/args (a required
+# arg, such as replay.launch's bag, may stay unset).
 find_package(roslaunch REQUIRED)
-roslaunch_add_file_check(launch)
+roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
