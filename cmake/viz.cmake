@@ -24,4 +24,7 @@ install(TARGETS rhizodem_viz markers
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_markers test/test_markers.cpp test/test_main.cpp)
   target_link_libraries(test_markers rhizodem_viz)
+  # The node end to end: messages in, MarkerArray out.
+  find_package(rostest REQUIRED)
+  add_rostest(test/markers_node.test DEPENDENCIES markers)
 endif()
