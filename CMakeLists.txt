@@ -85,7 +85,7 @@ target_include_directories(rhizodem_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gener
 # ---------------------------------------------------------------------------
 # catkin: messages and the package's ROS side.
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs rosgraph_msgs rosbag nodelet pluginlib
-  message_generation)
+  visualization_msgs message_generation)
 add_message_files(FILES
   ContactForces.msg
   RootGrowthCommand.msg
@@ -99,8 +99,9 @@ add_message_files(FILES
 generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets
-  CATKIN_DEPENDS roscpp std_msgs rosgraph_msgs rosbag nodelet pluginlib message_runtime
+  LIBRARIES rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets rhizodem_viz
+  CATKIN_DEPENDS roscpp std_msgs rosgraph_msgs rosbag nodelet pluginlib visualization_msgs
+    message_runtime
 )
 
 # The ROS side: message conversion (the one seam); the nodes build on it.
@@ -144,6 +145,8 @@ add_executable(rhizodem_cli
 target_link_libraries(rhizodem_cli rhizodem_io)
 set_target_properties(rhizodem_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+include(cmake/viz.cmake)
 
 install(TARGETS rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets
   rhizodem_cli soil_sim root_growth recorder

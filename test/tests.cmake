@@ -24,12 +24,13 @@ endforeach()
 catkin_add_gtest(test_msg_conversion test/test_msg_conversion.cpp test/test_main.cpp)
 target_link_libraries(test_msg_conversion rhizodem_ros rhizodem_io)
 
-# Every launch file parses and names existing packages/nodes/args.
+# Every launch file parses and names existing packages/nodes/args (a required
+# arg, such as replay.launch's bag, may stay unset).
 find_package(roslaunch REQUIRED)
-roslaunch_add_file_check(launch)
+roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
 
 # The node graph (rostest): rates, the bag, batch equality, bad parameters,
 # SIGINT and SIGKILL (test/graph_checks.py).
 find_package(rostest REQUIRED)
-add_rostest(test/graph_rates.test)
-add_rostest(test/graph_run.test)
+add_rostest(test/graph_rates.test DEPENDENCIES soil_sim root_growth recorder rhizodem_nodelets)
+add_rostest(test/graph_run.test DEPENDENCIES soil_sim root_growth recorder rhizodem_nodelets rhizodem_cli)
