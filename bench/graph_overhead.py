@@ -28,6 +28,7 @@ import datetime
 import json
 import os
 import platform
+import resource
 import socket
 import statistics
 import subprocess
@@ -80,7 +81,19 @@ def read_bag(path):
     return end.wall_seconds, steps, series
 
 
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def run_once(mode, depth, tmp, rep):
+    """(growth-loop wall seconds, steps, cap series, CPU seconds of the whole command)."""
+    cpu0 = children_cpu()
+    wall, steps, series = run_command(mode, depth, tmp, rep)
+    return wall, steps, series, children_cpu() - cpu0
+
+
+def run_command(mode, depth, tmp, rep):
     if mode == "batch":
         out = os.path.join(tmp, "batch%d" % rep)
         subprocess.run([CLI, "grow", SCENE, "--sample", SAMPLE, "-o", out, "--quiet",
@@ -111,18 +124,21 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     tmp = tempfile.mkdtemp(prefix="rhizodem_graph_bench_")
     walls = {m: [] for m in MODES}
+    cpus = {m: [] for m in MODES}
     steps = None
     reference = None
     for rep in range(a.reps):
         for mode in MODES:
-            wall, n, series = run_once(mode, a.depth, tmp, rep)
+            wall, n, series, cpu = run_once(mode, a.depth, tmp, rep)
             if reference is None:
                 reference, steps = series, n
             if series != reference or n != steps:
                 sys.exit("graph_overhead: %s rep %d gave another cap-force series than the "
                          "first run (%d vs %d records)" % (mode, rep, len(series), len(reference)))
             walls[mode].append(wall)
-            print("rep %d %-9s %8.2f s  %8.0f steps/s" % (rep, mode, wall, n / wall), flush=True)
+            cpus[mode].append(cpu)
+            print("rep %d %-9s %8.2f s  %8.0f steps/s  %8.2f CPU s" % (rep, mode, wall, n / wall, cpu),
+                  flush=True)
     ratios = {m: [g / b for g, b in zip(walls[m], walls["batch"])] for m in MODES[1:]}
     overhead = {m: statistics.median(r) - 1 for m, r in ratios.items()}
     result = {
@@ -131,7 +147,8 @@ def main():
                                         os.cpu_count(), platform.platform()),
         "experiment": "reference sample (1500 disks), grow_default.yaml, max_depth %g m" % a.depth,
         "steps": steps, "cap_records": len(reference), "reps": a.reps,
-        "wall_seconds": walls, "ratio_to_batch": ratios, "overhead_median": overhead,
+        "wall_seconds": walls, "cpu_seconds": cpus, "ratio_to_batch": ratios,
+        "overhead_median": overhead,
     }
     with open(os.path.join(a.out, "graph_overhead.json"), "w") as f:
         json.dump(result, f, indent=1)
@@ -142,12 +159,16 @@ def main():
              "(particles and contacts every 20000 steps, root state every 1000). The three ways "
              "alternate rep by rep; every run gave the same cap-force series." %
              (result["experiment"], steps, len(reference)), "",
-             "| way | wall time of the growth loop [s], per rep | median | graph / batch (median of per-rep ratios) |",
-             "|---|---|---|---|"]
+             "Wall time is the growth loop's (what a researcher waits for); CPU time is the whole "
+             "command's, all its processes together (master, rosout and roslaunch start-up "
+             "included for the graph), which is what a node-hour on a cluster costs.", "",
+             "| way | growth-loop wall time [s], per rep | median | graph / batch (median of per-rep ratios) | CPU time of the command [s], median |",
+             "|---|---|---|---|---|"]
     for m in MODES:
         per = ", ".join("%.1f" % w for w in walls[m])
         ratio = "1" if m == "batch" else "%.3f (%+.1f %%)" % (1 + overhead[m], 100 * overhead[m])
-        lines.append("| %s | %s | %.1f | %s |" % (m, per, statistics.median(walls[m]), ratio))
+        lines.append("| %s | %s | %.1f | %s | %.1f |" % (m, per, statistics.median(walls[m]), ratio,
+                                                         statistics.median(cpus[m])))
     with open(os.path.join(a.out, "GRAPH_OVERHEAD.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))

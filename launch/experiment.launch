@@ -22,8 +22,10 @@
   <arg name="particles_interval" default="20000" doc="steps between particle states"/>
   <arg name="contacts_interval" default="20000" doc="steps between contact networks"/>
   <arg name="root_state_interval" default="1000" doc="steps between root states"/>
+  <arg name="clock_interval" default="1000" doc="steps between /clock messages"/>
   <arg name="progress_period" default="10" doc="wall seconds between progress lines"/>
-  <arg name="required" default="true" doc="end the launch when soil_sim or the recorder ends"/>
+  <arg name="required" default="$(eval not arg('rviz'))"
+       doc="end the launch when soil_sim or the recorder ends (default: yes, unless rviz is on, which stays open on the final state)"/>
 
   <param name="/use_sim_time" value="true"/>
   <!-- progress lines reach a log file or pipe as they are written -->
@@ -47,6 +49,7 @@
     <param name="contacts_interval" value="$(arg contacts_interval)"/>
     <param name="diagnostics_interval" value="$(arg particles_interval)"/>
     <param name="root_state_interval" value="$(arg root_state_interval)"/>
+    <param name="clock_interval" value="$(arg clock_interval)"/>
     <param name="progress_period" value="$(arg progress_period)"/>
     <param name="wait_for_recorder" value="$(arg record)"/>
   </node>
@@ -69,4 +72,10 @@
     <param name="bag" value="$(arg bag)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
   </node>
+
+  <!-- rviz:=true: the run live, drawn by the markers node. -->
+  <group if="$(arg rviz)">
+    <node pkg="rhizodem" type="markers" name="markers" output="screen"/>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find rhizodem)/config/rhizodem.rviz"/>
+  </group>
 </launch>

@@ -51,7 +51,7 @@ SoilSimOptions readOptions(ParamReader& r) {
   o.contacts_interval = interval(r, "contacts_interval", o.particles_interval, rec);
   o.diagnostics_interval = interval(r, "diagnostics_interval", o.particles_interval, rec);
   o.root_state_interval = interval(r, "root_state_interval", 1000, rec);
-  o.clock_interval = interval(r, "clock_interval", 100, rec);
+  o.clock_interval = interval(r, "clock_interval", 1000, rec);
   o.command_timeout = r.number("command_timeout", 60.0, 0.1, 86400.0, "s (wall clock)");
   o.progress_period = r.number("progress_period", 10.0, 0.1, 1e6, "s (wall clock)");
   o.linger = r.number("linger", 30.0, 0.0, 86400.0, "s (wall clock)");
