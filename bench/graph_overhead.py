@@ -2,7 +2,8 @@
 """What the ROS node graph costs over the ROS-free batch run of the same experiment.
 
 Runs the same root experiment (the bundled reference sample, config/grow_default.yaml
-with root.max_depth = DEPTH) three ways, alternating them rep by rep:
+with root.max_depth = DEPTH, default 6 mm) three ways, alternating them rep by
+rep (default 5 reps):
 
   batch      rhizodem_cli grow (CSV files, no ROS)
   nodelets   experiment.launch nodelets:=true  (one process, zero-copy, recorder on)
@@ -19,7 +20,8 @@ Writes OUT/graph_overhead.json and OUT/GRAPH_OVERHEAD.md, and ends with
 
     graph_overhead nodelets=<+x.x%> processes=<+y.y%>
 
-(medians of the per-rep ratios graph/batch − 1). Needs a built workspace
+(medians of the per-rep ratios graph/batch − 1, then the same from the fastest
+run of each way). Needs a built workspace
 (scripts/rhizodem build); do not rebuild while it runs.
 """
 import argparse
@@ -112,8 +114,8 @@ def run_command(mode, depth, tmp, rep):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
-    ap.add_argument("--depth", type=float, default=0.01, help="root.max_depth [m] (default 0.01)")
-    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--depth", type=float, default=0.006, help="root.max_depth [m] (default 0.006)")
+    ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--quick", action="store_true", help="depth 4 mm, 1 rep")
     ap.add_argument("--out", default=os.path.join(HERE, "out"))
     ap.add_argument("--doc", help="also write the report there (e.g. docs/GRAPH_OVERHEAD.md)")
@@ -142,6 +144,9 @@ def main():
                   flush=True)
     ratios = {m: [g / b for g, b in zip(walls[m], walls["batch"])] for m in MODES[1:]}
     overhead = {m: statistics.median(r) - 1 for m, r in ratios.items()}
+    # The least-disturbed run of each way: on a shared machine the minimum is the
+    # estimate least affected by other load.
+    overhead_min = {m: min(walls[m]) / min(walls["batch"]) - 1 for m in MODES[1:]}
     result = {
         "date": datetime.datetime.now().isoformat(timespec="seconds"),
         "machine": "%s, %d CPUs, %s" % (platform.processor() or platform.machine(),
@@ -149,7 +154,7 @@ def main():
         "experiment": "reference sample (1500 disks), grow_default.yaml, max_depth %g m" % a.depth,
         "steps": steps, "cap_records": len(reference), "reps": a.reps,
         "wall_seconds": walls, "cpu_seconds": cpus, "ratio_to_batch": ratios,
-        "overhead_median": overhead,
+        "overhead_median": overhead, "overhead_of_minima": overhead_min,
     }
     with open(os.path.join(a.out, "graph_overhead.json"), "w") as f:
         json.dump(result, f, indent=1)
@@ -164,19 +169,22 @@ def main():
              "Wall time is the growth loop's (what a researcher waits for); CPU time is the whole "
              "command's, all its processes together (master, rosout and roslaunch start-up "
              "included for the graph), which is what a node-hour on a cluster costs.", "",
-             "| way | growth-loop wall time [s], per rep | median | graph / batch (median of per-rep ratios) | CPU time of the command [s], median |",
-             "|---|---|---|---|---|"]
+             "| way | growth-loop wall time [s], per rep | median | min | graph / batch: median of per-rep ratios | graph / batch: ratio of minima | CPU time of the command [s], median |",
+             "|---|---|---|---|---|---|---|"]
     for m in MODES:
         per = ", ".join("%.1f" % w for w in walls[m])
         ratio = "1" if m == "batch" else "%.3f (%+.1f %%)" % (1 + overhead[m], 100 * overhead[m])
-        lines.append("| %s | %s | %.1f | %s | %.1f |" % (m, per, statistics.median(walls[m]), ratio,
-                                                         statistics.median(cpus[m])))
+        rmin = "1" if m == "batch" else "%.3f (%+.1f %%)" % (1 + overhead_min[m], 100 * overhead_min[m])
+        lines.append("| %s | %s | %.1f | %.1f | %s | %s | %.1f |" % (
+            m, per, statistics.median(walls[m]), min(walls[m]), ratio, rmin,
+            statistics.median(cpus[m])))
     for path in [os.path.join(a.out, "GRAPH_OVERHEAD.md")] + ([a.doc] if a.doc else []):
         with open(path, "w") as f:
             f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
-    print("graph_overhead nodelets=%+.1f%% processes=%+.1f%%" %
-          (100 * overhead["nodelets"], 100 * overhead["processes"]))
+    print("graph_overhead nodelets=%+.1f%% processes=%+.1f%% (of minima: %+.1f%%, %+.1f%%)" %
+          (100 * overhead["nodelets"], 100 * overhead["processes"],
+           100 * overhead_min["nodelets"], 100 * overhead_min["processes"]))
 
 
 if __name__ == "__main__":

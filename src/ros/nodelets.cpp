@@ -18,8 +18,10 @@ class NodeletOf : public nodelet::Nodelet {
     try {
       node_ = std::make_unique<Node>(getNodeHandle(), getPrivateNodeHandle());
     } catch (const std::exception& e) {
+      // The manager refuses the load, so the `nodelet load` process (a
+      // required node in experiment.launch) exits non-zero.
       NODELET_FATAL("%s", e.what());
-      ros::requestShutdown();
+      throw;
     }
   }
   std::unique_ptr<Node> node_;
