@@ -3,7 +3,7 @@
 
 Runs the same root experiment (the bundled reference sample, config/grow_default.yaml
 with root.max_depth = DEPTH, default 6 mm) three ways, alternating them rep by
-rep (default 5 reps):
+rep, each rep starting with the next way (default 5 reps):
 
   batch      rhizodem_cli grow (CSV files, no ROS)
   nodelets   experiment.launch nodelets:=true  (one process, zero-copy, recorder on)
@@ -131,7 +131,8 @@ def main():
     steps = None
     reference = None
     for rep in range(a.reps):
-        for mode in MODES:
+        # Each rep starts with another way, so no way always runs first.
+        for mode in MODES[rep % 3:] + MODES[:rep % 3]:
             wall, n, series, cpu = run_once(mode, a.depth, tmp, rep)
             if reference is None:
                 reference, steps = series, n
@@ -164,7 +165,8 @@ def main():
              (a.depth, a.reps, result["date"], result["machine"]), "",
              "Experiment: %s: %d steps, %d cap-force records; the graph also records the bag "
              "(particles and contacts every 20000 steps, root state every 1000). The three ways "
-             "alternate rep by rep; every run gave the same cap-force series." %
+             "alternate rep by rep, each rep starting with the next one; every run gave the "
+             "same cap-force series." %
              (result["experiment"], steps, len(reference)), "",
              "Wall time is the growth loop's (what a researcher waits for); CPU time is the whole "
              "command's, all its processes together (master, rosout and roslaunch start-up "

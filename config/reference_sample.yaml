@@ -2,7 +2,7 @@
 # (R² uniform), dropped from a 29-column triangular lattice into a box (floor + two
 # side walls, no lid) and settled under gravity to equilibrium.
 # Every key is at its default and written out; the keys are listed in README.md, "Scene files".
-# This is the scene `scripts/rhizodem run` prepares.
+# The bundled config/samples/reference.sample was prepared from this scene.
 scene: sediment
 effects: [elastic, damping, friction, gravity]
 gravity: 9.81                # acceleration of gravity g [m/s²]
