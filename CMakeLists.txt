@@ -48,6 +48,7 @@ set_target_properties(rhizodem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Scene YAML and sample files: ROS-free, core + yaml-cpp.
 add_library(rhizodem_io
   src/io/scene_yaml.cpp
+  src/io/cpu_time.cpp
   src/io/sample_file.cpp
   src/io/version.cpp
 )

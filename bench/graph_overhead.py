@@ -69,7 +69,7 @@ def read_batch(out):
                 summary[k.strip()] = v.split("#")[0].strip()
     with open(os.path.join(out, "cap_force.csv")) as f:
         series = [(int(r["step"]), float(r["axial"])) for r in csv.DictReader(f)]
-    return float(summary["wall_seconds"]), int(summary["steps"]), series
+    return float(summary["wall_seconds"]), int(summary["steps"]), series, float(summary["cpu_seconds"]), 0.0
 
 
 def read_bag(path):
@@ -80,7 +80,7 @@ def read_bag(path):
     if end.status != "done":
         raise RuntimeError("graph run %s: %s" % (end.status, end.reason))
     steps = int(end.summary.split("\nsteps: ")[1].split()[0])
-    return end.wall_seconds, steps, series
+    return end.wall_seconds, steps, series, end.cpu_seconds, end.graph_seconds / end.wall_seconds
 
 
 def children_cpu():
@@ -89,10 +89,10 @@ def children_cpu():
 
 
 def run_once(mode, depth, tmp, rep):
-    """(growth-loop wall seconds, steps, cap series, CPU seconds of the whole command)."""
+    """(growth-loop wall s, steps, cap series, sim thread CPU s, whole command CPU s)."""
     cpu0 = children_cpu()
-    wall, steps, series = run_command(mode, depth, tmp, rep)
-    return wall, steps, series, children_cpu() - cpu0
+    wall, steps, series, thread, share = run_command(mode, depth, tmp, rep)
+    return wall, steps, series, thread, children_cpu() - cpu0, share
 
 
 def run_command(mode, depth, tmp, rep):
@@ -128,12 +128,14 @@ def main():
     tmp = tempfile.mkdtemp(prefix="rhizodem_graph_bench_")
     walls = {m: [] for m in MODES}
     cpus = {m: [] for m in MODES}
+    threads = {m: [] for m in MODES}
+    shares = {m: [] for m in MODES}
     steps = None
     reference = None
     for rep in range(a.reps):
         # Each rep starts with another way, so no way always runs first.
         for mode in MODES[rep % 3:] + MODES[:rep % 3]:
-            wall, n, series, cpu = run_once(mode, a.depth, tmp, rep)
+            wall, n, series, thread, cpu, share = run_once(mode, a.depth, tmp, rep)
             if reference is None:
                 reference, steps = series, n
             if series != reference or n != steps:
@@ -141,13 +143,18 @@ def main():
                          "first run (%d vs %d records)" % (mode, rep, len(series), len(reference)))
             walls[mode].append(wall)
             cpus[mode].append(cpu)
-            print("rep %d %-9s %8.2f s  %8.0f steps/s  %8.2f CPU s" % (rep, mode, wall, n / wall, cpu),
+            threads[mode].append(thread)
+            shares[mode].append(share)
+            print("rep %d %-9s %8.2f s  %8.0f steps/s  sim thread %7.2f CPU s  command %7.2f CPU s"
+                  "  publishing %.2f %%" % (rep, mode, wall, n / wall, thread, cpu, 100 * share),
                   flush=True)
     ratios = {m: [g / b for g, b in zip(walls[m], walls["batch"])] for m in MODES[1:]}
     overhead = {m: statistics.median(r) - 1 for m, r in ratios.items()}
     # The least-disturbed run of each way: on a shared machine the minimum is the
     # estimate least affected by other load.
     overhead_min = {m: min(walls[m]) / min(walls["batch"]) - 1 for m in MODES[1:]}
+    thread_ratio = {m: statistics.median(t / b for t, b in zip(threads[m], threads["batch"])) - 1
+                    for m in MODES[1:]}
     result = {
         "date": datetime.datetime.now().isoformat(timespec="seconds"),
         "machine": "%s, %d CPUs, %s" % (platform.processor() or platform.machine(),
@@ -155,7 +162,8 @@ def main():
         "experiment": "reference sample (1500 disks), grow_default.yaml, max_depth %g m" % a.depth,
         "steps": steps, "cap_records": len(reference), "reps": a.reps,
         "wall_seconds": walls, "cpu_seconds": cpus, "ratio_to_batch": ratios,
-        "overhead_median": overhead, "overhead_of_minima": overhead_min,
+        "sim_thread_cpu_seconds": threads, "publishing_share": shares, "overhead_median": overhead,
+        "overhead_of_minima": overhead_min, "sim_thread_cpu_overhead_median": thread_ratio,
     }
     with open(os.path.join(a.out, "graph_overhead.json"), "w") as f:
         json.dump(result, f, indent=1)
@@ -168,25 +176,37 @@ def main():
              "alternate rep by rep, each rep starting with the next one; every run gave the "
              "same cap-force series." %
              (result["experiment"], steps, len(reference)), "",
-             "Wall time is the growth loop's (what a researcher waits for); CPU time is the whole "
-             "command's, all its processes together (master, rosout and roslaunch start-up "
-             "included for the graph), which is what a node-hour on a cluster costs.", "",
-             "| way | growth-loop wall time [s], per rep | median | min | graph / batch: median of per-rep ratios | graph / batch: ratio of minima | CPU time of the command [s], median |",
-             "|---|---|---|---|---|---|---|"]
+             "Wall time is the growth loop's (what a researcher waits for). The simulation "
+             "thread's CPU time (CLOCK_THREAD_CPUTIME_ID over the growth loop: the batch run's "
+             "main thread, soil_sim's worker) is the cost of publishing on the simulation "
+             "itself, and the measure least moved by other load on a shared machine. The "
+             "command's CPU time is all its processes together (master, rosout, roslaunch "
+             "start-up and the recorder included for the graph): what a node-hour costs. "
+             "'Publishing' is the share of soil_sim's growth loop spent building and publishing "
+             "messages and waiting for root_growth's answers, timed inside the loop: the graph's "
+             "own cost on the simulation, measured within each run, so machine noise cancels.", "",
+             "| way | growth-loop wall time [s], per rep | median | min | wall: graph / batch, median of per-rep ratios | wall: ratio of minima | sim thread CPU [s], median | sim thread CPU: graph / batch, median of per-rep ratios | command CPU [s], median | publishing, median share of the loop |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for m in MODES:
         per = ", ".join("%.1f" % w for w in walls[m])
         ratio = "1" if m == "batch" else "%.3f (%+.1f %%)" % (1 + overhead[m], 100 * overhead[m])
         rmin = "1" if m == "batch" else "%.3f (%+.1f %%)" % (1 + overhead_min[m], 100 * overhead_min[m])
-        lines.append("| %s | %s | %.1f | %.1f | %s | %s | %.1f |" % (
+        rthread = "1" if m == "batch" else "%.3f (%+.1f %%)" % (1 + thread_ratio[m],
+                                                                 100 * thread_ratio[m])
+        pub = "–" if m == "batch" else "%.2f %%" % (100 * statistics.median(shares[m]))
+        lines.append("| %s | %s | %.1f | %.1f | %s | %s | %.1f | %s | %.1f | %s |" % (
             m, per, statistics.median(walls[m]), min(walls[m]), ratio, rmin,
-            statistics.median(cpus[m])))
+            statistics.median(threads[m]), rthread, statistics.median(cpus[m]), pub))
     for path in [os.path.join(a.out, "GRAPH_OVERHEAD.md")] + ([a.doc] if a.doc else []):
         with open(path, "w") as f:
             f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
-    print("graph_overhead nodelets=%+.1f%% processes=%+.1f%% (of minima: %+.1f%%, %+.1f%%)" %
+    print("graph_overhead nodelets=%+.1f%% processes=%+.1f%% (wall, of minima: %+.1f%%, %+.1f%%; "
+          "sim thread CPU: %+.1f%%, %+.1f%%; publishing share: %.2f%%, %.2f%%)" %
           (100 * overhead["nodelets"], 100 * overhead["processes"],
-           100 * overhead_min["nodelets"], 100 * overhead_min["processes"]))
+           100 * overhead_min["nodelets"], 100 * overhead_min["processes"],
+           100 * thread_ratio["nodelets"], 100 * thread_ratio["processes"],
+           100 * statistics.median(shares["nodelets"]), 100 * statistics.median(shares["processes"])))
 
 
 if __name__ == "__main__":

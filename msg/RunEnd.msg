@@ -11,3 +11,5 @@ int64 contacts_count
 int64 diagnostics_count
 string summary              # YAML: the batch run's summary.yaml fields
 float64 wall_seconds        # wall-clock time of the growth loop [s] (not part of the run's result)
+float64 cpu_seconds         # CPU time of soil_sim's thread over the growth loop [s]
+float64 graph_seconds       # of wall_seconds, the time spent publishing and waiting for root_growth [s]

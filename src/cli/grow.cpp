@@ -13,6 +13,7 @@
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth.h"
+#include "rhizodem/io/cpu_time.h"
 #include "rhizodem/io/sample_file.h"
 #include "rhizodem/io/scene_yaml.h"
 #include "rhizodem/io/version.h"
@@ -108,6 +109,7 @@ int grow(const Args& args) {
     open_line = tty;
   };
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   GrowthSummary summary;
   try {
     summary = runGrowth(sim, obs, progress);
@@ -119,6 +121,7 @@ int grow(const Args& args) {
     std::fprintf(stderr, "[grow] what was recorded so far is in %s/\n", out.c_str());
     throw;
   }
+  const double cpu = threadCpuSeconds() - cpu0;
   if (open_line) std::fprintf(stderr, "\n");
   obs.on_new_element(sim.stepCount(), sim.root());
   writeFinalState(sim, out);
@@ -128,8 +131,9 @@ int grow(const Args& args) {
   char extra[512];
   std::snprintf(extra, sizeof extra,
                 "dt: %.6g  # s\nsubsteps: %d\nparticles: %zu\nbox_width: %.6g  # m\n"
-                "wall_seconds: %.1f\nsteps_per_second: %.0f\ncode_version: %s\n",
-                sim.dt(), sim.rootSubsteps(), sim.particles().size(), sim.boxWidth(), wall,
+                "wall_seconds: %.1f\ncpu_seconds: %.2f  # of the growth loop's thread\n"
+                "steps_per_second: %.0f\ncode_version: %s\n",
+                sim.dt(), sim.rootSubsteps(), sim.particles().size(), sim.boxWidth(), wall, cpu,
                 summary.steps / wall, codeVersion());
   text += extra;
   std::ofstream(out + "/summary.yaml") << text;

@@ -17,6 +17,7 @@
 #include "rhizodem/SoilDiagnostics.h"
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
+#include "rhizodem/io/cpu_time.h"
 #include "rhizodem/io/sample_file.h"
 #include "rhizodem/io/version.h"
 #include "rhizodem/ros/msg_conversion.h"
@@ -99,6 +100,7 @@ SoilSimNode::SoilSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   run_end_ = nh_.advertise<RunEnd>("run_end", 1, true);
   scene_ = nh_.advertise<std_msgs::String>("run_scene", 1, true);
   command_sub_ = nh_.subscribe("growth_command", 100, &SoilSimNode::onCommand, this);
+  cap_publisher_ = std::thread([this] { publishCaps(); });
   worker_ = std::thread([this] { run(); });
 }
 
@@ -106,6 +108,36 @@ SoilSimNode::~SoilSimNode() {
   stop_ = true;
   answered_.notify_all();
   if (worker_.joinable()) worker_.join();
+  {
+    std::lock_guard<std::mutex> lock(cap_mutex_);
+    cap_stop_ = true;
+  }
+  cap_cv_.notify_all();
+  if (cap_publisher_.joinable()) cap_publisher_.join();
+}
+
+void SoilSimNode::publishCaps() {
+  std::vector<RootCapForce::Ptr> batch;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(cap_mutex_);
+      cap_cv_.wait_for(lock, std::chrono::milliseconds(5), [this] { return cap_stop_; });
+      batch.swap(cap_queue_);
+      if (batch.empty() && cap_stop_) return;
+    }
+    for (const RootCapForce::Ptr& m : batch) cap_.publish(m);
+    {
+      std::lock_guard<std::mutex> lock(cap_mutex_);
+      caps_sent_ += static_cast<std::int64_t>(batch.size());
+    }
+    cap_cv_.notify_all();
+    batch.clear();
+  }
+}
+
+void SoilSimNode::flushCaps() {
+  std::unique_lock<std::mutex> lock(cap_mutex_);
+  cap_cv_.wait_for(lock, std::chrono::seconds(30), [this] { return caps_sent_ >= n_cap_ || cap_stop_; });
 }
 
 bool SoilSimNode::waitForPeers() {
@@ -130,6 +162,7 @@ bool SoilSimNode::waitForPeers() {
 }
 
 GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
+  const double t0 = wallNow();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     awaiting_ = r.step;
@@ -151,6 +184,7 @@ GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
   }
   GrowthCommand c = *command_;
   awaiting_ = -1;
+  graph_seconds_ += wallNow() - t0;
   return c;
 }
 
@@ -180,14 +214,21 @@ void SoilSimNode::publishSnapshot(std::int64_t step, bool everything) {
 
 void SoilSimNode::onCap(const CapForce& c) {
   if (stop_ || !ros::ok()) throw Interrupted{};
+  const double t0 = wallNow();
   const ros::Time t = simTime(c.step, sim_->dt());
   if (c.step % opt_.clock_interval == 0) {
     rosgraph_msgs::Clock clock;
     clock.clock = t;
     clock_.publish(clock);
   }
-  put(cap_, toMsg(c, t), n_cap_);
+  {
+    auto m = boost::make_shared<RootCapForce>(toMsg(c, t));
+    std::lock_guard<std::mutex> lock(cap_mutex_);
+    cap_queue_.push_back(std::move(m));
+    ++n_cap_;
+  }
   publishSnapshot(c.step, false);
+  graph_seconds_ += wallNow() - t0;
 }
 
 void SoilSimNode::progress(const GrowthProgress& p) {
@@ -227,7 +268,7 @@ void SoilSimNode::run() {
     obs.on_new_element = [this](std::int64_t step, const Root& r) {
       put(root_state_, toMsg(r, step, simTime(step, sim_->dt())), n_root_);
     };
-    const double t0 = wallNow();
+    const double t0 = wallNow(), cpu0 = threadCpuSeconds();
     const GrowthSummary s =
         runGrowth(sim, obs, [this](const GrowthProgress& p) { progress(p); });
     publishSnapshot(sim.stepCount(), true);
@@ -239,6 +280,7 @@ void SoilSimNode::run() {
     status = "done";
     reason = s.stop_reason;
     wall_seconds_ = wallNow() - t0;
+    cpu_seconds_ = threadCpuSeconds() - cpu0;
     ROS_INFO("soil_sim: run done (%s) after %ld steps in %.1f s wall: <F> = %.4g <m>g",
              reason.c_str(), static_cast<long>(s.steps), wall_seconds_, s.mean_f / mg_);
   } catch (const Interrupted&) {
@@ -254,6 +296,7 @@ void SoilSimNode::run() {
 
 void SoilSimNode::finish(const std::string& status, const std::string& reason,
                          const std::string& summary) {
+  flushCaps();
   RunEnd end;
   end.header.stamp = simTime(sim_->stepCount(), sim_->dt());
   end.step = sim_->stepCount();
@@ -266,6 +309,8 @@ void SoilSimNode::finish(const std::string& status, const std::string& reason,
   end.diagnostics_count = n_diag_;
   end.summary = summary;
   end.wall_seconds = wall_seconds_;
+  end.cpu_seconds = cpu_seconds_;
+  end.graph_seconds = graph_seconds_;
   run_end_.publish(end);
   if (status == "interrupted") return;
   // The recorder unsubscribes once it holds everything; wait for that.

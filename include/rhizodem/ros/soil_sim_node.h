@@ -15,7 +15,9 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <vector>
 
+#include "rhizodem/RootCapForce.h"
 #include "rhizodem/RootGrowthCommand.h"
 #include "rhizodem/core/growth.h"
 #include "rhizodem/ros/experiment_params.h"
@@ -52,6 +54,11 @@ class SoilSimNode {
   void publishSnapshot(std::int64_t step, bool everything);
   void progress(const GrowthProgress& p);
   void finish(const std::string& status, const std::string& reason, const std::string& summary);
+  // The cap-force records go out from a publisher thread in batches: a
+  // publish wakes the subscriber's thread, and at one record every few
+  // steps that cost the simulation thread ~5 % when done inline.
+  void publishCaps();
+  void flushCaps();
 
   ros::NodeHandle nh_, pnh_;
   SoilSimOptions opt_;
@@ -62,14 +69,22 @@ class SoilSimNode {
   ros::Subscriber command_sub_;
   std::int64_t n_cap_ = 0, n_root_ = 0, n_particles_ = 0, n_contacts_ = 0, n_diag_ = 0;
   double last_progress_ = -1e300;
-  double wall_seconds_ = 0;
+  double wall_seconds_ = 0, cpu_seconds_ = 0;
+  double graph_seconds_ = 0;  // publishing and waiting for root_growth, inside the loop
 
   std::mutex mutex_;
   std::condition_variable answered_;
   std::int64_t awaiting_ = -1;
   std::optional<GrowthCommand> command_;
 
+  std::mutex cap_mutex_;
+  std::condition_variable cap_cv_;
+  std::vector<RootCapForce::Ptr> cap_queue_;
+  std::int64_t caps_sent_ = 0;
+  bool cap_stop_ = false;
+
   std::atomic<bool> stop_{false}, failed_{false};
+  std::thread cap_publisher_;
   std::thread worker_;
 };
 
