@@ -5,7 +5,7 @@ add_library(rhizodem_viz
   src/ros/marker_node.cpp
 )
 target_include_directories(rhizodem_viz PUBLIC ${visualization_msgs_INCLUDE_DIRS})
-target_link_libraries(rhizodem_viz PUBLIC rhizodem_ros ${visualization_msgs_LIBRARIES})
+target_link_libraries(rhizodem_viz PUBLIC rhizodem_nodes ${visualization_msgs_LIBRARIES})
 add_dependencies(rhizodem_viz ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 set_target_properties(rhizodem_viz PROPERTIES
   ARCHIVE_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}

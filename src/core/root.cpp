@@ -77,11 +77,15 @@ void Root::check(const GrowthCommand& c, std::size_t joints) const {
   }
 }
 
-void Root::apply(const GrowthCommand& c) {
-  check(c, bodies.size() - 1);
+void Root::adopt(const GrowthCommand& c) {
   u_g_ = c.growth_rate;
   rest = c.rest;
   stiffness_ = c.stiffness;
+}
+
+void Root::apply(const GrowthCommand& c) {
+  check(c, bodies.size() - 1);
+  adopt(c);
 }
 
 bool Root::elongate(double dt) {
@@ -119,9 +123,7 @@ void Root::mature(const GrowthCommand& c) {
   n.f_slow.setZero();
   n.t_slow = 0;
   bodies.push_back(n);
-  u_g_ = c.growth_rate;
-  rest = c.rest;
-  stiffness_ = c.stiffness;
+  adopt(c);
 }
 
 bool Root::grow(double dt) {

@@ -1,7 +1,5 @@
 #include "rhizodem/ros/params.h"
 
-#include <xmlrpcpp/XmlRpcValue.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -9,14 +7,6 @@
 
 namespace rhizodem {
 namespace {
-
-std::string shown(XmlRpc::XmlRpcValue v) {
-  switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeString: return "'" + static_cast<std::string>(v) + "'";
-    case XmlRpc::XmlRpcValue::TypeBoolean: return static_cast<bool>(v) ? "true" : "false";
-    default: return v.toXml();
-  }
-}
 
 std::string num(double v) {
   std::ostringstream os;
@@ -27,6 +17,16 @@ std::string num(double v) {
 
 }  // namespace
 
+std::string paramText(XmlRpc::XmlRpcValue v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeString: return "'" + static_cast<std::string>(v) + "'";
+    case XmlRpc::XmlRpcValue::TypeBoolean: return static_cast<bool>(v) ? "true" : "false";
+    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble: return num(static_cast<double>(v));
+    default: return "'" + v.toXml() + "'";
+  }
+}
+
 std::string ParamReader::name(const std::string& key) const {
   return pnh_.getNamespace() + "/" + key;
 }
@@ -36,17 +36,19 @@ void ParamReader::fail(const std::string& key, const std::string& what) const {
 }
 
 double ParamReader::number(const std::string& key, double def, double lo, double hi,
-                           const std::string& unit) {
+                           const std::string& unit, bool above_lo) {
   read_.push_back(key);
+  const std::string range =
+      (above_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]" + (unit.empty() ? "" : " " + unit);
   double v = def;
   XmlRpc::XmlRpcValue x;
   if (pnh_.getParam(key, x)) {
     if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) v = static_cast<double>(x);
     else if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) v = static_cast<int>(x);
-    else fail(key, "= " + shown(x) + ": expected a number in [" + num(lo) + ", " + num(hi) + "] " + unit);
+    else fail(key, "= " + paramText(x) + ": expected a number in " + range);
   }
-  if (!std::isfinite(v) || v < lo || v > hi)
-    fail(key, "= " + num(v) + ": allowed [" + num(lo) + ", " + num(hi) + "] " + unit);
+  if (!std::isfinite(v) || v < lo || (above_lo && v == lo) || v > hi)
+    fail(key, "= " + num(v) + ": allowed " + range);
   record_.push_back(key + ": " + num(v));
   return v;
 }
@@ -66,7 +68,7 @@ int ParamReader::integer(const std::string& key, int def, int lo, int hi) {
   XmlRpc::XmlRpcValue x;
   if (pnh_.getParam(key, x)) {
     if (x.getType() != XmlRpc::XmlRpcValue::TypeInt)
-      fail(key, "= " + shown(x) + ": expected an integer in [" + std::to_string(lo) + ", " +
+      fail(key, "= " + paramText(x) + ": expected an integer in [" + std::to_string(lo) + ", " +
                     std::to_string(hi) + "]");
     v = static_cast<int>(x);
   }
@@ -83,7 +85,7 @@ bool ParamReader::flag(const std::string& key, bool def) {
   XmlRpc::XmlRpcValue x;
   if (pnh_.getParam(key, x)) {
     if (x.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
-      fail(key, "= " + shown(x) + ": expected true or false");
+      fail(key, "= " + paramText(x) + ": expected true or false");
     v = static_cast<bool>(x);
   }
   record_.push_back(key + ": " + (v ? "true" : "false"));
@@ -95,7 +97,7 @@ std::string ParamReader::text(const std::string& key, const std::string& def, bo
   std::string v = def;
   XmlRpc::XmlRpcValue x;
   if (pnh_.getParam(key, x)) {
-    if (x.getType() != XmlRpc::XmlRpcValue::TypeString) fail(key, "= " + shown(x) + ": expected a string");
+    if (x.getType() != XmlRpc::XmlRpcValue::TypeString) fail(key, "= " + paramText(x) + ": expected a string");
     v = static_cast<std::string>(x);
   }
   if (required && v.empty()) fail(key, "is required (not set or empty)");

@@ -30,21 +30,6 @@ ros::Time stampOf(const M& m, ros::Time fallback) {
   return fallback;
 }
 
-std::string scalar(XmlRpc::XmlRpcValue v) {
-  switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeString: return "'" + static_cast<std::string>(v) + "'";
-    case XmlRpc::XmlRpcValue::TypeBoolean: return static_cast<bool>(v) ? "true" : "false";
-    case XmlRpc::XmlRpcValue::TypeInt: return std::to_string(static_cast<int>(v));
-    case XmlRpc::XmlRpcValue::TypeDouble: {
-      std::ostringstream os;
-      os.precision(17);
-      os << static_cast<double>(v);
-      return os.str();
-    }
-    default: return "'" + v.toXml() + "'";
-  }
-}
-
 }  // namespace
 
 RecorderNode::RecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -75,8 +60,7 @@ RecorderNode::RecorderNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   open_ = true;
   writeParams(params.record());
 
-  topics_ = {{"cap_force"}, {"root_state"}, {"particles"}, {"contacts"},
-             {"diagnostics"}, {"growth_request"}, {"growth_command"}, {"run_scene"}};
+  topics_.resize(kScene + 1);  // each record() below names its slot
   record<RootCapForce>("cap_force", kCap);
   record<RootState>("root_state", kRootState);
   record<ParticleStates>("particles", kParticles);
@@ -122,7 +106,7 @@ void RecorderNode::writeParams(const std::vector<std::string>& own) {
   for (const std::string& n : names) {
     if (n == "/run_id" || n.rfind("/roslaunch/", 0) == 0) continue;
     XmlRpc::XmlRpcValue v;
-    if (ros::param::get(n, v)) os << "  " << n << ": " << scalar(v) << "\n";
+    if (ros::param::get(n, v)) os << "  " << n << ": " << paramText(v) << "\n";
   }
   os << "recorder:\n";
   for (const std::string& line : own) os << "  " << line << "\n";

@@ -102,7 +102,9 @@ class Root {
 
  private:
   void setMassFromLength(RootBody& b, double length) const;
+  // ConfigError unless `c` fits a root of `joints` joints (see apply).
   void check(const GrowthCommand& c, std::size_t joints) const;
+  void adopt(const GrowthCommand& c);
 
   RootOptions opt_;
   bool rigid_;

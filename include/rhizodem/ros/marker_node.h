@@ -14,7 +14,7 @@ namespace rhizodem {
 class MarkerNode {
  public:
   // Reads and checks the private parameters first: a bad or unknown one
-  // throws ConfigError naming it, its value and the allowed range.
+  // throws ParamError naming it, its value and the allowed range.
   MarkerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:

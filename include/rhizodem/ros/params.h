@@ -5,6 +5,7 @@
 #pragma once
 
 #include <ros/node_handle.h>
+#include <xmlrpcpp/XmlRpcValue.h>
 
 #include <optional>
 #include <stdexcept>
@@ -17,11 +18,16 @@ struct ParamError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A parameter value as the user wrote it: 'text', true, 42, 0.25 (17 digits).
+std::string paramText(XmlRpc::XmlRpcValue v);
+
 class ParamReader {
  public:
   explicit ParamReader(const ros::NodeHandle& pnh) : pnh_(pnh) {}
 
-  double number(const std::string& key, double def, double lo, double hi, const std::string& unit);
+  // In [lo, hi], or in (lo, hi] with `above_lo` (hi may be infinity).
+  double number(const std::string& key, double def, double lo, double hi, const std::string& unit,
+                bool above_lo = false);
   // Unset: nothing (the scene file's value stays).
   std::optional<double> optionalNumber(const std::string& key, double lo, double hi,
                                        const std::string& unit);
