@@ -34,3 +34,15 @@ roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
 find_package(rostest REQUIRED)
 add_rostest(test/graph_rates.test DEPENDENCIES soil_sim root_growth recorder rhizodem_nodelets)
 add_rostest(test/graph_run.test DEPENDENCIES soil_sim root_growth recorder rhizodem_nodelets rhizodem_cli)
+
+# Python tests: every test/py/test_*.py file is one suite, run by
+# test/py/junit_runner.py (JUnit XML for catkin_test_results) with Debian's
+# python, scripts/ on sys.path, and the built CLI in RHIZODEM_CLI.
+file(GLOB RHIZODEM_PYTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/py/test_*.py)
+foreach(py ${RHIZODEM_PYTESTS})
+  get_filename_component(name ${py} NAME_WE)
+  set(result ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${name}.xml)
+  catkin_run_tests_target("pytest" ${name} "pytest-${name}.xml"
+    COMMAND "env PATH=/usr/bin:/bin:/usr/sbin:/sbin:/usr/local/bin RHIZODEM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} RHIZODEM_CLI=$<TARGET_FILE:rhizodem_cli> RHIZODEM_DEVEL_LIB=${CATKIN_DEVEL_PREFIX}/lib /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/py/junit_runner.py ${py} ${result}"
+    DEPENDENCIES rhizodem_cli soil_sim root_growth recorder rhizodem_nodelets markers)
+endforeach()

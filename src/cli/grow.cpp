@@ -1,5 +1,5 @@
 // grow: one root (or penetrometer) run through a prepared sample, written as
-// CSV files: the cap-force series, the root's shape at every new element,
+// CSV files: the effective scene, the cap-force series, the root's shape at every new element,
 // the final particles and root, and a summary.
 #include <unistd.h>
 
@@ -64,6 +64,9 @@ int grow(const Args& args) {
   sim.adoptRunScene(run);
   sim.addRoot(run.kind == SceneKind::Penetrometer);
   std::filesystem::create_directories(out);
+  // The effective scene (file, overrides and defaults together), every key.
+  std::ofstream(out + "/scene.yaml") << "# effective scene of " << scene_path << " with its overrides\n"
+                                      << sceneToYaml(run);
 
   const double tg = sim.relaxationTime(), mg = sim.particles().meanMass() * sim.scene().gravity;
   const Root& root = sim.root();
@@ -137,7 +140,7 @@ int grow(const Args& args) {
                 summary.steps / wall, codeVersion());
   text += extra;
   std::ofstream(out + "/summary.yaml") << text;
-  std::printf("%s# outputs in %s/: cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",
+  std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",
               text.c_str(), out.c_str());
   return 0;
 }
