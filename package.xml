@@ -26,6 +26,12 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <!-- Debian splits visualization_msgs into C++ (libvisualization-msgs-dev) and Python
+       (python3-visualization-msgs); the markers rostest imports the Python side. The
+       Debian packages the front end installs: scripts/deb_packages.txt. -->
+  <test_depend>python3-visualization-msgs</test_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
