@@ -1,0 +1,157 @@
+"""Engines that run a sweep's runs, each `sweep.py run-one DIR i` (existing tools only):
+local (a process pool), parallel (GNU parallel) and slurm (an sbatch job array)."""
+import concurrent.futures
+import os
+import shutil
+import subprocess
+import sys
+import threading
+import time
+
+from study.progress import Progress
+from study.spec import SpecError
+
+SWEEP = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "sweep.py")
+PY = "/usr/bin/python3"
+STATE_DIR = os.environ.get("RHIZODEM_SLURM_DIR", "/tmp/rhizodem-slurm")
+
+
+def run_one_cmd(out_dir, index):
+    return [PY, SWEEP, "run-one", os.path.abspath(out_dir), str(index)]
+
+
+def watch(progress, stop, period):
+    while not stop.wait(period):
+        progress.poll()
+
+
+def run_local(plan, out_dir, indices, jobs, poll=2.0):
+    prog = Progress(plan, out_dir, indices)
+    prog.poll(force=True)
+    stop = threading.Event()
+    t = threading.Thread(target=watch, args=(prog, stop, poll), daemon=True)
+    t.start()
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(lambda i: subprocess.call(run_one_cmd(out_dir, i), stdin=subprocess.DEVNULL),
+                      indices))
+    stop.set()
+    t.join()
+    prog.poll(force=True)
+
+
+def run_parallel(plan, out_dir, indices, jobs, poll=2.0):
+    if not shutil.which("parallel"):
+        raise SpecError("--engine parallel: GNU parallel is not installed (Debian package 'parallel'); "
+                        "allowed engines here: local")
+    joblog = os.path.join(os.path.abspath(out_dir), "parallel.joblog")
+    cmd = ["parallel", "-j", str(jobs), "--joblog", joblog, "--line-buffer"]
+    cmd += run_one_cmd(out_dir, "{}") + [":::"] + [str(i) for i in indices]
+    print("[sweep] %s" % " ".join(cmd[:8] + ["..."]), flush=True)
+    prog = Progress(plan, out_dir, indices)
+    prog.poll(force=True)
+    proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL)
+    while proc.poll() is None:
+        time.sleep(poll)
+        prog.poll()
+    prog.poll(force=True)
+    if proc.returncode not in range(0, 101):  # parallel exits with the number of failed jobs
+        print("[sweep] GNU parallel ended with status %d (joblog %s)" % (proc.returncode, joblog),
+              file=sys.stderr)
+
+
+# -- slurm ----------------------------------------------------------------------------
+def slurm_env():
+    """SLURM_CONF from the environment, else our one-node cluster's config when it is up."""
+    env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
+    if not shutil.which("sbatch", path=env["PATH"]):
+        raise SpecError("--engine slurm: sbatch not found (Debian package 'slurm-wlm'); allowed "
+                        "engines here: local, parallel")
+    if env.get("SLURM_CONF"):
+        return env
+    ours = os.path.join(STATE_DIR, "slurm.conf")
+    if os.path.exists(ours) and cluster_up():
+        env["SLURM_CONF"] = ours
+    elif not os.path.exists("/etc/slurm/slurm.conf"):
+        raise SpecError("--engine slurm: SLURM_CONF is not set, there is no /etc/slurm/slurm.conf and "
+                        "the one-node cluster is down: start it with `scripts/rhizodem cluster up`")
+    return env
+
+
+def cluster_up():
+    try:
+        with open(os.path.join(STATE_DIR, "slurmctld.pid")) as f:
+            os.kill(int(f.read().strip()), 0)
+        return True
+    except (OSError, ValueError):
+        return False
+
+
+def write_scripts(plan, out_dir):
+    sdir = os.path.join(os.path.abspath(out_dir), "slurm")
+    os.makedirs(sdir, exist_ok=True)
+    head = "#!/bin/bash\n# written by sweep.py for sweep %s\nexport PATH=/usr/bin:$PATH\n" % plan["sweep"]
+    run = os.path.join(sdir, "run.sbatch")
+    with open(run, "w") as f:
+        f.write(head + 'exec %s %s run-one "%s" "$SLURM_ARRAY_TASK_ID"\n'
+                % (PY, SWEEP, os.path.abspath(out_dir)))
+    ana = os.path.join(sdir, "analyze.sbatch")
+    out = os.path.abspath(out_dir)
+    with open(ana, "w") as f:
+        f.write(head + 'rm -f "%s/analysis.exit"\n%s %s/scripts/analyze.py "%s"\necho $? > "%s/analysis.exit"\n'
+                % (out, PY, plan["repo"], out, out))
+    return sdir, run, ana
+
+
+def sbatch(args, env):
+    p = subprocess.run(["sbatch", "--parsable"] + args, env=env, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SpecError("sbatch %s failed (exit %d): %s" % (" ".join(args), p.returncode, p.stderr.strip()))
+    return p.stdout.strip().split(";")[0]
+
+
+def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
+    env = slurm_env()
+    sdir, run, ana = write_scripts(plan, out_dir)
+    array = ",".join(str(i) for i in indices) + ("%%%d" % throttle if throttle else "")
+    name = "sweep-" + plan["sweep"]
+    common = ["--chdir", plan["repo"], "--cpus-per-task", "1"]
+    job = sbatch(common + ["--job-name", name, "--array", array,
+                           "--output", os.path.join(sdir, "task-%a.out"), run], env)
+    ajob = sbatch(common + ["--job-name", name + "-analyze", "--dependency", "afterany:" + job,
+                            "--output", os.path.join(sdir, "analyze.out"), ana], env)
+    print("[sweep] slurm: array job %s (%d tasks, --array=%s), analysis job %s (afterany:%s)"
+          % (job, len(indices), array, ajob, job), flush=True)
+    print("[sweep] slurm: task logs in %s; SLURM_CONF=%s" % (sdir, env.get("SLURM_CONF", "(default)")),
+          flush=True)
+    if not wait:
+        print("[sweep] slurm: not waiting (--wait polls squeue and the status files)", flush=True)
+        return False
+    prog = Progress(plan, out_dir, indices)
+    prog.poll(force=True)
+    while in_queue(job, env):
+        time.sleep(poll)
+        prog.poll()
+    prog.poll(force=True)
+    while in_queue(ajob, env):
+        time.sleep(poll)
+    code = read_text(os.path.join(os.path.abspath(out_dir), "analysis.exit"))
+    print("[sweep] slurm: analysis job %s ended, exit status %s (log %s)"
+          % (ajob, code or "unknown", os.path.join(sdir, "analyze.out")), flush=True)
+    return True
+
+
+def in_queue(job, env):
+    p = subprocess.run(["squeue", "-h", "-j", job, "-o", "%i %T"], env=env, capture_output=True, text=True)
+    if p.returncode != 0:
+        if "Invalid job id" in p.stderr:
+            return False
+        raise SpecError("squeue -j %s failed (exit %d): %s" % (job, p.returncode, p.stderr.strip()))
+    return bool(p.stdout.strip())
+
+
+def read_text(path):
+    try:
+        with open(path) as f:
+            return f.read().strip()
+    except OSError:
+        return None

@@ -1,0 +1,78 @@
+"""Progress of a sweep from its status files, and the final report."""
+import os
+import sys
+import time
+
+from study import plan as plan_mod
+
+
+def fmt_seconds(s):
+    s = int(round(s))
+    if s >= 3600:
+        return "%dh%02dm" % (s // 3600, s % 3600 // 60)
+    return "%dm%02ds" % (s // 60, s % 60) if s >= 60 else "%ds" % s
+
+
+class Progress:
+    """Counts the runs of this session (indices) from their status files; prints a line
+    `[sweep] progress: D/T done, F failed, R left, ETA ...` when a count changes, or
+    every `every` seconds."""
+
+    def __init__(self, plan, out_dir, indices, every=30.0, stream=sys.stdout):
+        self.plan, self.out_dir, self.stream, self.every = plan, out_dir, stream, every
+        self.indices = list(indices)
+        self.total = len(plan["runs"])
+        self.skipped = self.total - len(self.indices)  # done before this session
+        self.t0 = time.monotonic()
+        self.last_line, self.last_time = None, 0.0
+
+    def counts(self):
+        done = failed = 0
+        for i in self.indices:
+            st = plan_mod.read_status(plan_mod.run_dir(self.out_dir, self.plan["runs"][i]))
+            if st == "done":
+                done += 1
+            elif st:
+                failed += 1
+        return done, failed
+
+    def line(self):
+        done, failed = self.counts()
+        finished, left = done + failed, len(self.indices) - done - failed
+        elapsed = time.monotonic() - self.t0
+        if left == 0:
+            eta = "finished in %s" % fmt_seconds(elapsed)
+        elif finished:
+            eta = "ETA %s" % fmt_seconds(elapsed / finished * left)
+        else:
+            eta = "ETA unknown (no run finished yet, %s elapsed)" % fmt_seconds(elapsed)
+        return "[sweep] progress: %d/%d done, %d failed, %d left, %s" % (
+            done + self.skipped, self.total, failed, left, eta), left
+
+    def poll(self, force=False):
+        text, left = self.line()
+        key = text.split(", ETA")[0]
+        now = time.monotonic()
+        if force or key != self.last_line or now - self.last_time >= self.every:
+            print(text, file=self.stream, flush=True)
+            self.last_line, self.last_time = key, now
+        return left
+
+
+def report(plan, out_dir, stream=sys.stdout):
+    """Failed or missing runs with their diagnosis; returns the number of runs not done."""
+    bad = []
+    for e in plan["runs"]:
+        st = plan_mod.read_status(plan_mod.run_dir(out_dir, e))
+        if st != "done":
+            bad.append((e, st or "missing (no status file: not run, or killed before it ended)"))
+    n = len(plan["runs"])
+    print("[sweep] %s: %d runs, %d done, %d not done (outputs in %s)"
+          % (plan["sweep"], n, n - len(bad), len(bad), os.path.join(os.path.abspath(out_dir), "runs")),
+          file=stream)
+    for e, st in bad:
+        print("[sweep]   %s (run %d): %s" % (e["run_id"], e["index"], st), file=stream)
+    if bad:
+        print("[sweep] rerun the same command to run the runs that are not done again", file=stream)
+    stream.flush()
+    return len(bad)

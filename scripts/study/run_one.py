@@ -1,0 +1,137 @@
+"""One run of a sweep (`sweep.py run-one DIR INDEX`): run.yaml first, then the batch CLI
+(or the node graph with a plan made by --graph), log.txt, and the status file last.
+
+Exit status: 0 when the run is done (or was done already), else the run's exit code
+(2 a bad point, 3 an unstable run, 128+N killed by signal N).
+"""
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import yaml
+
+from study import plan as plan_mod
+from study import spec as spec_mod
+
+DIAG_RE = re.compile(r"(rhizodem: (error|run stopped)|error:|\[ERROR\]|\[FATAL\]|unstable)")
+
+
+def diagnosis(log_path):
+    """The last diagnostic line of a log (else its last non-empty line)."""
+    try:
+        with open(log_path, errors="replace") as f:
+            lines = [l.strip() for l in f.read().replace("\r", "\n").splitlines() if l.strip()]
+    except OSError:
+        return "(no log)"
+    hits = [l for l in lines if DIAG_RE.search(l)]
+    return (hits or lines or ["(empty log)"])[-1]
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def batch_command(plan, e, rdir):
+    cli = os.environ.get("RHIZODEM_CLI") or plan["cli"]
+    cmd = [cli, "grow", e["scene"], "--sample", e["sample_file"], "-o", rdir, "--quiet"]
+    return cmd + (["--set", e["set_arg"]] if e["set_arg"] else []), None
+
+
+def graph_command(plan, e, rdir):
+    cli = os.environ.get("RHIZODEM_CLI") or plan["cli"]
+    setup = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(cli))), "setup.bash")
+    args = ["sample:=" + e["sample_file"], "scene:=" + e["scene"],
+            "bag:=" + os.path.join(rdir, "run.bag"), "overwrite:=true"]
+    for k, v in e["overrides"].items():
+        if k not in plan_mod.GRAPH_ARGS:
+            raise ValueError("run %s: key %s cannot go through the node graph (experiment.launch "
+                             "takes only %s)" % (e["run_id"], k, ", ".join(plan_mod.GRAPH_ARGS)))
+        args.append("%s:=%s" % (plan_mod.GRAPH_ARGS[k], spec_mod.fmt(v)))
+    port = free_port()
+    env = dict(os.environ, ROS_IP="127.0.0.1", ROS_HOSTNAME="127.0.0.1",
+               ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_LOG_DIR=os.path.join(rdir, "ros_log"),
+               PATH="/usr/bin:" + os.environ.get("PATH", ""), PYENV_VERSION="system")
+    script = 'source "$0" && exec roslaunch -p "$1" rhizodem experiment.launch "${@:2}"'
+    return ["bash", "-c", script, setup, str(port)] + args, env
+
+
+class Child:
+    """The running command, stopped with its process group on SIGTERM/SIGINT (scancel, Ctrl-C)."""
+    proc = None
+    signum = None
+
+    @classmethod
+    def stop(cls, signum, frame):
+        cls.signum = signum
+        if cls.proc and cls.proc.poll() is None:
+            try:
+                os.killpg(cls.proc.pid, signal.SIGTERM)
+            except OSError:
+                pass
+
+
+def run(cmd, env, log, cwd):
+    Child.proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                  env=env, cwd=cwd, start_new_session=True)
+    rc = Child.proc.wait()
+    return 128 - rc if rc < 0 else rc
+
+
+def run_one(out_dir, index):
+    plan = plan_mod.load_plan(out_dir)
+    if not 0 <= index < len(plan["runs"]):
+        print("run-one: index %d out of range: the sweep has runs 0..%d" % (index, len(plan["runs"]) - 1),
+              file=sys.stderr)
+        return 2
+    e = plan["runs"][index]
+    rdir = plan_mod.run_dir(out_dir, e)
+    if plan_mod.read_status(rdir) == "done":
+        print("[sweep] %s: done already" % e["run_id"])
+        return 0
+    os.makedirs(rdir, exist_ok=True)
+    status = os.path.join(rdir, "status")
+    if os.path.exists(status):
+        os.remove(status)
+    meta = {k: e[k] for k in ("run_id", "kind", "sample", "sample_file", "scene", "overrides", "group")}
+    meta["index"] = index
+    meta["engine"] = "graph" if plan["graph"] else "batch"
+    meta["code_version"] = plan["code_version"]
+    mean_d = plan_mod.sample_mean_d(e["sample_file"])
+    if mean_d is not None:
+        meta["mean_d"] = mean_d
+    plan_mod.atomic_write(os.path.join(rdir, "run.yaml"), yaml.safe_dump(meta, sort_keys=False))
+    for s in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(s, Child.stop)
+    log_path = os.path.join(rdir, "log.txt")
+    t0 = time.monotonic()
+    with open(log_path, "w") as log:
+        try:
+            cmd, env = (graph_command if plan["graph"] else batch_command)(plan, e, rdir)
+            log.write("$ %s\n" % " ".join(cmd))
+            log.flush()
+            rc = run(cmd, env, log, plan["repo"])
+            if rc == 0 and plan["graph"] and Child.signum is None:
+                report = [sys.executable, os.path.join(plan["repo"], "scripts", "bag_report.py"),
+                          os.path.join(rdir, "run.bag")]
+                log.write("$ %s\n" % " ".join(report))
+                log.flush()
+                rc = run(report, None, log, plan["repo"])
+        except (OSError, ValueError) as err:
+            log.write("rhizodem: error: cannot run: %s\n" % err)
+            rc = 127
+    if Child.signum is not None:
+        rc = 128 + Child.signum
+        line = "failed %d stopped by signal %d (%s)" % (rc, Child.signum, signal.Signals(Child.signum).name)
+    else:
+        line = "done" if rc == 0 else "failed %d %s" % (rc, diagnosis(log_path))
+    plan_mod.atomic_write(status, line + "\n")
+    print("[sweep] %s: %s (%.1f s)" % (e["run_id"], line, time.monotonic() - t0), flush=True)
+    return rc

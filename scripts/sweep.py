@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""Parameter sweeps of root runs (scripts/rhizodem sweep).
+
+usage: sweep.py SPEC.yaml -o DIR [--engine slurm|parallel|local] [--jobs N] [--dry-run]
+                [--graph] [--throttle K] [--wait]
+       sweep.py run-one DIR INDEX        (one run of a planned sweep; what the engines call)
+
+The spec (scripts/study/spec.py) gives a base scene, samples, fixed overrides and axes;
+the run list is the product of the axes per sample (plus penetrometer runs). Each run is
+one `rhizodem_cli grow ... --quiet` (or, with --graph, one experiment.launch on its own
+loopback master) into DIR/runs/<run_id>/ with run.yaml, log.txt and status. Samples to
+prepare are prepared first, once, into DIR/samples/. Runs whose status is `done` are
+skipped, so the same command resumes a sweep. Engines: local (a pool of N processes),
+parallel (GNU parallel, the default when installed), slurm (a job array of sbatch, then
+the analysis job afterany; returns after submitting unless --wait).
+Exit status: 0 all runs done (slurm without --wait: submitted), 1 a run failed,
+2 a bad spec or option.
+"""
+import argparse
+import concurrent.futures
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study import engines, estimate, plan as plan_mod, progress, run_one  # noqa: E402
+from study.spec import Spec, SpecError  # noqa: E402
+
+
+def positive_int(text):
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if v < 1:
+        raise argparse.ArgumentTypeError("'%s' is not allowed: a whole number >= 1" % text)
+    return v
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog="sweep", description="a parameter sweep of root runs")
+    ap.add_argument("spec", help="the sweep spec (YAML)")
+    ap.add_argument("-o", "--out", required=True, help="output directory of the sweep")
+    ap.add_argument("--engine", choices=("slurm", "parallel", "local"),
+                    help="default: parallel if GNU parallel is installed, else local")
+    ap.add_argument("--jobs", type=positive_int, default=len(os.sched_getaffinity(0)),
+                    help="runs at a time, local and parallel engines (default: the CPUs, %(default)s)")
+    ap.add_argument("--dry-run", action="store_true",
+                    help="print the run list and the estimated core-hours; run nothing")
+    ap.add_argument("--graph", action="store_true",
+                    help="each run through the ROS node graph (experiment.launch), checked by bag_report.py")
+    ap.add_argument("--throttle", type=positive_int,
+                    help="slurm: at most K array tasks at a time (default: no limit)")
+    ap.add_argument("--wait", action="store_true",
+                    help="slurm: wait for the array and the analysis job, showing progress")
+    return ap.parse_args(argv)
+
+
+def check_keys(cli, spec):
+    """Override keys the scene does not know, found with one quick CLI call per scene: the
+    scene and its overrides are read before the sample, so a missing sample shows that the
+    keys were accepted. (Values are checked per run: a bad point fails only its run.)"""
+    by_scene = {}
+    for r in spec.runs:
+        by_scene.setdefault(r.scene, {}).update(r.overrides)
+    for scene, over in by_scene.items():
+        if not over:
+            continue
+        with tempfile.TemporaryDirectory(prefix="rhizodem-keys-") as tmp:
+            cmd = [cli, "grow", scene, "--sample", os.path.join(tmp, "none.sample"), "-o",
+                   os.path.join(tmp, "out"), "--quiet", "--set", ",".join("%s=1" % k for k in over)]
+            p = subprocess.run(cmd, capture_output=True, text=True)
+        marker = "override of unknown key '"
+        if marker in p.stderr:
+            key = p.stderr.split(marker, 1)[1].split("'", 1)[0]
+            raise SpecError("%s: key '%s' is not a key of the scene %s (%s: %s); allowed: the scene "
+                            "keys of README.md, 'Scene files' (root.*, time.*, neighbor.*, diagnostics.*)"
+                            % (spec.path, key, scene, os.path.basename(cli), p.stderr.strip().splitlines()[-1]))
+
+
+def prepare_samples(plan, out_dir, jobs):
+    """Prepare the samples that are missing; the runs of a sample that fails get its diagnosis."""
+    todo = [s for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])]
+    if not todo:
+        return set()
+    os.makedirs(os.path.join(out_dir, "samples"), exist_ok=True)
+
+    def prep(s):
+        log = s["file"][:-len(".sample")] + ".log"
+        print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], s["prepare"], log), flush=True)
+        with open(log, "w") as f:
+            rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--quiet"],
+                                 stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        return s, rc, log
+
+    failed = set()
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for s, rc, log in pool.map(prep, todo):
+            if rc == 0 and os.path.exists(s["file"]):
+                continue
+            why = "sample %s could not be prepared (exit %d, log %s): %s" % (
+                s["name"], rc, log, run_one.diagnosis(log))
+            print("[sweep] " + why, file=sys.stderr)
+            failed.add(s["name"])
+            for e in plan["runs"]:
+                if e["sample"] == s["name"]:
+                    rdir = plan_mod.run_dir(out_dir, e)
+                    os.makedirs(rdir, exist_ok=True)
+                    plan_mod.atomic_write(os.path.join(rdir, "status"), "failed %d %s\n" % (rc or 1, why))
+    return failed
+
+
+def main(argv):
+    if argv and argv[0] == "run-one":
+        if len(argv) != 3 or not argv[2].isdigit():
+            print("usage: sweep.py run-one DIR INDEX", file=sys.stderr)
+            return 2
+        return run_one.run_one(argv[1], int(argv[2]))
+    a = parse_args(argv)
+    engine = a.engine or ("parallel" if shutil.which("parallel") else "local")
+    spec = Spec(a.spec)
+    if a.graph:
+        bad = plan_mod.graph_refusals(spec)
+        if bad:
+            raise SpecError("%s: --graph: key %s cannot be swept through the node graph; allowed: the "
+                            "keys experiment.launch exposes: %s" % (a.spec, ", ".join(bad),
+                                                                     ", ".join(plan_mod.GRAPH_ARGS)))
+    cli = plan_mod.default_cli()
+    if not os.access(cli, os.X_OK):
+        if not a.dry_run:
+            raise SpecError("rhizodem_cli not found at %s (set RHIZODEM_CLI, or build with "
+                            "`scripts/rhizodem build`)" % cli)
+    else:
+        check_keys(cli, spec)
+    out_dir = os.path.abspath(a.out)
+    plan = plan_mod.make_plan(spec, out_dir, cli, a.graph)
+    if a.dry_run:
+        print("[sweep] %s: dry run, engine %s, output %s" % (spec.name, engine, out_dir))
+        estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))
+        return 0
+    plan_mod.write_plan(spec, plan, out_dir)
+    unprepared = prepare_samples(plan, out_dir, a.jobs)
+    todo = [i for i in plan_mod.pending(plan, out_dir)
+            if plan["runs"][i]["sample"] not in unprepared]
+    n = len(plan["runs"])
+    print("[sweep] %s: %d runs, %d done already, %d to run (engine %s%s)" % (
+        spec.name, n, n - len(plan_mod.pending(plan, out_dir)), len(todo), engine,
+        ", %d jobs" % a.jobs if engine != "slurm" else ""), flush=True)
+    if todo:
+        if engine == "local":
+            engines.run_local(plan, out_dir, todo, a.jobs)
+        elif engine == "parallel":
+            engines.run_parallel(plan, out_dir, todo, a.jobs)
+        elif not engines.run_slurm(plan, out_dir, todo, a.throttle, a.wait):
+            return 0
+    return 1 if progress.report(plan, out_dir) else 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except SpecError as e:
+        print("sweep: error: %s" % e, file=sys.stderr)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        print("sweep: interrupted; rerun the same command to go on", file=sys.stderr)
+        sys.exit(130)
