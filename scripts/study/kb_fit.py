@@ -1,0 +1,115 @@
+"""<F>(K_b) per sample: points over seeds and the fit <F> = F0 + (H - F0)(1 - exp(-a' K_b)).
+
+The points are the mean and the standard deviation over the seed positions of each
+K_b value; the fit weights each by sigma = std/sqrt(n) (absolute_sigma: the errors of
+the parameters follow from those sigmas, and chi2/dof says whether the model and the
+sigmas agree). When a K_b value has a single run or no spread, no honest sigma exists:
+the fit is then unweighted and its errors are scaled by the residuals' scatter.
+"""
+import numpy as np
+from scipy.optimize import curve_fit
+
+from study.stats import mean_sem
+
+
+def mean_force_model(kb, f0, h, a_prime):
+    return f0 + (h - f0) * (1.0 - np.exp(-a_prime * kb))
+
+
+def fit_curve(f, x, y, sigma, starts, bounds):
+    """curve_fit from several starting points, the lowest chi2 kept.
+    sigma None: unweighted, errors scaled by the residuals. Returns (p, cov, chi2)."""
+    best = None
+    for p0 in starts:
+        try:
+            p, cov = curve_fit(f, x, y, p0=p0, sigma=sigma, absolute_sigma=sigma is not None,
+                               bounds=bounds, maxfev=20000)
+        except (RuntimeError, ValueError):
+            continue
+        r = (y - f(x, *p)) / (sigma if sigma is not None else 1.0)
+        chi2 = float(np.sum(r * r))
+        if best is None or chi2 < best[2]:
+            best = (p, cov, chi2)
+    return best
+
+
+def kb_points(runs):
+    """[{kb, mean_mg, std_mg, n, runs}] over seeds, sorted by K_b, from runs with stats."""
+    by_kb = {}
+    for r in runs:
+        kb = r.value("root.kb")
+        if kb is not None:
+            by_kb.setdefault(kb, []).append(r)
+    pts = []
+    for kb in sorted(by_kb):
+        m, s, n = mean_sem([r.stats["mean_mg"] for r in by_kb[kb]])
+        pts.append({"kb": kb, "mean_mg": m, "std_mg": s, "n": n,
+                    "runs": [r.run_id for r in by_kb[kb]]})
+    return pts
+
+
+def fit_kb(kb, mean, std, n, min_points=4):
+    """Fit of the model to the points; a dict (parameters, errors, chi2) or a 'note'."""
+    kb, mean, std, n = (np.asarray(v, dtype=float) for v in (kb, mean, std, n))
+    out = {"points": int(len(kb))}
+    if len(kb) < min_points:
+        out["note"] = ("too few K_b values to fit F0, H and a' (%d, need at least %d)"
+                       % (len(kb), min_points))
+        return out
+    weighted = bool(np.all(n >= 2) and np.all(std > 0))
+    sigma = std / np.sqrt(n) if weighted else None
+    scale = max(float(np.median(kb)), 1e-12)
+    starts = [(mean[0], mean[-1], a / scale) for a in np.logspace(-2, 2, 9)]
+    best = fit_curve(mean_force_model, kb, mean, sigma, starts,
+                     ([-np.inf, -np.inf, 0.0], [np.inf, np.inf, np.inf]))
+    if best is None:
+        out["note"] = "the fit did not converge"
+        return out
+    p, cov, chi2 = best
+    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(3, np.nan)
+    dof = len(kb) - 3
+    out.update(F0=float(p[0]), H=float(p[1]), a_prime=float(p[2]), F0_err=float(err[0]),
+               H_err=float(err[1]), a_prime_err=float(err[2]), chi2=chi2, dof=dof,
+               weighted=weighted)
+    if not weighted:
+        out["weighting"] = "unweighted (a K_b value with one run or no spread); errors from the scatter"
+    return out
+
+
+def hardness(pen_runs):
+    """H as mean +- std of the penetrometer runs' <F> (in <m>g), or None."""
+    if not pen_runs:
+        return None
+    m, s, n = mean_sem([r.stats["mean_mg"] for r in pen_runs])
+    return {"H_mg": m, "H_std_mg": s, "n": n, "runs": [r.run_id for r in pen_runs]}
+
+
+def same(a, b):
+    """Equal scene values (None only equals None)."""
+    return a == b if a is None or b is None else bool(np.isclose(a, b, rtol=1e-9, atol=0))
+
+
+def series_key(run):
+    """Runs of one <F>(K_b) curve: same sample and same group values except K_b."""
+    items = tuple(sorted((str(k), v) for k, v in run.group.items()
+                         if k not in ("root.kb", "sample")))
+    return (run.sample, items)
+
+
+def kb_study(grow_runs, pen_runs):
+    """{series_key: {points, fit, H_measured, mg, mean_d}} for every curve."""
+    curves = {}
+    for r in grow_runs:
+        curves.setdefault(series_key(r), []).append(r)
+    out = {}
+    for key, runs in curves.items():
+        pts = kb_points(runs)
+        fit = fit_kb([p["kb"] for p in pts], [p["mean_mg"] for p in pts],
+                     [p["std_mg"] for p in pts], [p["n"] for p in pts])
+        s = runs[0].value("root.gap_ratio")
+        match = [p for p in pen_runs if p.sample == key[0] and same(p.value("root.gap_ratio"), s)]
+        mgs = [r.series.mg for r in runs if r.series.mg]
+        out[key] = {"points": pts, "fit": fit, "H_measured": hardness(match),
+                    "mg": float(np.median(mgs)) if mgs else None,
+                    "mean_d": float(np.median([r.series.mean_d for r in runs]))}
+    return out
