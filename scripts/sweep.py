@@ -148,6 +148,10 @@ def main(argv):
     print("[sweep] %s: %d runs, %d done already, %d to run (engine %s%s)" % (
         spec.name, n, n - len(plan_mod.pending(plan, out_dir)), len(todo), engine,
         ", %d jobs" % a.jobs if engine != "slurm" else ""), flush=True)
+    for i in todo:  # a failed run's old status would count in the progress line
+        stale = os.path.join(plan_mod.run_dir(out_dir, plan["runs"][i]), "status")
+        if os.path.exists(stale):
+            os.remove(stale)
     if todo:
         if engine == "local":
             engines.run_local(plan, out_dir, todo, a.jobs)

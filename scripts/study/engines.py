@@ -27,7 +27,7 @@ def watch(progress, stop, period):
 
 def run_local(plan, out_dir, indices, jobs, poll=2.0):
     prog = Progress(plan, out_dir, indices)
-    prog.poll(force=True)
+    prog.poll()
     stop = threading.Event()
     t = threading.Thread(target=watch, args=(prog, stop, poll), daemon=True)
     t.start()
@@ -36,7 +36,7 @@ def run_local(plan, out_dir, indices, jobs, poll=2.0):
                       indices))
     stop.set()
     t.join()
-    prog.poll(force=True)
+    prog.poll()
 
 
 def run_parallel(plan, out_dir, indices, jobs, poll=2.0):
@@ -48,12 +48,12 @@ def run_parallel(plan, out_dir, indices, jobs, poll=2.0):
     cmd += run_one_cmd(out_dir, "{}") + [":::"] + [str(i) for i in indices]
     print("[sweep] %s" % " ".join(cmd[:8] + ["..."]), flush=True)
     prog = Progress(plan, out_dir, indices)
-    prog.poll(force=True)
+    prog.poll()
     proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL)
     while proc.poll() is None:
         time.sleep(poll)
         prog.poll()
-    prog.poll(force=True)
+    prog.poll()
     if proc.returncode not in range(0, 101):  # parallel exits with the number of failed jobs
         print("[sweep] GNU parallel ended with status %d (joblog %s)" % (proc.returncode, joblog),
               file=sys.stderr)
@@ -127,11 +127,11 @@ def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
         print("[sweep] slurm: not waiting (--wait polls squeue and the status files)", flush=True)
         return False
     prog = Progress(plan, out_dir, indices)
-    prog.poll(force=True)
+    prog.poll()
     while in_queue(job, env):
         time.sleep(poll)
         prog.poll()
-    prog.poll(force=True)
+    prog.poll()
     while in_queue(ajob, env):
         time.sleep(poll)
     code = read_text(os.path.join(os.path.abspath(out_dir), "analysis.exit"))

@@ -49,11 +49,11 @@ class Progress:
         return "[sweep] progress: %d/%d done, %d failed, %d left, %s" % (
             done + self.skipped, self.total, failed, left, eta), left
 
-    def poll(self, force=False):
+    def poll(self):
         text, left = self.line()
-        key = text.split(", ETA")[0]
+        key = text.split(", ETA")[0].split(", finished")[0]
         now = time.monotonic()
-        if force or key != self.last_line or now - self.last_time >= self.every:
+        if key != self.last_line or now - self.last_time >= self.every:
             print(text, file=self.stream, flush=True)
             self.last_line, self.last_time = key, now
         return left

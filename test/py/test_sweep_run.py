@@ -1,0 +1,149 @@
+"""A tiny real sweep (the 200-disk sample, 2 mm deep, a few seconds a run) with the local
+and parallel engines: status files, run.yaml, skip on rerun, bad points reported with their
+diagnosis while the others finish; the dry run's list and estimate; unknown keys refused."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import yaml
+
+REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
+    os.path.join(os.path.dirname(__file__), "..", ".."))
+SWEEP = os.path.join(REPO, "scripts", "sweep.py")
+CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+class SweepRunTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        if not os.access(CLI, os.X_OK):
+            raise AssertionError("rhizodem_cli not built at %s (set RHIZODEM_CLI)" % CLI)
+        cls.tmp = tempfile.mkdtemp(prefix="test_sweep_run-")
+        cls.sample = os.path.join(cls.tmp, "small.sample")
+        subprocess.run([CLI, "prepare", os.path.join(REPO, "config/small_sample.yaml"), "-o", cls.sample,
+                        "--quiet"], check=True, capture_output=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def write_spec(self, name, body):
+        path = os.path.join(self.tmp, name + ".yaml")
+        with open(path, "w") as f:
+            f.write("sweep: %s\nscene: config/grow_default.yaml\nset: {root.max_depth: 0.002}\n%s" % (name, body))
+        return path
+
+    def sweep(self, spec, out, *args):
+        env = dict(os.environ, RHIZODEM_CLI=CLI, RHIZODEM_SOURCE_DIR=REPO)
+        return subprocess.run([sys.executable, SWEEP, spec, "-o", out] + list(args), env=env,
+                              capture_output=True, text=True, timeout=300)
+
+    def status(self, out, run_id):
+        return read(os.path.join(out, "runs", run_id, "status")).strip()
+
+    def test_local_engine_bad_point_and_rerun(self):
+        spec = self.write_spec("loc", "samples: {small: %s}\naxes:\n  root.gap_ratio: [1.54, 0]\n"
+                                      "  root.seed_x: [0.4, 0.6]\n" % self.sample)
+        out = os.path.join(self.tmp, "loc")
+        p = self.sweep(spec, out, "--engine", "local", "--jobs", "2")
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        good, bad = ["small__s1.54__x0.4", "small__s1.54__x0.6"], ["small__s0__x0.4", "small__s0__x0.6"]
+        for r in good:
+            self.assertEqual(self.status(out, r), "done")
+            self.assertTrue(os.path.exists(os.path.join(out, "runs", r, "summary.yaml")))
+        for r in bad:
+            st = self.status(out, r)
+            self.assertTrue(st.startswith("failed 2 "), st)
+            self.assertIn("root.gap_ratio = 0 is out of range", st)
+            self.assertIn("%s (run %d): failed 2" % (r, 2 if r.endswith("0.4") else 3), p.stdout)
+        self.assertIn("progress: 2/4 done, 2 failed, 0 left", p.stdout)
+        meta = yaml.safe_load(read(os.path.join(out, "runs", good[1], "run.yaml")))
+        self.assertEqual(meta["run_id"], good[1])
+        self.assertEqual(meta["kind"], "grow")
+        self.assertEqual(meta["sample"], "small")
+        self.assertEqual(meta["sample_file"], self.sample)
+        self.assertEqual(meta["scene"], os.path.join(REPO, "config/grow_default.yaml"))
+        self.assertEqual(meta["overrides"], {"root.max_depth": 0.002, "root.gap_ratio": 1.54, "root.seed_x": 0.6})
+        self.assertEqual(meta["group"], {"root.gap_ratio": 1.54})
+        self.assertTrue(meta["code_version"])
+        self.assertAlmostEqual(meta["mean_d"], 0.0031, delta=2e-4)
+        self.assertIn("[grow] dt", read(os.path.join(out, "runs", good[1], "log.txt")))
+        rows = read(os.path.join(out, "runs.tsv")).splitlines()
+        self.assertEqual(rows[0], "index\trun_id\tkind\tsample\toverrides")
+        self.assertEqual(rows[2], "1\tsmall__s1.54__x0.6\tgrow\tsmall\troot.max_depth=0.002,root.gap_ratio=1.54,root.seed_x=0.6")
+        self.assertEqual(read(os.path.join(out, "sweep.yaml")), read(spec))
+        # Rerun: done runs are skipped, failed ones run again; a run whose status went missing too.
+        stamp = os.stat(os.path.join(out, "runs", good[0], "status")).st_mtime_ns
+        os.remove(os.path.join(out, "runs", good[1], "status"))
+        p = self.sweep(spec, out, "--engine", "local", "--jobs", "2")
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        self.assertIn("4 runs, 1 done already, 3 to run", p.stdout)
+        self.assertEqual(os.stat(os.path.join(out, "runs", good[0], "status")).st_mtime_ns, stamp)
+        self.assertEqual(self.status(out, good[1]), "done")
+        self.assertTrue(self.status(out, bad[0]).startswith("failed 2 "))
+        # A changed fixed override would make a done run wrong: refused, nothing runs.
+        changed = read(spec).replace("root.max_depth: 0.002", "root.max_depth: 0.0021")
+        with open(spec, "w") as f:
+            f.write(changed)
+        p = self.sweep(spec, out, "--engine", "local")
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("is done with overrides", p.stderr)
+
+    def test_parallel_engine_unstable_run_and_prepared_sample(self):
+        spec = self.write_spec("par", "samples: {small: {prepare: config/small_sample.yaml}}\n"
+                                      "axes: {diagnostics.max_overlap: [0.5, 0.001]}\n")
+        out = os.path.join(self.tmp, "par")
+        p = self.sweep(spec, out, "--engine", "parallel", "--jobs", "2")
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        self.assertTrue(os.path.exists(os.path.join(out, "samples", "small.sample")))
+        self.assertIn("preparing sample small", p.stdout)
+        self.assertEqual(self.status(out, "small__max_overlap0.5"), "done")
+        st = self.status(out, "small__max_overlap0.001")
+        self.assertTrue(st.startswith("failed 3 rhizodem: run stopped: unstable run: at step"), st)
+        joblog = read(os.path.join(out, "parallel.joblog")).splitlines()
+        self.assertEqual(len(joblog), 3)  # header + 2 jobs
+        self.assertEqual(sorted(l.split("\t")[6] for l in joblog[1:]), ["0", "3"])
+        p = self.sweep(spec, out, "--engine", "parallel")
+        self.assertNotIn("preparing sample", p.stdout)
+        self.assertIn("2 runs, 1 done already, 1 to run", p.stdout)
+
+    def test_dry_run_lists_runs_and_estimates(self):
+        spec = self.write_spec("dry", "samples: {small: %s}\naxes: {root.kb: [1, 3]}\n" % self.sample)
+        out = os.path.join(self.tmp, "dry")
+        p = self.sweep(spec, out, "--dry-run")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertFalse(os.path.exists(out))
+        lines = p.stdout.splitlines()
+        self.assertIn("0\tsmall__kb1\tgrow\tsmall\tpending", p.stdout)
+        self.assertIn("1\tsmall__kb3\tgrow\tsmall\tpending", p.stdout)
+        est = [l for l in lines if "core-hours" in l][0]
+        self.assertIn("2 runs (2 to run)", est)
+        hours = float(est.split("estimated ")[1].split(" ")[0])
+        self.assertGreater(hours, 0.0)
+        self.assertLess(hours, 0.05)  # 2 runs of a few seconds
+        self.assertIn("timing run of small__kb1", p.stdout)
+        # After the runs: from their summaries.
+        self.assertEqual(self.sweep(spec, out, "--engine", "local").returncode, 0)
+        p = self.sweep(spec, out, "--dry-run")
+        self.assertIn("mean of 2 finished runs", p.stdout)
+        self.assertIn("2 runs (0 to run); estimated 0 core-hours", p.stdout)
+
+    def test_unknown_scene_key_refused_before_any_run(self):
+        spec = self.write_spec("key", "samples: {small: %s}\naxes: {root.kbb: [1, 3]}\n" % self.sample)
+        out = os.path.join(self.tmp, "key")
+        p = self.sweep(spec, out, "--engine", "local")
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("key 'root.kbb' is not a key of the scene", p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(out, "runs")))
+
+
+if __name__ == "__main__":
+    unittest.main()

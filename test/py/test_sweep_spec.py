@@ -1,0 +1,133 @@
+"""The sweep spec: parsing, its errors (file, key, value, what is allowed) and the run list."""
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import unittest
+
+from study.spec import Spec, SpecError
+
+REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
+    os.path.join(os.path.dirname(__file__), "..", ".."))
+SWEEP = os.path.join(REPO, "scripts", "sweep.py")
+
+BASE = """\
+sweep: t
+scene: config/grow_default.yaml
+samples:
+  reference: config/samples/reference.sample
+  small: {prepare: config/small_sample.yaml, set: {root.max_depth: 0.01}}
+set: {root.max_depth: 0.015}
+axes:
+  root.kb: [0.55, 1, 3, 6]
+  root.gap_ratio: [0.86, 1.54]
+  root.seed_x: [0.3, 0.4, 0.5, 0.6, 0.7]
+penetrometer:
+  scene: config/penetrometer.yaml
+  axes: {root.gap_ratio: [0.86], root.seed_x: [0.3, 0.5, 0.7]}
+"""
+
+
+class SpecTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        os.environ["RHIZODEM_SOURCE_DIR"] = REPO
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def spec(self, text):
+        path = os.path.join(self.tmp.name, "spec.yaml")
+        with open(path, "w") as f:
+            f.write(textwrap.dedent(text))
+        return Spec(path)
+
+    def error(self, text, *parts):
+        with self.assertRaises(SpecError) as cm:
+            self.spec(text)
+        msg = str(cm.exception)
+        self.assertIn("spec.yaml", msg)
+        for p in parts:
+            self.assertIn(p, msg)
+        return msg
+
+    def test_run_list_is_the_product_of_the_axes_per_sample(self):
+        s = self.spec(BASE)
+        self.assertEqual(len(s.runs), 2 * (4 * 2 * 5 + 3))
+        self.assertEqual([r.index for r in s.runs], list(range(86)))
+        grow = [r for r in s.runs if r.kind == "grow" and r.sample.name == "reference"]
+        points = {(r.point["root.kb"], r.point["root.gap_ratio"], r.point["root.seed_x"]) for r in grow}
+        self.assertEqual(len(points), 40)
+        self.assertEqual(grow[0].run_id, "reference__kb0.55__s0.86__x0.3")
+        self.assertEqual(grow[-1].run_id, "reference__kb6__s1.54__x0.7")
+        self.assertEqual(grow[0].group, {"root.kb": 0.55, "root.gap_ratio": 0.86})
+        self.assertEqual(grow[0].overrides, {"root.max_depth": 0.015, "root.kb": 0.55,
+                                             "root.gap_ratio": 0.86, "root.seed_x": 0.3})
+        self.assertEqual(grow[0].set_arg(), "root.max_depth=0.015,root.kb=0.55,root.gap_ratio=0.86,root.seed_x=0.3")
+        pen = [r for r in s.runs if r.kind == "penetrometer"]
+        self.assertEqual(len(pen), 6)
+        self.assertEqual(pen[0].run_id, "reference__pen__s0.86__x0.3")
+        self.assertTrue(pen[0].scene.endswith("config/penetrometer.yaml"))
+        self.assertEqual(len({r.run_id for r in s.runs}), 86)
+        small = [r for r in s.runs if r.sample.name == "small"]
+        self.assertEqual(small[0].overrides["root.max_depth"], 0.01)  # the sample's set wins
+        self.assertIsNone(small[0].sample.file)
+        self.assertEqual(small[0].sample.path("/o"), "/o/samples/small.sample")
+        self.assertTrue(os.path.isabs(s.runs[0].sample.file))
+
+    def test_no_axes_one_run_per_sample_and_numbers_in_e_notation(self):
+        s = self.spec("sweep: t\nscene: config/grow_default.yaml\n"
+                      "samples: {a: config/samples/reference.sample}\nset: {root.kb: 1e6}\n")
+        self.assertEqual([r.run_id for r in s.runs], ["a"])
+        self.assertEqual(s.runs[0].overrides, {"root.kb": 1e6})
+
+    def test_unknown_keys(self):
+        self.error(BASE + "sweeps: x\n", "unknown key 'sweeps'", "sweep, scene, samples, set, axes, penetrometer")
+        self.error(BASE.replace("{prepare:", "{prepair:"), "samples.small.prepair", "file, prepare, set")
+        self.error(BASE.replace("  axes: {root.gap", "  axis: {root.gap"), "penetrometer.axis", "scene, set, axes")
+
+    def test_bad_values(self):
+        self.error(BASE.replace("[0.55, 1, 3, 6]", "[0.55, one]"), "axes.root.kb", "'one'", "a finite number")
+        self.error(BASE.replace("[0.55, 1, 3, 6]", "[0.55, .nan]"), "axes.root.kb", "a finite number")
+        self.error(BASE.replace("[0.55, 1, 3, 6]", "[]"), "axes.root.kb", "[]", "a non-empty list of numbers")
+        self.error(BASE.replace("[0.55, 1, 3, 6]", "0.55"), "axes.root.kb", "a non-empty list")
+        self.error(BASE.replace("[0.55, 1, 3, 6]", "[1, 3, 1.0]"), "axes.root.kb", "distinct numbers")
+        self.error(BASE.replace("sweep: t", "sweep: a b"), "key 'sweep'", "'a b'")
+        self.error(BASE.replace("0.015}", "true}"), "set.root.max_depth", "True", "a finite number")
+        self.error(BASE.replace("grow_default.yaml", "nothere.yaml"), "key 'scene'", "an existing file")
+        self.error(BASE.replace("reference.sample", "none.sample"), "samples.reference.file", "an existing file")
+        self.error(BASE.replace("{prepare: config/small_sample.yaml,", "{file: a, prepare: b,"),
+                   "samples.small", "exactly one of 'file'")
+
+    def test_keys_a_run_cannot_take(self):
+        self.error(BASE.replace("root.max_depth: 0.015", "particles.count: 10"), "set.particles.count",
+                   "root, time, neighbor, diagnostics")
+        self.error(BASE.replace("root.max_depth: 0.015", "kb: 1"), "set.kb", "section.name")
+        self.error(BASE.replace("root.max_depth: 0.015", "root.kb: 1"), "'root.kb' is in both set and axes")
+
+    def test_missing_and_empty(self):
+        self.error("sweep: t\nscene: config/grow_default.yaml\n", "'samples' is missing")
+        self.error("sweep: t\nscene: config/grow_default.yaml\nsamples: {}\n", "samples", "non-empty map")
+        self.error("", "the top level", "must be a map")
+
+    def test_sweep_py_exits_2_naming_the_problem(self):
+        path = os.path.join(self.tmp.name, "bad.yaml")
+        with open(path, "w") as f:
+            f.write(BASE.replace("[0.55, 1, 3, 6]", "[]"))
+        p = subprocess.run([sys.executable, SWEEP, path, "-o", os.path.join(self.tmp.name, "o"), "--dry-run"],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("axes.root.kb", p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "o")))
+        with open(path, "w") as f:
+            f.write(BASE.replace("root.max_depth: 0.015", "root.kb_ratio: 10"))
+        p = subprocess.run([sys.executable, SWEEP, path, "-o", os.path.join(self.tmp.name, "o"), "--graph",
+                            "--dry-run"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("root.kb_ratio cannot be swept through the node graph", p.stderr)
+        self.assertIn("root.kb, root.gap_ratio, root.seed_x, root.max_depth", p.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
