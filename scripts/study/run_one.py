@@ -18,16 +18,19 @@ from study import plan as plan_mod
 from study import spec as spec_mod
 
 DIAG_RE = re.compile(r"(rhizodem: (error|run stopped)|error:|\[ERROR\]|\[FATAL\]|unstable)")
+NOISE_RE = re.compile(r"(\x1b\[[0-9;]*m|(?<=\]) \[\d+\.\d+\](?=:))")  # colours, ROS time stamps
+FOLLOW_UP = "Failed to load nodelet"  # a nodelet's start-up error comes first, this after it
 
 
 def diagnosis(log_path):
     """The last diagnostic line of a log (else its last non-empty line)."""
     try:
         with open(log_path, errors="replace") as f:
-            lines = [l.strip() for l in f.read().replace("\r", "\n").splitlines() if l.strip()]
+            text = NOISE_RE.sub("", f.read().replace("\r", "\n"))
     except OSError:
         return "(no log)"
-    hits = [l for l in lines if DIAG_RE.search(l)]
+    lines = [l.strip() for l in text.splitlines() if l.strip()]
+    hits = [l for l in lines if DIAG_RE.search(l) and FOLLOW_UP not in l]
     return (hits or lines or ["(empty log)"])[-1]
 
 

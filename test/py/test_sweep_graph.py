@@ -1,0 +1,67 @@
+"""sweep --graph: each run through experiment.launch on its own loopback master, judged by
+bag_report.py; a bad point fails with the node's diagnosis; keys the launch file does not
+expose are refused."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import yaml
+
+REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
+    os.path.join(os.path.dirname(__file__), "..", ".."))
+SWEEP = os.path.join(REPO, "scripts", "sweep.py")
+CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
+
+
+class SweepGraphTest(unittest.TestCase):
+    def setUp(self):
+        self.assertTrue(os.access(CLI, os.X_OK), "rhizodem_cli not built at %s" % CLI)
+        self.tmp = tempfile.mkdtemp(prefix="test_sweep_graph-")
+        self.env = dict(os.environ, RHIZODEM_CLI=CLI, RHIZODEM_SOURCE_DIR=REPO)
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def spec(self, axes):
+        path = os.path.join(self.tmp, "spec.yaml")
+        with open(path, "w") as f:
+            f.write("sweep: g\nscene: config/grow_default.yaml\n"
+                    "samples: {small: {prepare: config/small_sample.yaml}}\n"
+                    "set: {root.max_depth: 0.002}\naxes: %s\n" % axes)
+        return path
+
+    def test_graph_runs_and_bad_point(self):
+        out = os.path.join(self.tmp, "out")
+        p = subprocess.run([sys.executable, SWEEP, self.spec("{root.gap_ratio: [1.54, 0]}"), "-o", out,
+                            "--graph", "--engine", "local", "--jobs", "2"],
+                           env=self.env, capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        good = os.path.join(out, "runs", "small__s1.54")
+        with open(os.path.join(good, "status")) as f:
+            self.assertEqual(f.read().strip(), "done")
+        self.assertTrue(os.path.getsize(os.path.join(good, "run.bag")) > 0)
+        with open(os.path.join(good, "log.txt")) as f:
+            log = f.read()
+        self.assertIn("roslaunch -p", log)
+        self.assertIn("bag_report.py", log)
+        with open(os.path.join(good, "run.yaml")) as f:
+            self.assertEqual(yaml.safe_load(f)["engine"], "graph")
+        with open(os.path.join(out, "runs", "small__s0", "status")) as f:
+            st = f.read().strip()
+        self.assertTrue(st.startswith("failed "), st)
+        self.assertIn("root.gap_ratio = 0 is out of range", st)
+        self.assertNotIn("\x1b[", st)
+
+    def test_keys_the_launch_file_does_not_take(self):
+        p = subprocess.run([sys.executable, SWEEP, self.spec("{root.kb_ratio: [10, 100]}"), "-o",
+                            os.path.join(self.tmp, "out"), "--graph"],
+                           env=self.env, capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("root.kb_ratio cannot be swept through the node graph", p.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
