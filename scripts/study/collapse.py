@@ -4,10 +4,10 @@
 H is the penetrometer's hardness where one was measured in the sample (the model's
 definition), else the plateau of the sample's own <F>(K_b) fit (said per sample).
 H in newtons (per unit thickness) is H/<m>g times the sample's <m>g, so X is
-dimensionless with K_b in N m and <d> in m. The points are weighted by
-(std/sqrt(n))/H; the uncertainty of H itself, common to all points of a sample,
-is not propagated into the weights (it shows up as that sample's offset, i.e. its
-mean residual).
+dimensionless with K_b in N m and <d> in m. The points are weighted by their sigma
+(kb_fit's pooled std over seeds / sqrt(n)) / H; the uncertainty of H itself, common to
+all points of a sample, is not propagated into the weights (it shows up as that sample's
+offset, i.e. its mean residual).
 """
 import numpy as np
 
@@ -82,5 +82,5 @@ def collapse_study(kb_curves, label):
         pts = c["points"]
         samples.append(sample_points(
             name, [p["kb"] for p in pts], [p["mean_mg"] for p in pts],
-            [p["std_mg"] / np.sqrt(p["n"]) for p in pts], h_mg, c["mg"], c["mean_d"], src))
+            [p["sigma_mg"] for p in pts], h_mg, c["mg"], c["mean_d"], src))
     return samples, notes

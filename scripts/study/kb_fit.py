@@ -1,15 +1,20 @@
 """<F>(K_b) per sample: points over seeds and the fit <F> = F0 + (H - F0)(1 - exp(-a' K_b)).
 
-The points are the mean and the standard deviation over the seed positions of each
-K_b value; the fit weights each by sigma = std/sqrt(n) (absolute_sigma: the errors of
-the parameters follow from those sigmas, and chi2/dof says whether the model and the
-sigmas agree). When a K_b value has a single run or no spread, no honest sigma exists:
-the fit is then unweighted and its errors are scaled by the residuals' scatter.
+The points are the mean and the standard deviation over the seed positions of each K_b
+value. The fit weights each point by sigma_i = std/sqrt(n) (curve_fit, absolute_sigma),
+with one refinement: with the 3-5 seeds of a sweep a per-point std is itself uncertain by
+35-50 %, and a point whose few seeds happen to agree would dominate the fit and shrink the
+error bars. So the std used is the pooled relative scatter over the seeds (the (n-1)-weighted
+mean of (std/<F>)^2 over all K_b values of the curve) times that point's <F>: the run-to-run
+scatter of a force is taken as proportional to the force. The parameter errors are then
+scaled by sqrt(chi2/dof) where that exceeds 1 (the model or the sigmas fall short).
+Without any seed spread (every K_b value a single run) the fit is unweighted and its errors
+come from the residuals' scatter.
 """
 import numpy as np
 from scipy.optimize import curve_fit
 
-from study.stats import mean_sem
+from study.stats import mean_std
 
 
 def mean_force_model(kb, f0, h, a_prime):
@@ -42,10 +47,24 @@ def kb_points(runs):
             by_kb.setdefault(kb, []).append(r)
     pts = []
     for kb in sorted(by_kb):
-        m, s, n = mean_sem([r.stats["mean_mg"] for r in by_kb[kb]])
+        m, s, n = mean_std([r.stats["mean_mg"] for r in by_kb[kb]])
         pts.append({"kb": kb, "mean_mg": m, "std_mg": s, "n": n,
                     "runs": [r.run_id for r in by_kb[kb]]})
+    sig = pooled_sigma(*(np.array([p[k] for p in pts], float) for k in ("mean_mg", "std_mg", "n"))) \
+        if pts else None
+    for i, p in enumerate(pts):
+        p["sigma_mg"] = float(sig[i]) if sig is not None else 0.0
     return pts
+
+
+def pooled_sigma(mean, std, n):
+    """sigma_i = pooled relative std * <F>_i / sqrt(n_i), or None without any seed spread."""
+    dof = np.maximum(n - 1, 0)
+    ok = (dof > 0) & (mean != 0)
+    if not np.any(ok) or not np.any(std[ok] > 0):
+        return None
+    rel2 = np.sum(dof[ok] * (std[ok] / mean[ok]) ** 2) / np.sum(dof[ok])
+    return np.sqrt(rel2) * np.abs(mean) / np.sqrt(n)
 
 
 def fit_kb(kb, mean, std, n, min_points=4):
@@ -56,8 +75,7 @@ def fit_kb(kb, mean, std, n, min_points=4):
         out["note"] = ("too few K_b values to fit F0, H and a' (%d, need at least %d)"
                        % (len(kb), min_points))
         return out
-    weighted = bool(np.all(n >= 2) and np.all(std > 0))
-    sigma = std / np.sqrt(n) if weighted else None
+    sigma = pooled_sigma(mean, std, n)
     scale = max(float(np.median(kb)), 1e-12)
     starts = [(mean[0], mean[-1], a / scale) for a in np.logspace(-2, 2, 9)]
     best = fit_curve(mean_force_model, kb, mean, sigma, starts,
@@ -66,13 +84,16 @@ def fit_kb(kb, mean, std, n, min_points=4):
         out["note"] = "the fit did not converge"
         return out
     p, cov, chi2 = best
-    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(3, np.nan)
     dof = len(kb) - 3
+    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(3, np.nan)
+    inflate = sigma is not None and chi2 > dof
+    if inflate:
+        err = err * np.sqrt(chi2 / dof)
     out.update(F0=float(p[0]), H=float(p[1]), a_prime=float(p[2]), F0_err=float(err[0]),
                H_err=float(err[1]), a_prime_err=float(err[2]), chi2=chi2, dof=dof,
-               weighted=weighted)
-    if not weighted:
-        out["weighting"] = "unweighted (a K_b value with one run or no spread); errors from the scatter"
+               weighted=sigma is not None, errors_scaled=bool(inflate))
+    if sigma is None:
+        out["weighting"] = "unweighted (no seed spread); errors from the scatter"
     return out
 
 
@@ -80,7 +101,7 @@ def hardness(pen_runs):
     """H as mean +- std of the penetrometer runs' <F> (in <m>g), or None."""
     if not pen_runs:
         return None
-    m, s, n = mean_sem([r.stats["mean_mg"] for r in pen_runs])
+    m, s, n = mean_std([r.stats["mean_mg"] for r in pen_runs])
     return {"H_mg": m, "H_std_mg": s, "n": n, "runs": [r.run_id for r in pen_runs]}
 
 

@@ -37,7 +37,7 @@ def fmt_num(v):
     return str(v)
 
 
-def mean_sem(values):
+def mean_std(values):
     """(mean, std over runs with n-1, n); std is 0 for a single value."""
     v = np.asarray(values, dtype=float)
     n = len(v)

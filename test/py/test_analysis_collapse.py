@@ -69,7 +69,7 @@ class CollapseTest(unittest.TestCase):
         self.assertIn("no sample", collapse.fit_collapse([])["note"])
 
     def test_study_takes_the_penetrometer_h_else_the_plateau(self):
-        pts = [{"kb": kb, "mean_mg": 20 + kb, "std_mg": 1.0, "n": 4} for kb in (0.1, 1.0, 3.0)]
+        pts = [{"kb": kb, "mean_mg": 20 + kb, "std_mg": 1.0, "n": 4, "sigma_mg": 0.5} for kb in (0.1, 1.0, 3.0)]
         curves = {("a", ()): {"points": pts, "fit": {"note": "too few"}, "mg": 2e-4, "mean_d": 3e-3,
                               "H_measured": {"H_mg": 40.0, "H_std_mg": 1.0, "n": 3}},
                   ("b", ()): {"points": pts, "fit": {"H": 25.0}, "mg": 2e-4, "mean_d": 3e-3,

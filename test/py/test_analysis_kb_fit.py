@@ -12,13 +12,13 @@ from study import kb_fit  # noqa: E402
 
 F0, H, A = 6.0, 42.0, 1.3          # <m>g, <m>g, 1/(N m)
 KB = np.array([0.05, 0.1, 0.2, 0.4, 0.8, 1.5, 3.0, 6.0])
-SEEDS, NOISE = 5, 3.0               # runs per K_b, run-to-run std of <F> in <m>g
+SEEDS, NOISE = 5, 0.08              # runs per K_b, relative run-to-run std of <F>
 
 
-def sweep(seed):
-    """Per K_b: mean and std over SEEDS runs whose <F> scatters around the model."""
+def sweep(seed, seeds=SEEDS):
+    """Per K_b: mean and std over `seeds` runs whose <F> scatters around the model."""
     rng = np.random.default_rng(seed)
-    runs = kb_fit.mean_force_model(KB, F0, H, A)[:, None] + NOISE * rng.standard_normal((len(KB), SEEDS))
+    runs = kb_fit.mean_force_model(KB, F0, H, A)[:, None] * (1 + NOISE * rng.standard_normal((len(KB), seeds)))
     return runs.mean(axis=1), runs.std(axis=1, ddof=1), np.full(len(KB), SEEDS)
 
 
@@ -41,6 +41,20 @@ class FitTest(unittest.TestCase):
         self.assertGreater(inside / trials, 0.45)
         self.assertLess(inside / trials, 0.9)
 
+    def test_three_seeds_keep_honest_error_bars(self):
+        # per-point stds of 3 seeds are noisy; the pooled sigma keeps the coverage near 68 %
+        inside, trials = 0, 60
+        for seed in range(trials):
+            fit = kb_fit.fit_kb(KB, *sweep(2000 + seed, seeds=3))
+            inside += abs(fit["H"] - H) < fit["H_err"]
+        self.assertGreater(inside / trials, 0.5)
+
+    def test_pooled_sigma(self):
+        sig = kb_fit.pooled_sigma(np.array([10.0, 20.0]), np.array([1.0, 4.0]), np.array([2, 4]))
+        rel = np.sqrt((1 * 0.1 ** 2 + 3 * 0.2 ** 2) / 4)
+        np.testing.assert_allclose(sig, [rel * 10 / np.sqrt(2), rel * 20 / 2])
+        self.assertIsNone(kb_fit.pooled_sigma(np.ones(3), np.zeros(3), np.ones(3)))
+
     def test_a_wrong_plateau_is_excluded(self):
         m, s, n = sweep(5)
         fit = kb_fit.fit_kb(KB, m, s, n)
@@ -56,7 +70,7 @@ class FitTest(unittest.TestCase):
         m, _, _ = sweep(4)
         fit = kb_fit.fit_kb(KB, m, np.zeros(len(KB)), np.ones(len(KB)))
         self.assertFalse(fit["weighted"])
-        self.assertIn("unweighted", fit["weighting"])
+        self.assertIn("no seed spread", fit["weighting"])
         self.assertLess(abs(fit["H"] - H), 4 * fit["H_err"])
 
 
@@ -89,6 +103,8 @@ class StudyTest(unittest.TestCase):
         self.assertEqual([(p["kb"], p["n"]) for p in c["points"]], [(0.1, 2), (1.0, 3)])
         self.assertAlmostEqual(c["points"][1]["mean_mg"], 32.0)
         self.assertAlmostEqual(c["points"][1]["std_mg"], 2.0)
+        rel = np.sqrt((1 * (np.sqrt(2) / 11) ** 2 + 2 * (2 / 32) ** 2) / 3)
+        self.assertAlmostEqual(c["points"][1]["sigma_mg"], rel * 32 / np.sqrt(3))
         self.assertEqual(c["H_measured"]["runs"], ["p1", "p2"])
         self.assertAlmostEqual(c["H_measured"]["H_mg"], 42.0)
         self.assertAlmostEqual(c["H_measured"]["H_std_mg"], np.sqrt(8.0))
