@@ -8,6 +8,8 @@ Keys (any other key is an error naming it and the allowed ones):
     NAME: {prepare: SCENE}         a sample scene, prepared once into DIR/samples/NAME.sample
     NAME: {file: FILE, set: {..}}  per-sample overrides (a soil series: e.g. a sample-specific
     NAME: {prepare: SCENE, set: {..}}   root.max_depth or time.safety)
+    NAME: {..., scene: FILE, penetrometer_scene: FILE}   this sample's own grow / penetrometer
+                                   scene (a cohesive sample needs scenes that list 'cohesion')
   set: {KEY: NUMBER, ...}          fixed overrides for every run
   axes: {KEY: [NUMBER, ...], ...}  the product of the axes is the run list, per sample
   penetrometer:                    optional: the rigid bar in every sample
@@ -28,7 +30,7 @@ import re
 import yaml
 
 TOP_KEYS = ("sweep", "scene", "samples", "set", "axes", "penetrometer")
-SAMPLE_KEYS = ("file", "prepare", "set")
+SAMPLE_KEYS = ("file", "prepare", "set", "scene", "penetrometer_scene")
 PEN_KEYS = ("scene", "set", "axes")
 SHORT = {"root.kb": "kb", "root.gap_ratio": "s", "root.seed_x": "x"}
 SECTIONS = ("root", "time", "neighbor", "diagnostics")
@@ -67,8 +69,9 @@ class Run:
 
 
 class Sample:
-    def __init__(self, name, file, prepare, overrides):
+    def __init__(self, name, file, prepare, overrides, scene=None, pen_scene=None):
         self.name, self.file, self.prepare, self.set = name, file, prepare, overrides
+        self.scene, self.pen_scene = scene, pen_scene  # None: the spec's
 
     def path(self, out_dir):
         return self.file or os.path.join(os.path.abspath(out_dir), "samples", self.name + ".sample")
@@ -98,7 +101,6 @@ class Spec:
         self.set = self._numbers(d.get("set", {}), "set")
         self.axes = self._axes(d.get("axes", {}), "axes")
         self._disjoint(self.set, self.axes, "")
-        self.samples = self._samples(d["samples"])
         self.pen = None
         if d.get("penetrometer") is not None:
             p = self._map(d["penetrometer"], "penetrometer", PEN_KEYS)
@@ -108,6 +110,7 @@ class Spec:
                         "set": self._numbers(p.get("set", {}), "penetrometer.set"),
                         "axes": self._axes(p.get("axes", {}), "penetrometer.axes")}
             self._disjoint(self.pen["set"], self.pen["axes"], "penetrometer.")
+        self.samples = self._samples(d["samples"])
         self.runs = self._run_list()
 
     # -- checks ---------------------------------------------------------------
@@ -190,16 +193,21 @@ class Spec:
                 self._bad(key, s, "exactly one of 'file' (a sample) or 'prepare' (a sample scene)")
             f = self._file(s["file"], key + ".file") if "file" in s else None
             p = self._file(s["prepare"], key + ".prepare") if "prepare" in s else None
-            out.append(Sample(name, f, p, self._numbers(s.get("set", {}), key + ".set")))
+            scenes = [self._file(s[k], "%s.%s" % (key, k)) if k in s else None
+                      for k in ("scene", "penetrometer_scene")]
+            if scenes[1] and self.pen is None:
+                self._bad(key + ".penetrometer_scene", s["penetrometer_scene"],
+                          "only with a top-level 'penetrometer' block")
+            out.append(Sample(name, f, p, self._numbers(s.get("set", {}), key + ".set"), *scenes))
         return out
 
     # -- the run list -----------------------------------------------------------
     def _run_list(self):
         runs = []
         for s in self.samples:
-            blocks = [("grow", self.scene, [self.set, s.set], self.axes)]
+            blocks = [("grow", s.scene or self.scene, [self.set, s.set], self.axes)]
             if self.pen:
-                blocks.append(("penetrometer", self.pen["scene"],
+                blocks.append(("penetrometer", s.pen_scene or self.pen["scene"],
                                [self.set, s.set, self.pen["set"]], self.pen["axes"]))
             for kind, scene, fixed, axes in blocks:
                 keys = list(axes)

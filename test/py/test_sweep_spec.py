@@ -84,7 +84,7 @@ class SpecTest(unittest.TestCase):
 
     def test_unknown_keys(self):
         self.error(BASE + "sweeps: x\n", "unknown key 'sweeps'", "sweep, scene, samples, set, axes, penetrometer")
-        self.error(BASE.replace("{prepare:", "{prepair:"), "samples.small.prepair", "file, prepare, set")
+        self.error(BASE.replace("{prepare:", "{prepair:"), "samples.small.prepair", "file, prepare, set, scene, penetrometer_scene")
         self.error(BASE.replace("  axes: {root.gap", "  axis: {root.gap"), "penetrometer.axis", "scene, set, axes")
 
     def test_bad_values(self):
@@ -99,6 +99,23 @@ class SpecTest(unittest.TestCase):
         self.error(BASE.replace("reference.sample", "none.sample"), "samples.reference.file", "an existing file")
         self.error(BASE.replace("{prepare: config/small_sample.yaml,", "{file: a, prepare: b,"),
                    "samples.small", "exactly one of 'file'")
+
+    def test_a_sample_with_its_own_scenes(self):
+        s = self.spec(BASE.replace("small: {prepare: config/small_sample.yaml,",
+                                   "small: {prepare: config/small_sample.yaml, scene: config/study/grow_cohesive.yaml,"
+                                   " penetrometer_scene: config/study/penetrometer_cohesive.yaml,"))
+        scenes = {(r.sample.name, r.kind): os.path.basename(r.scene) for r in s.runs}
+        self.assertEqual(scenes, {("reference", "grow"): "grow_default.yaml",
+                                  ("reference", "penetrometer"): "penetrometer.yaml",
+                                  ("small", "grow"): "grow_cohesive.yaml",
+                                  ("small", "penetrometer"): "penetrometer_cohesive.yaml"})
+        no_pen = BASE[:BASE.index("penetrometer:")]
+        self.error(no_pen.replace("small: {prepare: config/small_sample.yaml,",
+                                  "small: {prepare: config/small_sample.yaml, penetrometer_scene: config/penetrometer.yaml,"),
+                   "samples.small.penetrometer_scene", "only with a top-level 'penetrometer' block")
+        self.error(BASE.replace("small: {prepare: config/small_sample.yaml,",
+                                "small: {prepare: config/small_sample.yaml, scene: nope.yaml,"),
+                   "samples.small.scene", "an existing file")
 
     def test_keys_a_run_cannot_take(self):
         self.error(BASE.replace("root.max_depth: 0.015", "particles.count: 10"), "set.particles.count",

@@ -1,0 +1,12 @@
+# Experiment 1 of docs/STUDY.md (MODEL.md §6): the cap-force signal and its pdf for
+# K_b from 0.55 to 6 N m at s = 0.86 and s = 1.54, 5 seed positions each (20 runs),
+# grown 15 mm deep (half the default depth, to fit a 2-core machine).
+sweep: pdf_kb_s
+scene: config/grow_default.yaml
+samples:
+  reference: config/samples/reference.sample
+set: {root.max_depth: 0.015}
+axes:
+  root.kb: [0.55, 6]
+  root.gap_ratio: [0.86, 1.54]
+  root.seed_x: [0.3, 0.4, 0.5, 0.6, 0.7]

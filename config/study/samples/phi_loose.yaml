@@ -1,0 +1,21 @@
+# Packing-fraction series, loose: thinned by N* = 120 removals, where Phi has fallen to its steady value (docs/REMOVAL.md): removal-relaxation (MODEL.md §3) of
+# config/removal.yaml with removal.removals = 120; used by the soil series of docs/STUDY.md.
+scene: removal
+effects: [elastic, damping, friction, gravity]   # removal needs friction
+gravity: 9.81                # acceleration of gravity g [m/s²]
+
+particles:
+  count: 2000                # number of disks N [-]
+  r_min: 1.0e-3              # smallest radius R_min [m]
+  r_max: 2.0e-3              # largest radius R_max [m]
+  density: 2600              # ρ [kg/m³]
+  seed: 1                    # RNG seed of the radii draw and of the removals [-]
+  columns: 29                # lattice sites per row [-]
+
+contact:
+  mu: 0.4                    # particle–particle friction after pouring [-]
+  mu_wall: 0.4               # particle–wall friction [-]
+
+removal:
+  removals: 120              # disks removed one at a time, N* [disks]
+  pour_mu: 0                 # particle friction while pouring [-]
