@@ -9,7 +9,7 @@ import numpy as np  # noqa: E402
 
 from study.collapse import collapse_model  # noqa: E402
 from study.kb_fit import mean_force_model  # noqa: E402
-from study.pdf_fit import model_pdf  # noqa: E402
+from study.pdf_fit import fitted_pdf  # noqa: E402
 
 
 def log_histogram(x, bins=40):
@@ -45,14 +45,14 @@ def pdf_figures(groups, out_dir):
                 hi = max(x.max(), 1.5)
                 xm = np.logspace(np.log10(fit["cutoff"]), np.log10(hi), 200) if logx \
                     else np.linspace(fit["cutoff"], hi, 200)
-                ax.plot(xm, model_pdf(xm, fit["alpha"], fit["beta"]), "-", lw=1, color=color)
+                ax.plot(xm, fitted_pdf(xm, fit), "-", lw=1, color=color)
         if logx:
             ax.set_xscale("log")
         ax.set_yscale("log")
         ax.axvline(1.0, color="0.6", lw=0.5)
         ax.set_xlabel("F / <F>")
         ax.set_ylabel("pdf")
-        ax.set_title("cap-force pdf per group (points) and fits (lines)")
+        ax.set_title("cap-force pdf per group (points), fits on [c, 1) and [1, inf) (lines)")
         ax.legend(fontsize=6, loc="best")
         fig.tight_layout()
         paths.append(_save(fig, out_dir, name))

@@ -63,7 +63,7 @@ def unit_sums(x, cutoff):
     return np.array([len(low), np.sum(np.log(low)), len(high), np.sum(high - 1)])
 
 
-def _log_z(alpha, c):
+def log_norm(alpha, c):
     t = (1.0 - alpha) * np.log(c)
     ratio = np.expm1(t) / t if abs(t) > 1e-12 else 1.0
     return np.log(-np.log(c) * ratio)
@@ -75,11 +75,21 @@ def fit_from_sums(s, cutoff):
     alpha = float("nan")
     if n_low >= 2:
         mean_log = slog / n_low
-        res = minimize_scalar(lambda a: _log_z(a, cutoff) + a * mean_log, bounds=(-10.0, 10.0),
+        res = minimize_scalar(lambda a: log_norm(a, cutoff) + a * mean_log, bounds=(-10.0, 10.0),
                               method="bounded", options={"xatol": 1e-7})
         alpha = float(res.x)
     beta = float(n_high / sexc) if n_high >= 2 and sexc > 0 else float("nan")
     return alpha, beta
+
+
+def fitted_pdf(x, fit):
+    """The two fitted pieces, each weighted by the fraction of records it was fitted on
+    (the conditional fits do not fix k): what the data's histogram should follow."""
+    x = np.asarray(x, dtype=float)
+    a, b, c, n = fit["alpha"], fit["beta"], fit["cutoff"], fit["records"]
+    low = fit["fit_records_low"] / n * np.power(np.maximum(x, c), -a) / np.exp(log_norm(a, c))
+    high = fit["fit_records_high"] / n * b * np.exp(-b * (x - 1))
+    return np.where(x < c, np.nan, np.where(x < 1, low, high))
 
 
 def normalized(runs_force):
@@ -137,7 +147,10 @@ def fit_group(runs_force, cutoff=DEFAULT_CUTOFF, n_boot=400, seed=1):
         # thresholds at the two-sided probabilities of 2 and 3 normal sigmas
         p = float(2 * student_t.sf(abs(z), m - 1))
         out["p_value"] = p
-        out["verdict"] = "consistent" if p > 0.0455 else ("marginal" if p > 0.0027 else "inconsistent")
+        if m < 3:
+            out["verdict"] = "undecided: %d resampling units are too few to judge" % m
+        else:
+            out["verdict"] = "consistent" if p > 0.0455 else ("marginal" if p > 0.0027 else "inconsistent")
     else:
         out["verdict"] = "beta_pred undefined (alpha >= 1)" if not np.isfinite(out["beta_pred"]) \
             else "no spread in the bootstrap"

@@ -45,7 +45,7 @@ def pdf_section(pdfs, figs):
              "β_pred = √((1−α)(2−α)); z = (β − β_pred)/σ of the difference over the bootstrap; p: "
              "two-sided, Student's t with (runs − 1) degrees of freedom (few runs give uncertain "
              "error bars); verdict: consistent p > 0.0455 (2σ), marginal down to 0.0027 (3σ), "
-             "else inconsistent. Grow runs only.", "",
+             "else inconsistent (undecided with fewer than 3 runs). Grow runs only.", "",
              "| group | runs | records | zero fraction | below c | α | β | β_pred | z | p | verdict |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     notes = []
@@ -81,7 +81,8 @@ def kb_section(kbs, figs):
                              (" (" + f["weighting"] + ")") if not f["weighted"] else
                              (" (errors scaled by √(χ²/dof))" if f["errors_scaled"] else "")))
         lines.append("Penetrometer H in this sample and gap ratio: %s." % (
-            "%s ⟨m⟩g over %d run(s)" % (pm(h["H_mg"], h["H_std_mg"]), h["n"]) if h else "no penetrometer run"))
+            ("%s ⟨m⟩g over %d runs" % (pm(h["H_mg"], h["H_std_mg"]), h["n"]) if h["n"] > 1 else
+             "%.4g ⟨m⟩g (one run: no spread)" % h["H_mg"]) if h else "no penetrometer run"))
         lines.append("")
     return (lines if kbs else ["No grow run with a K_b value."]) + figs
 

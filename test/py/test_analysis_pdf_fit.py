@@ -87,6 +87,16 @@ class FitTest(unittest.TestCase):
                          + round(fit["below_cutoff_fraction"] * fit["records"]), fit["records"])
         self.assertEqual(plain["zero_fraction"], 0.0)
 
+    def test_fitted_pieces_follow_the_model_where_it_holds(self):
+        fit = pdf_fit.fit_group(runs_of(ALPHA, BETA), n_boot=50)
+        x = np.array([0.1, 0.5, 0.99, 1.0, 2.0, 5.0])
+        np.testing.assert_allclose(pdf_fit.fitted_pdf(x, fit), pdf_fit.model_pdf(x, ALPHA, BETA), rtol=0.05)
+        self.assertTrue(np.isnan(pdf_fit.fitted_pdf([0.01], fit)[0]))
+
+    def test_two_runs_give_no_verdict(self):
+        fit = pdf_fit.fit_group(runs_of(ALPHA, BETA, n_runs=2), n_boot=100)
+        self.assertIn("undecided", fit["verdict"])
+
     def test_a_single_run_is_resampled_in_blocks(self):
         fit = pdf_fit.fit_group(runs_of(ALPHA, BETA, n_runs=1, n=40000), n_boot=200)
         self.assertIn("blocks", fit["resampled"])
