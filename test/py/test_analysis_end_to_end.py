@@ -1,5 +1,7 @@
 #!/usr/bin/python3
 """scripts/analyze.py on a synthetic sweep directory: outputs, known answers, bad runs, bad usage."""
+import contextlib
+import io
 import json
 import os
 import shutil
@@ -173,13 +175,6 @@ class EndToEndTest(unittest.TestCase):
             self.assertLess(r["rms_residual"], 0.05, r["sample"])
         self.assertIn("Scaling collapse", self.report)
 
-    def test_custom_report_path(self):
-        out = os.path.join(self.tmp, "other.md")
-        proc = analyze(self.tmp, "--report", out, "--bootstrap", "50")
-        self.assertEqual(proc.returncode, 0, proc.stderr)
-        with open(out) as f:
-            self.assertIn("](figures/pdf_loglog.png)", f.read())
-
 
 class BadUsageTest(unittest.TestCase):
     def setUp(self):
@@ -188,16 +183,29 @@ class BadUsageTest(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp)
 
+    def in_process(self, *args):
+        """(exit status, stderr) of analyze.main(args), without a new interpreter."""
+        import analyze as analyze_mod
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            try:
+                code = analyze_mod.main(list(args))
+            except SystemExit as e:
+                code = e.code
+        return code, err.getvalue()
+
     def test_exit_2_with_a_message(self):
+        self.assertEqual(analyze("--bootstrap", "5").returncode, 2)  # the script itself
         for args, words in (([], "usage"), ([os.path.join(self.tmp, "nope")], "no such directory"),
-                            ([self.tmp], "no runs/"), ([self.tmp, "--cutoff", "2"], "--cutoff")):
-            proc = analyze(*args)
-            self.assertEqual(proc.returncode, 2, args)
-            self.assertIn(words, proc.stderr, args)
+                            ([self.tmp], "no runs/"), ([self.tmp, "--cutoff", "2"], "--cutoff"),
+                            ([self.tmp, "--report", "/nonexistent/r.md"], "--report")):
+            code, err = self.in_process(*args)
+            self.assertEqual(code, 2, args)
+            self.assertIn(words, err, args)
         os.makedirs(os.path.join(self.tmp, "runs"))
-        proc = analyze(self.tmp)
-        self.assertEqual(proc.returncode, 2)
-        self.assertIn("no runs in", proc.stderr)
+        code, err = self.in_process(self.tmp)
+        self.assertEqual(code, 2)
+        self.assertIn("no runs in", err)
 
     def test_only_failed_runs_write_the_report_and_exit_2(self):
         write_run(self.tmp, "x", "grow", "ref", 1.0, 0.5, np.ones(5), status="failed 3 diverged")
@@ -211,10 +219,14 @@ class BadUsageTest(unittest.TestCase):
         rng = np.random.default_rng(1)
         for kb in (0.1, 1.0):
             write_run(self.tmp, "r%g" % kb, "grow", "ref", kb, 0.5, 20 * pdf_fit.sample_model(ALPHA, BETA, 500, rng))
-        proc = analyze(self.tmp, "--bootstrap", "50")
+        os.makedirs(os.path.join(self.tmp, "elsewhere"))
+        out = os.path.join(self.tmp, "elsewhere", "r.md")
+        proc = analyze(self.tmp, "--bootstrap", "50", "--report", out)
         self.assertEqual(proc.returncode, 0, proc.stderr)
-        with open(os.path.join(self.tmp, "report.md")) as f:
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "report.md")))
+        with open(out) as f:
             text = f.read()
+        self.assertIn("](../figures/pdf_loglog.png)", text)  # links relative to the report
         self.assertIn("too few K_b values", text)
         self.assertIn("no penetrometer run", text)
 
