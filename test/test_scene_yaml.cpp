@@ -639,6 +639,16 @@ TEST(SceneYamlEffects, CohesionWithZeroAdhesionIsRefused) {
               {"effect 'cohesion'", "contact.cohesion_mg = 0 (default)"});
 }
 
+TEST(SceneYamlEffects, GrowSceneListsCohesionWithoutAContactSection) {
+  // A root run in a cohesive sample must list the sample's soil effects; f_c comes
+  // from the sample, so the grow scene has no contact.cohesion_mg to give.
+  const Scene s =
+      parseScene("scene: grow\neffects: [elastic, damping, friction, cohesion, gravity, root]", kOrigin);
+  EXPECT_TRUE(s.effects.has(Effect::Cohesion));
+  expectError("scene: grow\neffects: [elastic, cohesion, root]\ncontact: {cohesion_mg: 2}",
+              {"contact: section is given but scene is 'grow'"});
+}
+
 TEST(SceneYamlEffects, RemovalSectionInASedimentSceneIsRefused) {
   expectError("scene: sediment\nremoval: {removals: 10}",
               {"removal: section is given but scene is 'sediment'"});

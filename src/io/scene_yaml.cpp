@@ -542,7 +542,8 @@ struct Parser {
              " m (particles.columns * a + a/2 with a = 2 r_max (1 + lattice_gap) = " + num(a) +
              " m); use 0 (= the lattice width) or a width >= " + num(lattice));
     }
-    if (s.effects.has(Effect::Cohesion) && s.contact.cohesion_mg == 0.0)
+    // A grow or penetrometer scene takes f_c from its sample (it has no contact section).
+    if (s.effects.has(Effect::Cohesion) && s.contact.cohesion_mg == 0.0 && !isRootKind(s.kind))
       fail("effect 'cohesion' is in " + effectsText() +
            " but contact.cohesion_mg = " + shown("contact.cohesion_mg", 0.0) +
            " (the effect would do nothing); give contact.cohesion_mg > 0 or remove the effect");
