@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Offline analysis of a rhizodem parameter sweep.
 
-usage: analyze.py DIR [--report FILE] [--cutoff C] [--bootstrap N] [--seed S]
+usage: analyze.py DIR [--report FILE] [--figures FIGDIR] [--cutoff C] [--bootstrap N] [--seed S]
 
 DIR is a sweep output directory (DIR/runs/<run_id>/ with run.yaml, status and
 cap_force.csv + summary.yaml or run.bag). Writes a markdown report (default
-DIR/report.md), PNG figures in DIR/figures/ and DIR/results.json: per-run force
+DIR/report.md), PNG figures (default in DIR/figures/) and DIR/results.json: per-run force
 statistics, the force pdf fits per group (alpha, beta, beta against
 sqrt((1-alpha)(2-alpha))), <F>(K_b) per sample with the fit and the penetrometer's
 hardness H, and the scaling collapse <F>/H against K_b/(H<d>).
@@ -60,7 +60,7 @@ def curve_label(key):
 def analyse(a):
     from study import collapse, figures, kb_fit, report  # matplotlib: only once the usage is checked
     runs, bad = load_runs(a.dir)
-    fig_dir = os.path.join(a.dir, "figures")
+    fig_dir = a.figures or os.path.join(a.dir, "figures")
     grow = [r for r in runs if r.kind == "grow"]
     pen = [r for r in runs if r.kind == "penetrometer"]
 
@@ -118,6 +118,7 @@ def main(argv=None):
                                  description="Offline analysis of a parameter sweep directory.")
     ap.add_argument("dir", metavar="DIR", help="sweep output directory (holds runs/)")
     ap.add_argument("--report", metavar="FILE", help="markdown report (default DIR/report.md)")
+    ap.add_argument("--figures", metavar="FIGDIR", help="folder for the PNG figures (default DIR/figures)")
     ap.add_argument("--cutoff", type=float, default=pdf_fit.DEFAULT_CUTOFF,
                     help="lower end c of the power-law fit, in F/<F> (default %(default)s)")
     ap.add_argument("--bootstrap", type=int, default=400, metavar="N",
@@ -130,6 +131,8 @@ def main(argv=None):
         fail("--bootstrap %d: at least 20 replicates" % a.bootstrap)
     if a.report and not os.path.isdir(os.path.dirname(os.path.abspath(a.report))):
         fail("--report %s: its directory does not exist" % a.report)
+    if a.figures:
+        os.makedirs(a.figures, exist_ok=True)
     if not os.path.isdir(a.dir):
         fail("%s: no such directory" % a.dir)
     if not os.path.isdir(os.path.join(a.dir, "runs")):

@@ -8,6 +8,8 @@ error bars. So the std used is the pooled relative scatter over the seeds (the (
 mean of (std/<F>)^2 over all K_b values of the curve) times that point's <F>: the run-to-run
 scatter of a force is taken as proportional to the force. The parameter errors are then
 scaled by sqrt(chi2/dof) where that exceeds 1 (the model or the sigmas fall short).
+With fewer than 4 K_b values but a penetrometer in the same sample and gap ratio, H is fixed
+at the penetrometer's and only F0 and a' are fitted (at least 3 K_b values).
 Without any seed spread (every K_b value a single run) the fit is unweighted and its errors
 come from the residuals' scatter.
 """
@@ -97,6 +99,38 @@ def fit_kb(kb, mean, std, n, min_points=4):
     return out
 
 
+def fit_kb_fixed_h(kb, mean, std, n, h, h_err, min_points=3):
+    """The same model with H fixed at the penetrometer's: F0 and a' from as few as 3 K_b
+    values (a soil series with a few K_b per sample). H_err is the penetrometer's error of
+    its mean; it is not propagated into F0 and a'."""
+    kb, mean, std, n = (np.asarray(v, dtype=float) for v in (kb, mean, std, n))
+    out = {"points": int(len(kb))}
+    if len(kb) < min_points:
+        out["note"] = ("too few K_b values to fit F0 and a' with H fixed (%d, need at least %d)"
+                       % (len(kb), min_points))
+        return out
+    sigma = pooled_sigma(mean, std, n)
+    scale = max(float(np.median(kb)), 1e-12)
+    model = lambda k, f0, a_prime: mean_force_model(k, f0, h, a_prime)  # noqa: E731
+    starts = [(mean[0], a / scale) for a in np.logspace(-2, 2, 9)]
+    best = fit_curve(model, kb, mean, sigma, starts, ([-np.inf, 0.0], [np.inf, np.inf]))
+    if best is None:
+        out["note"] = "the fit with H fixed did not converge"
+        return out
+    p, cov, chi2 = best
+    dof = len(kb) - 2
+    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(2, np.nan)
+    inflate = sigma is not None and dof > 0 and chi2 > dof
+    if inflate:
+        err = err * np.sqrt(chi2 / dof)
+    out.update(F0=float(p[0]), H=float(h), a_prime=float(p[1]), F0_err=float(err[0]),
+               H_err=float(h_err), a_prime_err=float(err[1]), chi2=chi2, dof=dof,
+               weighted=sigma is not None, errors_scaled=bool(inflate), H_fixed=True)
+    if sigma is None:
+        out["weighting"] = "unweighted (no seed spread); errors from the scatter"
+    return out
+
+
 def hardness(pen_runs):
     """H as mean +- std of the penetrometer runs' <F> (in <m>g), or None."""
     if not pen_runs:
@@ -125,12 +159,15 @@ def kb_study(grow_runs, pen_runs):
     out = {}
     for key, runs in curves.items():
         pts = kb_points(runs)
-        fit = fit_kb([p["kb"] for p in pts], [p["mean_mg"] for p in pts],
-                     [p["std_mg"] for p in pts], [p["n"] for p in pts])
+        cols = [[p[k] for p in pts] for k in ("kb", "mean_mg", "std_mg", "n")]
+        fit = fit_kb(*cols)
         s = runs[0].value("root.gap_ratio")
         match = [p for p in pen_runs if p.sample == key[0] and same(p.value("root.gap_ratio"), s)]
+        h = hardness(match)
+        if "note" in fit and h and len(pts) >= 3:
+            fit = fit_kb_fixed_h(*cols, h["H_mg"], h["H_std_mg"] / np.sqrt(h["n"]))
         mgs = [r.series.mg for r in runs if r.series.mg]
-        out[key] = {"points": pts, "fit": fit, "H_measured": hardness(match),
+        out[key] = {"points": pts, "fit": fit, "H_measured": h,
                     "mg": float(np.median(mgs)) if mgs else None,
                     "mean_d": float(np.median([r.series.mean_d for r in runs]))}
     return out

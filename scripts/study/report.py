@@ -74,9 +74,10 @@ def kb_section(kbs, figs):
         if "note" in f:
             lines.append("Fit of ⟨F⟩ = F0 + (H − F0)(1 − exp(−a′K_b)) not made: %s." % f["note"])
         else:
-            lines.append("Fit of ⟨F⟩ = F0 + (H − F0)(1 − exp(−a′K_b)): F0 = %s, H = %s ⟨m⟩g, "
+            lines.append("Fit of ⟨F⟩ = F0 + (H − F0)(1 − exp(−a′K_b)): F0 = %s, H = %s ⟨m⟩g%s, "
                          "a′ = %s /(N m), χ²/dof = %.3g/%d%s." % (
                              pm(f["F0"], f["F0_err"]), pm(f["H"], f["H_err"]),
+                             " (fixed at the penetrometer's)" if f.get("H_fixed") else "",
                              pm(f["a_prime"], f["a_prime_err"]), f["chi2"], f["dof"],
                              (" (" + f["weighting"] + ")") if not f["weighted"] else
                              (" (errors scaled by √(χ²/dof))" if f["errors_scaled"] else "")))
@@ -114,7 +115,7 @@ def figure_links(paths, report_path):
 def write_report(path, sweep_dir, runs, bad, pdfs, kbs, col, figs):
     """figs: {'pdf': [...], 'kb': [...], 'collapse': [...]} paths of the PNGs."""
     link = lambda k: figure_links(figs.get(k, []), path)
-    lines = ["# Sweep analysis: %s" % os.path.abspath(sweep_dir), "",
+    lines = ["# Sweep analysis: %s" % os.path.relpath(os.path.abspath(sweep_dir)), "",
              "%d run(s) analysed, %d left out. Forces in ⟨m⟩g (mean particle weight); "
              "statistics over the records below the surface (depth > 0)." % (len(runs), len(bad)), "",
              "## Runs", ""] + (runs_table(runs) if runs else ["No usable run."]) + [
