@@ -1,0 +1,228 @@
+#!/usr/bin/python3
+"""docs/STUDY.md: the study's experiments, from the analysis of their real sweeps.
+
+usage: study_doc.py [--doc FILE] [--full-spec SPEC] NAME=DIR [NAME=DIR ...]
+
+For every NAME=DIR (a sweep output directory; NAME one of pdf, kb, soil) this runs
+`scripts/analyze.py DIR --report docs/study/NAME.md --figures docs/figures/study/NAME`,
+then writes the overview FILE (default docs/STUDY.md): what each sweep ran (spec, runs
+done and failed, depths, seeds, K_b values, samples, code versions, core-hours measured
+here) and its main numbers, all read from DIR/results.json and the run directories. With
+--full-spec, the cluster-size sweep's `--dry-run` estimate is quoted too. Nothing here
+is typed in by hand: rerun this script after the sweeps to refresh the page.
+"""
+import argparse
+import datetime
+import glob
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+
+import yaml
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TITLES = {
+    "pdf": "Experiment 1: the cap-force signal and its pdf",
+    "kb": "Experiment 2: ⟨F⟩(K_b) at s = 0.86 and the penetrometer's H",
+    "soil": "Experiment 3: soil series and the scaling collapse",
+}
+
+
+def fail(msg):
+    sys.exit("study_doc: error: " + msg)
+
+
+def cpu_name():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def summary_value(path, key):
+    try:
+        with open(path) as f:
+            for line in f:
+                if line.startswith(key + ":"):
+                    return float(line.split(":", 1)[1].split("#")[0])
+    except (OSError, ValueError):
+        return None
+    return None
+
+
+def run_facts(sweep_dir):
+    """Sizes of a sweep from its run directories."""
+    facts = {"done": 0, "failed": 0, "missing": 0, "core_s": 0.0, "steps": 0, "versions": set(),
+             "depths": set(), "seeds": set(), "kbs": set(), "samples": [], "kinds": {}}
+    for d in sorted(glob.glob(os.path.join(sweep_dir, "runs", "*", ""))):
+        try:
+            with open(os.path.join(d, "run.yaml")) as f:
+                meta = yaml.safe_load(f) or {}
+        except (OSError, yaml.YAMLError):
+            facts["missing"] += 1
+            continue
+        try:
+            with open(os.path.join(d, "status")) as f:
+                status = f.read().split()[0]
+        except (OSError, IndexError):
+            status = "missing"
+        key = status if status in ("done", "failed") else "missing"
+        facts[key] += 1
+        over = meta.get("overrides") or {}
+        if meta.get("sample") not in facts["samples"]:
+            facts["samples"].append(meta.get("sample"))
+        kind = meta.get("kind", "?")
+        facts["kinds"][kind] = facts["kinds"].get(kind, 0) + 1
+        for k, dest in (("root.max_depth", "depths"), ("root.seed_x", "seeds"), ("root.kb", "kbs")):
+            if k in over and (k != "root.kb" or kind == "grow"):
+                facts[dest].add(float(over[k]))
+        if status == "done":
+            summ = os.path.join(d, "summary.yaml")
+            facts["core_s"] += summary_value(summ, "cpu_seconds") or summary_value(summ, "wall_seconds") or 0.0
+            facts["steps"] += int(summary_value(summ, "steps") or 0)
+            facts["versions"].add(str(meta.get("code_version")))
+    return facts
+
+
+def nums(values, unit=""):
+    return ", ".join("%g" % v for v in sorted(values)) + unit if values else "—"
+
+
+def pm(v, e, fmt="%.3g"):
+    if v is None:
+        return "—"
+    if e is None or e != e:
+        return fmt % v
+    return (fmt + " ± " + fmt) % (v, e)
+
+
+def analyze(name, sweep_dir):
+    report = os.path.join(REPO, "docs", "study", name + ".md")
+    figs = os.path.join(REPO, "docs", "figures", "study", name)
+    os.makedirs(os.path.dirname(report), exist_ok=True)
+    for old in glob.glob(os.path.join(figs, "*.png")):
+        os.unlink(old)
+    cmd = [sys.executable, os.path.join(REPO, "scripts", "analyze.py"), sweep_dir,
+           "--report", report, "--figures", figs]
+    p = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+    sys.stderr.write(p.stdout + p.stderr)
+    if p.returncode != 0:
+        fail("analyze of %s failed (exit %d)" % (sweep_dir, p.returncode))
+    with open(os.path.join(sweep_dir, "results.json")) as f:
+        return json.load(f), os.path.relpath(report, os.path.join(REPO, "docs")), figs
+
+
+def size_lines(name, sweep_dir, facts):
+    spec = os.path.join(sweep_dir, "sweep.yaml")
+    with open(spec) as f:
+        spec_name = (yaml.safe_load(f) or {}).get("sweep", "?")
+    kinds = ", ".join("%d %s" % (n, k) for k, n in sorted(facts["kinds"].items()))
+    return ["- sweep `%s` (`config/study/%s.yaml`), run into `%s`: %d runs (%s); %d done, %d failed, "
+            "%d missing" % (spec_name, spec_name, os.path.relpath(sweep_dir, REPO), sum(facts["kinds"].values()),
+                            kinds, facts["done"], facts["failed"], facts["missing"]),
+            "- samples: %s; depth %s mm; seed positions x/width = %s; K_b = %s N m" % (
+                ", ".join(facts["samples"]), nums({1e3 * d for d in facts["depths"]}), nums(facts["seeds"]),
+                nums(facts["kbs"])),
+            "- %.3g steps in all, %.2f core-hours of the growth loops here; code %s" % (
+                facts["steps"], facts["core_s"] / 3600, ", ".join(sorted(facts["versions"])))]
+
+
+def pdf_table(res):
+    rows = ["| group | runs | zero fraction | α | β | β_pred = √((1−α)(2−α)) | verdict |", "|---|---|---|---|---|---|---|"]
+    for p in res["pdf"]:
+        rows.append("| %s | %d | %.2f | %s | %s | %s | %s |" % (
+            p["group"], len(p["run_ids"]), p["zero_fraction"], pm(p.get("alpha"), p.get("alpha_err")),
+            pm(p.get("beta"), p.get("beta_err")), pm(p.get("beta_pred"), p.get("beta_pred_err")),
+            p.get("verdict", "—")))
+    return rows
+
+
+def kb_table(res):
+    rows = ["| curve | K_b values | F0 [⟨m⟩g] | H fit [⟨m⟩g] | a′ [1/(N m)] | H penetrometer [⟨m⟩g] |",
+            "|---|---|---|---|---|---|"]
+    for c in res["kb"]:
+        f, h = c["fit"], c["H_measured"]
+        hfit = ("%s (fixed)" % pm(f["H"], None)) if f.get("H_fixed") else pm(f.get("H"), f.get("H_err"))
+        rows.append("| %s | %d | %s | %s | %s | %s |" % (
+            c["curve"], len(c["points"]), pm(f.get("F0"), f.get("F0_err")) if "note" not in f else f["note"],
+            hfit if "note" not in f else "—", pm(f.get("a_prime"), f.get("a_prime_err")) if "note" not in f else "—",
+            pm(h["H_mg"], h["H_std_mg"]) + " (%d runs)" % h["n"] if h else "—"))
+    return rows
+
+
+def collapse_lines(res):
+    col = res["collapse"]
+    if "note" in col:
+        return ["Collapse fit not made: %s." % col["note"]]
+    out = ["One fit over all samples: a = %s, F0/H = %s (χ²/dof = %.3g/%d)." % (
+        pm(col["a"], col["a_err"]), pm(col["F0_over_H"], col["F0_over_H_err"]), col["chi2"], col["dof"])]
+    for s in col.get("samples", []):
+        out.append("- %s: %s" % (s.get("name"), ", ".join("%s %s" % (k, ("%.3g" % v) if isinstance(v, float) else v)
+                                                         for k, v in s.items() if k != "name")))
+    return out
+
+
+def full_estimate(spec):
+    p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "sweep.py"), spec, "-o",
+                        os.path.join("/tmp", "study_doc_dry"), "--dry-run"], cwd=REPO, capture_output=True, text=True)
+    lines = [l for l in (p.stdout + p.stderr).splitlines() if l.startswith("[sweep]")]
+    return lines
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("sweeps", nargs="+", metavar="NAME=DIR")
+    ap.add_argument("--doc", default=os.path.join(REPO, "docs", "STUDY.md"))
+    ap.add_argument("--full-spec", metavar="SPEC")
+    a = ap.parse_args()
+    parts = []
+    for item in a.sweeps:
+        name, _, d = item.partition("=")
+        if name not in TITLES or not d:
+            fail("'%s': expected NAME=DIR with NAME one of %s" % (item, ", ".join(TITLES)))
+        if not os.path.isfile(os.path.join(d, "sweep.yaml")):
+            fail("%s: not a sweep output directory (no sweep.yaml)" % d)
+        parts.append((name, os.path.abspath(d)))
+    out = ["# The study: ensembles, force statistics, ⟨F⟩(K_b) and the scaling collapse", "",
+           "Made by `scripts/study_doc.py %s` on %s (%s, %d cores) from the real sweeps below; every "
+           "number and figure comes from `scripts/rhizodem analyze` of their runs (per-sweep reports in "
+           "[docs/study/](study/)). Forces are in units of the mean particle weight ⟨m⟩g. The pdf of "
+           "x = F/⟨F⟩ is fitted by k x^−α below the mean and k e^{β(1−x)} above it (continuity of slope "
+           "at the mean predicts β² = (1−α)(2−α)); ⟨F⟩(K_b) by F0 + (H − F0)(1 − e^{−a′K_b}), H being "
+           "the hardness a rigid penetrometer measures; the collapse by ⟨F⟩/H = 1 − (1 − F0/H) "
+           "e^{−a K_b/(H⟨d⟩)}." % (" ".join(a.sweeps), datetime.date.today().isoformat(), cpu_name(),
+                                    os.cpu_count()), ""]
+    for name, d in parts:
+        res, report, figs = analyze(name, d)
+        facts = run_facts(d)
+        out += ["## " + TITLES[name], ""] + size_lines(name, d, facts) + \
+               ["- the whole analysis: [%s](%s)" % (report, report), ""]
+        if name in ("pdf", "soil", "kb") and res["pdf"]:
+            out += ["Force pdf fits (maximum likelihood each side of the mean, bootstrap over runs):", ""] + \
+                   pdf_table(res) + [""]
+        if res["kb"]:
+            out += ["⟨F⟩(K_b) = F0 + (H − F0)(1 − exp(−a′K_b)), next to the penetrometer:", ""] + kb_table(res) + [""]
+        if name == "soil":
+            out += collapse_lines(res) + [""]
+        for png in sorted(glob.glob(os.path.join(figs, "*.png"))):
+            rel = os.path.relpath(png, os.path.dirname(a.doc))
+            out.append("![%s](%s)" % (os.path.basename(png), rel))
+        out.append("")
+    if a.full_spec:
+        out += ["## For a cluster", "", "`%s` (`--dry-run` here):" % os.path.relpath(a.full_spec, REPO), "", "```"] + \
+               full_estimate(a.full_spec)[-8:] + ["```", ""]
+    with open(a.doc + ".tmp", "w") as f:
+        f.write("\n".join(re.sub(r"\s+$", "", l) for l in out) + "\n")
+    os.replace(a.doc + ".tmp", a.doc)
+    print("study_doc: wrote %s" % a.doc)
+
+
+if __name__ == "__main__":
+    main()
