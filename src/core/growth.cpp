@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "rhizodem/core/errors.h"
@@ -80,7 +81,7 @@ std::string formatGrowthSummary(const GrowthSummary& s) {
      << "std_force_mg: " << s.std_f / s.mg << "\n"
      << "max_force_mg: " << s.max_f / s.mg << "\n"
      << "mean_force: " << s.mean_f << "  # N per unit thickness\n"
-     << "mg: " << s.mg << "  # <m>g, N\n";
+     << "mg: " << std::setprecision(17) << s.mg << "  # <m>g, N (every digit: forces are divided by it)\n";
   return os.str();
 }
 

@@ -54,6 +54,23 @@ class SweepGraphTest(unittest.TestCase):
         self.assertTrue(st.startswith("failed "), st)
         self.assertIn("root.gap_ratio = 0 is out of range", st)
         self.assertNotIn("\x1b[", st)
+        # The same point as a batch run: the analysis reads its CSV and the graph's bag alike,
+        # to the last bit (the bag's forces are divided by the summary's <m>g, written in full).
+        batch = os.path.join(self.tmp, "batch")
+        p = subprocess.run([sys.executable, SWEEP, self.spec("{root.gap_ratio: [1.54]}"), "-o", batch,
+                            "--engine", "local", "--jobs", "1"],
+                           env=self.env, capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        from study import runs_io
+        series = {}
+        for d in (out, batch):
+            runs, _ = runs_io.discover(d)
+            run = [r for r in runs if r.run_id == "small__s1.54"][0]
+            series[d] = runs_io.load_series(run)
+        g, c = series[out], series[batch]
+        self.assertEqual((g.source.endswith("run.bag"), c.source.endswith("cap_force.csv")), (True, True))
+        self.assertEqual(g.mg, c.mg)
+        self.assertEqual(list(g.force_mg), list(c.force_mg))
 
     def test_keys_the_launch_file_does_not_take(self):
         p = subprocess.run([sys.executable, SWEEP, self.spec("{root.kb_ratio: [10, 100]}"), "-o",
