@@ -19,7 +19,9 @@ from study import spec as spec_mod
 
 DIAG_RE = re.compile(r"(rhizodem: (error|run stopped)|error:|\[ERROR\]|\[FATAL\]|unstable)")
 NOISE_RE = re.compile(r"(\x1b\[[0-9;]*m|(?<=\]) \[\d+\.\d+\](?=:))")  # colours, ROS time stamps
-FOLLOW_UP = "Failed to load nodelet"  # a nodelet's start-up error comes first, this after it
+# Consequences of an error said earlier in the log: a nodelet's start-up error comes first,
+# the loader's "Failed to load nodelet" and bag_report's "no bag" (the run never wrote one) after.
+FOLLOW_UP = ("Failed to load nodelet", "bag_report: error: no bag")
 
 
 def diagnosis(log_path):
@@ -30,8 +32,9 @@ def diagnosis(log_path):
     except OSError:
         return "(no log)"
     lines = [l.strip() for l in text.splitlines() if l.strip()]
-    hits = [l for l in lines if DIAG_RE.search(l) and FOLLOW_UP not in l]
-    return (hits or lines or ["(empty log)"])[-1]
+    hits = [l for l in lines if DIAG_RE.search(l)]
+    causes = [l for l in hits if not any(f in l for f in FOLLOW_UP)]
+    return (causes or hits or lines or ["(empty log)"])[-1]
 
 
 def free_port():
