@@ -177,5 +177,35 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
   }
 }
 
+TEST(RootTimeStep, ASubStepCountAboveTheSafeFractionIsRefusedUnlessUnsafe) {
+  Scene s = test::rootScene();
+  Simulation probe(s, test::parkedDisk(), 1.0);
+  probe.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  const double jb = probe.jointStepBound();
+  const int fewest = static_cast<int>(std::ceil(probe.dt() / (kSafeStepFraction * jb)));
+  ASSERT_LT(probe.dt() / (fewest - 1), jb) << "one sub-step fewer is still below the bound itself";
+  Scene few = s;
+  few.root.substeps = fewest - 1;
+  Simulation sim(few, test::parkedDisk(), 1.0);
+  try {
+    sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    FAIL() << "accepted a joint step above the safe fraction";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("root.substeps = " + std::to_string(fewest - 1)), std::string::npos) << msg;
+    EXPECT_NE(msg.find("use root.substeps >= " + std::to_string(fewest)), std::string::npos) << msg;
+    EXPECT_NE(msg.find("the joints of a mature element (torsional K'_b = 100"), std::string::npos)
+        << msg;
+  }
+  few.root.substeps = fewest;
+  Simulation enough(few, test::parkedDisk(), 1.0);
+  EXPECT_NO_THROW(enough.addRoot(false, Eigen::Vector2d(0.5, 0.5)));
+  few.root.substeps = fewest - 1;
+  few.time.unsafe = 1;
+  Simulation unsafe(few, test::parkedDisk(), 1.0);
+  unsafe.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  EXPECT_EQ(unsafe.rootSubsteps(), fewest - 1);
+}
+
 }  // namespace
 }  // namespace rhizodem

@@ -83,6 +83,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.box.width, b.box.width);
   EXPECT_EQ(a.time.dt, b.time.dt);
   EXPECT_EQ(a.time.safety, b.time.safety);
+  EXPECT_EQ(a.time.unsafe, b.time.unsafe);
   EXPECT_EQ(a.neighbor.skin, b.neighbor.skin);
   EXPECT_EQ(a.diagnostics.interval, b.diagnostics.interval);
   EXPECT_EQ(a.diagnostics.max_overlap, b.diagnostics.max_overlap);

@@ -50,7 +50,30 @@ TEST(TimeStep, AUserStepAboveTheBoundIsRefusedNamingBothNumbers) {
     EXPECT_NE(msg.find(buf), std::string::npos) << msg;
   }
   s.time.dt = 0.99 * bound;
+  EXPECT_THROW(Simulation(s, p, 1.0), ConfigError) << "above the safe fraction of the bound";
+  s.time.dt = kSafeStepFraction * bound;
   EXPECT_NO_THROW(Simulation(s, p, 1.0));
+}
+
+TEST(TimeStep, TheRefusalNamesTheLimitAndTheLargestAllowedAndUnsafeLiftsIt) {
+  Scene s;
+  Particles p = disks({{0.5, 0.5, 1e-3}});
+  const double bound = stableStep(p.minMass(), 1e6, 1e6, 0.3, true, true).bound;
+  s.time.dt = 0.8 * bound;
+  try {
+    Simulation sim(s, p, 1.0);
+    FAIL() << "accepted dt above the safe fraction";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "largest allowed is time.dt = %g s", kSafeStepFraction * bound);
+    EXPECT_NE(msg.find(buf), std::string::npos) << msg;
+    EXPECT_NE(msg.find("tangential contact spring K_t"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("time.unsafe: 1"), std::string::npos) << msg;
+  }
+  s.time.unsafe = 1;
+  Simulation sim(s, p, 1.0);
+  EXPECT_EQ(sim.dt(), 0.8 * bound);
 }
 
 TEST(TimeStep, AnUnstableRunStopsWithADiagnosisInsteadOfNaNs) {

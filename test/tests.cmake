@@ -12,6 +12,7 @@ set(RHIZODEM_TESTS
   test_sample_file
   test_scene_yaml
   test_sedimentation
+  test_step_stability
   test_time_step
 )
 foreach(t ${RHIZODEM_TESTS})

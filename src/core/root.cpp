@@ -5,11 +5,34 @@
 
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/geometry.h"
+#include "rhizodem/core/time_step.h"
 
 namespace rhizodem {
 namespace {
 
 constexpr double kDown = -M_PI / 2;
+
+// ω² of the two joint modes of Root::jointOmega: a mature element between
+// two stiff joints, and the meristem on its soft one.
+struct JointModes {
+  double mature = 0, cap = 0;
+};
+
+JointModes jointModes(const RootOptions& o, double radius, double ke) {
+  const double lg = o.element_length;
+  const double l0 = o.meristem_mass_follows_length ? 0.0 : lg;
+  const double mg = o.mass_scale * spherolineMass(lg, radius, o.density);
+  const double ig = o.mass_scale * spherolineInertia(lg, radius, o.density);
+  const double m0 = o.mass_scale * spherolineMass(l0, radius, o.density);
+  const double i0 = o.mass_scale * spherolineInertia(l0, radius, o.density);
+  const double lever_g = 1.0 / mg + 0.25 * lg * lg / ig;
+  const double lever_0 = 1.0 / m0 + 0.25 * l0 * l0 / i0;
+  const double kb2 = o.kb * o.kb_ratio;
+  JointModes w;
+  w.mature = 4.0 * kb2 / ig + 4.0 * ke * lever_g;
+  w.cap = o.kb * (1.0 / i0 + 1.0 / ig) + ke * (lever_0 + lever_g);
+  return w;
+}
 
 }  // namespace
 
@@ -200,19 +223,8 @@ double Root::minMass() const {
 
 double Root::jointOmega() const {
   if (rigid_) return 0.0;
-  const double lg = opt_.element_length;
-  const double l0 = opt_.meristem_mass_follows_length ? 0.0 : lg;
-  const double mg = opt_.mass_scale * spherolineMass(lg, radius_, opt_.density);
-  const double ig = opt_.mass_scale * spherolineInertia(lg, radius_, opt_.density);
-  const double m0 = opt_.mass_scale * spherolineMass(l0, radius_, opt_.density);
-  const double i0 = opt_.mass_scale * spherolineInertia(l0, radius_, opt_.density);
-  const double lever_g = 1.0 / mg + 0.25 * lg * lg / ig;
-  const double lever_0 = 1.0 / m0 + 0.25 * l0 * l0 / i0;
-  const double kb2 = opt_.kb * opt_.kb_ratio;
-  // A mature element between two stiff joints; the meristem on its soft one.
-  const double mature = 4.0 * kb2 / ig + 4.0 * ke_ * lever_g;
-  const double cap = opt_.kb * (1.0 / i0 + 1.0 / ig) + ke_ * (lever_0 + lever_g);
-  return std::sqrt(std::max(mature, cap));
+  const JointModes w = jointModes(opt_, radius_, ke_);
+  return std::sqrt(std::max(w.mature, w.cap));
 }
 
 double Root::jointStepBound() const {
@@ -220,6 +232,27 @@ double Root::jointStepBound() const {
   if (w == 0.0) return INFINITY;
   const double z = opt_.joint_alpha;
   return 2.0 / w * (std::sqrt(1.0 + z * z) - z);
+}
+
+StableStep Root::jointStep() const {
+  StableStep s;
+  s.omega_max = jointOmega();
+  s.bound = jointStepBound();
+  if (rigid_) {
+    s.limited_by = "nothing (a rigid bar has no joints)";
+    return s;
+  }
+  const JointModes w = jointModes(opt_, radius_, ke_);
+  std::ostringstream os;
+  if (w.mature >= w.cap)
+    os << "the joints of a mature element (torsional K'_b = " << opt_.kb * opt_.kb_ratio
+       << " N·m/rad on both ends, elongational K_e = " << ke_ << " N/m; mass "
+       << opt_.mass_scale * spherolineMass(opt_.element_length, radius_, opt_.density) << " kg)";
+  else
+    os << "the meristem's joint (torsional K_b = " << opt_.kb << " N·m/rad, elongational K_e = "
+       << ke_ << " N/m; lightest meristem mass " << minMass() << " kg)";
+  s.limited_by = os.str();
+  return s;
 }
 
 }  // namespace rhizodem

@@ -38,7 +38,7 @@ Simulation::Simulation(const Scene& scene, Particles particles, double box_width
   coef_.box_width = box_width_;
   stable_ = rhizodem::stableStep(p_.minMass(), coef_.kn, coef_.kt, c.alpha_n,
                                  e.has(Effect::Damping), e.has(Effect::Friction));
-  dt_ = chooseTimeStep(stable_, scene_.time.dt, scene_.time.safety);
+  dt_ = chooseTimeStep(stable_, scene_.time);
   coef_.dt = dt_;
   kernel_ = forceKernelFor(e);
   if (e.has(Effect::Gravity)) gravity_ = Eigen::Vector2d(0.0, -scene_.gravity);

@@ -12,7 +12,7 @@ void Simulation::adoptRunScene(const Scene& run_scene) {
   const Scene merged = growScene(scene_, run_scene);
   scene_ = merged;
   validateEffects(scene_.effects, "effects");
-  dt_ = chooseTimeStep(stable_, scene_.time.dt, scene_.time.safety);
+  dt_ = chooseTimeStep(stable_, scene_.time);
   coef_.dt = dt_;
   nl_.setSkin(scene_.neighbor.skin);
   nl_.build(p_);
@@ -65,25 +65,10 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
     stable_.limited_by = "root–particle contact on the lightest root body (mass " +
                          std::to_string(rigid ? INFINITY : root_->minMass()) + " kg)";
   }
-  dt_ = chooseTimeStep(stable_, scene_.time.dt, scene_.time.safety);
+  dt_ = chooseTimeStep(stable_, scene_.time);
   coef_.dt = dt_;
-  joint_bound_ = root_->jointStepBound();
-  if (o.substeps > 0) {
-    if (dt_ / o.substeps > joint_bound_) {
-      std::ostringstream os;
-      os << "root.substeps = " << o.substeps << " gives a joint step δt/substeps = "
-         << dt_ / o.substeps << " s above the joint stability bound " << joint_bound_
-         << " s (K'_b = " << o.kb * o.kb_ratio << " N·m, K_e = " << root_->elongationalStiffness()
-         << " N/m); use root.substeps >= " << std::ceil(dt_ / joint_bound_)
-         << " or 0 (automatic), or raise root.mass_scale";
-      throw ConfigError(os.str());
-    }
-    substeps_ = o.substeps;
-  } else {
-    substeps_ = std::isfinite(joint_bound_)
-                    ? std::max(1, static_cast<int>(std::ceil(dt_ / (scene_.time.safety * joint_bound_))))
-                    : 1;
-  }
+  joint_ = root_->jointStep();
+  substeps_ = chooseSubsteps(dt_, joint_, o.substeps, scene_.time);
   coupling_.configure(coef_, scene_.effects, d_gap / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
   coupling_.build(*root_, p_);
@@ -128,10 +113,11 @@ void Simulation::checkRootStability() const {
       std::ostringstream os;
       os << "unstable run: non-finite state of root body " << b << " of " << root_->elements()
          << " at step " << step_ << " (δt = " << dt_ << " s with " << substeps_
-         << " joint sub-steps; joint bound " << joint_bound_ << " s)";
+         << " joint sub-steps; joint bound " << joint_.bound << " s)";
       throw SimulationError(os.str());
     }
   }
+  if (!root_->rigid()) checkJoints();
   const double scale = std::min(r_min_, root_->radius());
   const double overlap = -root_stats_.min_gap / scale;
   if (overlap > scene_.diagnostics.max_overlap) {
@@ -149,6 +135,26 @@ void Simulation::checkRootStability() const {
        << scene_.diagnostics.max_overlap << " (the root pushes harder than K_n can hold: lower "
        << "root.kb or the growth rate, or raise contact.kn)";
     throw SimulationError(os.str());
+  }
+}
+
+void Simulation::checkJoints() const {
+  // A joint's two points coincide at rest and are K_e (≥ K_n) stiff: a gap of
+  // a sizeable fraction of R_r means the joint springs blow up.
+  const double limit = scene_.diagnostics.max_overlap * root_->radius();
+  const std::vector<RootBody>& b = root_->bodies;
+  for (std::size_t k = 1; k < b.size(); ++k) {
+    const double gap = (b[k - 1].end() - b[k].start()).norm();
+    if (gap > limit) {
+      std::ostringstream os;
+      os << "unstable run: at step " << step_ << " (t = " << time() << " s) joint " << k
+         << " (root body " << k - 1 << " to root body " << k << " of " << root_->elements()
+         << ") is stretched by " << gap / root_->radius()
+         << " R_r, above diagnostics.max_overlap = " << scene_.diagnostics.max_overlap
+         << " (the joint springs are not resolved: joint step δt/substeps = " << dt_ / substeps_
+         << " s, joint bound " << joint_.bound << " s)";
+      throw SimulationError(os.str());
+    }
   }
 }
 

@@ -94,6 +94,8 @@ const std::vector<Field>& fields() {
       {"time", "dt", Type::Real, 0, 1, false, false, 0, "s (0 = automatic)", RHZ_REF(time.dt)},
       {"time", "safety", Type::Real, 0, 1, true, false, 0, "- (fraction of the stable bound)",
        RHZ_REF(time.safety)},
+      {"time", "unsafe", Type::Int, 0, 1, false, false, 0,
+       "- (1: run a given dt or root.substeps beyond the safe fraction)", RHZ_REF(time.unsafe)},
 
       {"neighbor", "skin", Type::Real, 0, 1, true, false, 0, "m", RHZ_REF(neighbor.skin)},
 

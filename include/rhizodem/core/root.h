@@ -94,9 +94,11 @@ class Root {
   std::vector<Eigen::Vector2d> shape() const;
 
   // Largest joint frequency (elongational + torsional modes of the lightest
-  // body) and the bound of velocity Verlet for it.
+  // body) and the bound of velocity Verlet for it; jointStep also names the
+  // mode that sets it (infinite bound for a rigid bar).
   double jointOmega() const;
   double jointStepBound() const;
+  StableStep jointStep() const;
   // Lightest mass / inertia a root body can have during the run.
   double minMass() const;
 

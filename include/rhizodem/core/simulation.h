@@ -107,7 +107,8 @@ class Simulation {
   const RootForceStats& lastRootStats() const { return root_stats_; }
   const RootCoupling& rootCoupling() const { return coupling_; }
   int rootSubsteps() const { return substeps_; }
-  double jointStepBound() const { return joint_bound_; }
+  double jointStepBound() const { return joint_.bound; }
+  const StableStep& jointStep() const { return joint_; }
   double surfaceAtPlanting() const { return surface_; }
   void setRootObserver(RootObserver obs) { root_observer_ = std::move(obs); }
   // Who answers the root's growth requests (default: GrowthRules of the
@@ -123,6 +124,7 @@ class Simulation {
   void updateCapForce();
   void checkStability() const;
   void checkRootStability() const;
+  void checkJoints() const;
   GrowthCommand askGrowthRules(GrowthRequest::Kind kind) const;
   [[noreturn]] void failNonFinite() const;
 
@@ -149,7 +151,7 @@ class Simulation {
   RootObserver root_observer_;
   GrowthController growth_controller_;
   int substeps_ = 0;
-  double joint_bound_ = 0;
+  StableStep joint_;
   double surface_ = 0;
   bool new_element_ = false;
 };

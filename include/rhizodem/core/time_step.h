@@ -1,7 +1,10 @@
-// The largest stable time step of a scene from its stiffnesses and masses.
+// The largest stable time step of a scene from its stiffnesses and masses,
+// and the checks of a user-given δt or joint sub-step count against it.
 #pragma once
 
 #include <string>
+
+#include "rhizodem/core/scene.h"
 
 namespace rhizodem {
 
@@ -11,6 +14,10 @@ struct StableStep {
   std::string limited_by;  // which stiffness/mass set it
 };
 
+// The largest fraction of a stable bound that a user-given time.dt, or the
+// joint step δt/root.substeps, may take unless time.unsafe = 1.
+extern const double kSafeStepFraction;
+
 // Velocity-Verlet bound 2/ω (√(1+ζ²) − ζ) for the stiffest contact mode of
 // the lightest disk: normal ω² = 2 K_n/m_min (two equal disks), tangential
 // with spin ω² = 6 K_t/m_min (1/m_eff = 3/m_i + 3/m_j for disks, I = mR²/2);
@@ -19,8 +26,15 @@ struct StableStep {
 StableStep stableStep(double m_min, double kn, double kt, double alpha_n, bool damping,
                       bool friction);
 
-// δt to use: `requested` if given (> 0), else safety · bound. Throws
-// ConfigError naming both numbers if `requested` exceeds the bound.
-double chooseTimeStep(const StableStep& s, double requested, double safety);
+// δt to use: time.dt if given (> 0), else time.safety · bound. Throws
+// ConfigError naming the bound, what sets it, the value and the largest
+// allowed if a given δt exceeds kSafeStepFraction · bound (unless time.unsafe).
+double chooseTimeStep(const StableStep& s, const TimeOptions& t);
+
+// Joint sub-steps per step of δt: `requested` if given (> 0), else
+// ⌈δt / (time.safety · joint bound)⌉ (1 without joint springs). Throws
+// ConfigError, as chooseTimeStep, if a given count makes the joint step
+// δt/substeps exceed kSafeStepFraction · the joint bound (unless time.unsafe).
+int chooseSubsteps(double dt, const StableStep& joint, int requested, const TimeOptions& t);
 
 }  // namespace rhizodem

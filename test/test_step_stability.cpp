@@ -1,0 +1,81 @@
+// Instability begins near the predicted bound: for the soil contact, a joint
+// spring and a root contact, a run at 0.8 × its bound is stable and a run at
+// 1.5 × stops with the core's diagnosis (step, body, quantity), never with
+// NaN; a settled bed shows why a user-given δt is held to kSafeStepFraction.
+// Measured onsets (first fraction that stops, in steps of 0.05): soil contact
+// 1.00 undamped and 1.10 damped, joint spring 1.35 (a 5-element root), root
+// contact 1.10; a settled bed heats up from 0.66.
+#include <gtest/gtest.h>
+
+#include "stability_scenes.h"
+
+namespace rhizodem {
+namespace {
+
+using test::StabilityRun;
+
+void expectStable(const StabilityRun& r, double max_overlap) {
+  EXPECT_FALSE(r.stopped) << r.message;
+  EXPECT_TRUE(r.finite);
+  EXPECT_LT(r.max_overlap, max_overlap) << "the oscillation stays at its start amplitude";
+}
+
+void expectDiagnosis(const StabilityRun& r, const std::string& body, const std::string& quantity) {
+  ASSERT_TRUE(r.stopped) << "the unstable run did not stop";
+  EXPECT_NE(r.message.find("unstable run: at step "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(body), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(quantity), std::string::npos) << r.message;
+  EXPECT_TRUE(r.finite) << "stopped before the state went non-finite";
+  EXPECT_LT(r.steps, 1000) << "an unstable mode grows within a few steps";
+}
+
+class SoilContactStep : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SoilContactStep, StableAt08AndStopsAt15OfTheBound) {
+  Simulation stable = test::soilContactAt(0.8, GetParam());
+  expectStable(test::runSteps(stable, 2000), test::kSoilSqueeze / test::kSoilR + 0.01);
+  Simulation unstable = test::soilContactAt(1.5, GetParam());
+  expectDiagnosis(test::runSteps(unstable, 2000), "particle 1", "R_min, above diagnostics.max_overlap");
+}
+
+INSTANTIATE_TEST_SUITE_P(Damping, SoilContactStep, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "damped" : "undamped"; });
+
+TEST(JointSpringStep, StableAt08AndStopsAt15OfTheBound) {
+  Simulation stable = test::jointAt(0.8);
+  expectStable(test::runSteps(stable, 2000), 1e-9);
+  Simulation unstable = test::jointAt(1.5);
+  expectDiagnosis(test::runSteps(unstable, 2000), "root body", "is stretched by");
+}
+
+TEST(RootContactStep, StableAt08AndStopsAt15OfTheBound) {
+  EXPECT_NE(test::rootContactAt(0.8).stableStep().limited_by.find("root–particle contact"),
+            std::string::npos);
+  Simulation stable = test::rootContactAt(0.8);
+  expectStable(test::runSteps(stable, 2000), test::kRootSqueeze / 0.5e-3 + 0.01);
+  Simulation unstable = test::rootContactAt(1.5);
+  expectDiagnosis(test::runSteps(unstable, 2000), "root body 1 overlaps particle",
+                  "min(R_min, R_r), above diagnostics.max_overlap");
+}
+
+// A settled bed does not stop when its step is too large: its disks, squeezed
+// by several contacts, heat up while every overlap stays small. This is the
+// silent failure the refusal of a δt above kSafeStepFraction · bound prevents.
+TEST(SettledBedStep, RestsAtTheSafeFractionAndHeatsUpSilentlyAbove) {
+  const Simulation sample = test::smallSample();
+  const auto kineticEnergyAfter = [&](double fraction) {
+    Scene s = sample.scene();
+    s.time.dt = fraction * sample.stableStep().bound;
+    s.time.unsafe = 1;
+    Simulation sim(s, sample.particles(), sample.boxWidth());
+    const StabilityRun r = test::runSteps(sim, 5000);
+    EXPECT_FALSE(r.stopped) << r.message;
+    return sim.diagnostics().kinetic_energy;
+  };
+  const double at_rest = kineticEnergyAfter(0.1);
+  EXPECT_LT(kineticEnergyAfter(kSafeStepFraction), 2 * at_rest);
+  EXPECT_GT(kineticEnergyAfter(0.8), 100 * at_rest);
+}
+
+}  // namespace
+}  // namespace rhizodem
