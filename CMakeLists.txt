@@ -28,6 +28,7 @@ add_library(rhizodem_core
   src/core/force_kernels.cpp
   src/core/geometry.cpp
   src/core/growth.cpp
+  src/core/growth_limits.cpp
   src/core/growth_rules.cpp
   src/core/lattice.cpp
   src/core/neighbor_list.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "rhizodem/core/errors.h"
+#include "rhizodem/core/growth_limits.h"
 
 namespace rhizodem {
 
@@ -19,7 +20,7 @@ GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
   s.mean_d = sim.particles().meanDiameter();
   s.mg = sim.particles().meanMass() * sim.scene().gravity;
   s.growth_rate = root.growthRate();
-  const double max_time = o.max_time > 0 ? o.max_time : 3.0 * o.max_depth / s.growth_rate;
+  const double max_time = growthTimeLimit(o, s.growth_rate);
   const double floor_y = o.floor_margin_d * s.mean_d;
   const std::int64_t start = sim.stepCount();
   const int interval = std::max(1, sim.scene().diagnostics.interval);

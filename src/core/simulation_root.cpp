@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "rhizodem/core/errors.h"
+#include "rhizodem/core/growth_limits.h"
 #include "rhizodem/core/simulation.h"
 
 namespace rhizodem {
@@ -69,6 +70,7 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
   coef_.dt = dt_;
   joint_ = root_->jointStep();
   substeps_ = chooseSubsteps(dt_, joint_, o.substeps, scene_.time);
+  checkGrowthLimits({o, rigid, root_->growthRate(), dt_, r_min_});
   coupling_.configure(coef_, scene_.effects, d_gap / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
   coupling_.build(*root_, p_);

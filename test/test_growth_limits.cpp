@@ -1,0 +1,122 @@
+// Degenerate root options are refused when the root is planted, with the
+// key, the value and the bound they break (growth_limits.h).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "rhizodem/core/errors.h"
+#include "rhizodem/core/growth_limits.h"
+#include "rhizodem/io/sample_file.h"
+#include "rhizodem/io/scene_yaml.h"
+#include "root_fixture.h"
+
+namespace rhizodem {
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// The ConfigError of planting `scene`'s root in empty space ("" if none).
+std::string plantingError(const Scene& scene, bool rigid = false) {
+  Simulation sim(scene, test::parkedDisk(), 1.0);
+  try {
+    sim.addRoot(rigid, Eigen::Vector2d(0.5, 0.5));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// δt and u_g of a root planted with the scene (ℓ_g and max_depth do not change them).
+double growthPerStep(const Scene& scene) {
+  Simulation sim(scene, test::parkedDisk(), 1.0);
+  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  return sim.root().growthRate() * sim.dt();
+}
+
+void expectHas(const std::string& msg, std::initializer_list<std::string> parts) {
+  ASSERT_FALSE(msg.empty()) << "accepted";
+  for (const std::string& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << p << " in: " << msg;
+}
+
+TEST(GrowthLimits, TheDefaultRootIsAccepted) {
+  EXPECT_EQ(plantingError(test::rootScene()), "");
+}
+
+TEST(GrowthLimits, AnElementLengthOf1e9IsRefusedAsANewUserWouldMeetIt) {
+  // grow_default.yaml --set root.element_length=1e-9 in the bundled sample.
+  const std::string dir = RHIZODEM_SOURCE_DIR;
+  const Scene run =
+      loadScene(dir + "/config/grow_default.yaml", {{"root.element_length", 1e-9}});
+  Simulation sim = loadSample(dir + "/config/samples/reference.sample");
+  sim.adoptRunScene(run);
+  try {
+    sim.addRoot(false);
+    FAIL() << "accepted root.element_length = 1e-9";
+  } catch (const ConfigError& e) {
+    const double per_step = sim.root().growthRate() * sim.dt();
+    expectHas(e.what(), {"root.element_length = 1e-09 m", "less than 100 growth steps",
+                         "root.element_length >= " + num(100 * per_step) + " m"});
+  }
+}
+
+TEST(GrowthLimits, AnElementOfFewerThan100StepsIsRefused) {
+  Scene s = test::rootScene();
+  const double per_step = growthPerStep(s);
+  s.root.element_length = 99 * per_step;
+  expectHas(plantingError(s), {"root.element_length = " + num(s.root.element_length),
+                               "root.element_length >= " + num(100 * per_step)});
+  s.root.element_length = 101 * per_step;
+  s.root.max_depth = 1e-3;
+  EXPECT_EQ(plantingError(s), "");
+}
+
+TEST(GrowthLimits, ATipThatAdvancesMoreThanAHundredthOfTheRadiusPerStepIsRefused) {
+  Scene s = test::rootScene(1.0, 10.0);
+  s.root.element_length = 0.1;  // long enough for the element check
+  Simulation probe(test::rootScene(), test::parkedDisk(), 1.0);
+  probe.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  const double dt = probe.dt(), largest = 0.01 * 0.5e-3;  // min(R_min, R_r) = R_r
+  expectHas(plantingError(s), {"u_g = 10 m/s", "0.01 min(R_min, R_r) = " + num(largest) + " m",
+                               "u_g <= " + num(largest / dt) + " m/s"});
+}
+
+TEST(GrowthLimits, AMaxDepthShorterThanOneElementIsRefusedForAGrowingRootOnly) {
+  Scene s = test::rootScene();
+  s.root.max_depth = 5e-4;
+  expectHas(plantingError(s), {"root.max_depth = 0.0005 m", "shorter than one element",
+                               "root.max_depth >= 0.001 m"});
+  Scene bar = s;
+  bar.kind = SceneKind::Penetrometer;
+  EXPECT_EQ(plantingError(bar, true), "") << "a penetrometer bar never matures";
+}
+
+TEST(GrowthLimits, ARecordIntervalLongerThanTheRunIsRefused) {
+  Scene s = test::rootScene();
+  s.root.max_time = 1e-3;
+  const double dt = [&] {
+    Simulation sim(s, test::parkedDisk(), 1.0);
+    sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    return sim.dt();
+  }();
+  const double steps = std::floor(1e-3 / dt);
+  s.root.record_interval = static_cast<int>(steps) + 1;
+  expectHas(plantingError(s), {"root.record_interval = " + std::to_string(s.root.record_interval),
+                               "longer than the whole run",
+                               "root.record_interval <= " + num(steps)});
+  s.root.record_interval = static_cast<int>(steps);
+  EXPECT_EQ(plantingError(s), "");
+}
+
+TEST(GrowthLimits, TheTimeLimitIsMaxTimeOrThreeMaxDepthsOfGrowth) {
+  RootOptions o;
+  EXPECT_DOUBLE_EQ(growthTimeLimit(o, 0.01), 3 * 0.03 / 0.01);
+  o.max_time = 2;
+  EXPECT_EQ(growthTimeLimit(o, 0.01), 2);
+}
+
+}  // namespace
+}  // namespace rhizodem
