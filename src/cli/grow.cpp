@@ -79,6 +79,12 @@ int grow(const Args& args) {
                sim.particles().meanDiameter() / root.growthRate() / tg, root.options().kb,
                root.options().kb_ratio, sim.dt(), sim.stableStep().bound,
                sim.stableStep().limited_by.c_str(), sim.rootSubsteps(), sim.jointStepBound());
+  if (sim.scene().time.unsafe)
+    std::fprintf(stderr,
+                 "[grow] time.unsafe: 1 - a given time.dt or root.substeps may exceed %.2g x its "
+                 "bound (dt/bound %.3g, joint step/joint bound %.3g)\n",
+                 kSafeStepFraction, sim.dt() / sim.stableStep().bound,
+                 sim.dt() / sim.rootSubsteps() / sim.jointStepBound());
 
   // Every double of the cap force to the last bit (17 digits), so the ROS
   // graph's bag can be compared with it exactly.
@@ -133,11 +139,12 @@ int grow(const Args& args) {
                      "\n" + formatGrowthSummary(summary);
   char extra[512];
   std::snprintf(extra, sizeof extra,
-                "dt: %.6g  # s\nsubsteps: %d\nparticles: %zu\nbox_width: %.6g  # m\n"
+                "dt: %.6g  # s\nsubsteps: %d\ntime_unsafe: %d  # 1: dt or substeps beyond the safe fraction\n"
+                "particles: %zu\nbox_width: %.6g  # m\n"
                 "wall_seconds: %.1f\ncpu_seconds: %.2f  # of the growth loop's thread\n"
                 "steps_per_second: %.0f\ncode_version: %s\n",
-                sim.dt(), sim.rootSubsteps(), sim.particles().size(), sim.boxWidth(), wall, cpu,
-                summary.steps / wall, codeVersion());
+                sim.dt(), sim.rootSubsteps(), sim.scene().time.unsafe, sim.particles().size(),
+                sim.boxWidth(), wall, cpu, summary.steps / wall, codeVersion());
   text += extra;
   std::ofstream(out + "/summary.yaml") << text;
   std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",

@@ -254,6 +254,7 @@ void SoilSimNode::run() {
          << opt_.experiment.path << "'\n";
     for (const auto& [key, v] : opt_.experiment.overrides) info << "# override " << key << ": " << v << "\n";
     info << "dt: " << sim.dt() << "\nsubsteps: " << sim.rootSubsteps()
+         << "\ntime_unsafe: " << sim.scene().time.unsafe
          << "\ncode_version: " << codeVersion() << "\n" << sceneToYaml(sim.scene());
     std_msgs::String scene_msg;
     scene_msg.data = info.str();
@@ -274,6 +275,7 @@ void SoilSimNode::run() {
     publishSnapshot(sim.stepCount(), true);
     std::ostringstream text;
     text << formatGrowthSummary(s) << "dt: " << sim.dt() << "  # s\nsubsteps: " << sim.rootSubsteps()
+         << "\ntime_unsafe: " << sim.scene().time.unsafe
          << "\nparticles: " << sim.particles().size() << "\nbox_width: " << sim.boxWidth()
          << "  # m\ncode_version: " << codeVersion() << "\n";
     summary = text.str();
