@@ -70,7 +70,6 @@ TEST(GrowthLimits, AnElementOfFewerThan100StepsIsRefused) {
   expectHas(plantingError(s), {"root.element_length = " + num(s.root.element_length),
                                "root.element_length >= " + num(100 * per_step)});
   s.root.element_length = 101 * per_step;
-  s.root.max_depth = 1e-3;
   EXPECT_EQ(plantingError(s), "");
 }
 
@@ -84,14 +83,10 @@ TEST(GrowthLimits, ATipThatAdvancesMoreThanAHundredthOfTheRadiusPerStepIsRefused
                                "u_g <= " + num(largest / dt) + " m/s"});
 }
 
-TEST(GrowthLimits, AMaxDepthShorterThanOneElementIsRefusedForAGrowingRootOnly) {
+TEST(GrowthLimits, AMaxDepthShorterThanOneElementIsAllowed) {
   Scene s = test::rootScene();
-  s.root.max_depth = 5e-4;
-  expectHas(plantingError(s), {"root.max_depth = 0.0005 m", "shorter than one element",
-                               "root.max_depth >= 0.001 m"});
-  Scene bar = s;
-  bar.kind = SceneKind::Penetrometer;
-  EXPECT_EQ(plantingError(bar, true), "") << "a penetrometer bar never matures";
+  s.root.max_depth = 5e-4;  // a short run, as the sweeps' timing runs
+  EXPECT_EQ(plantingError(s), "");
 }
 
 TEST(GrowthLimits, ARecordIntervalLongerThanTheRunIsRefused) {

@@ -47,13 +47,6 @@ void checkGrowthLimits(const GrowthLimitInputs& in) {
       << " m per step, i.e. u_g <= " << kMaxTipAdvance * scale / in.dt << " m/s";
     throw ConfigError(e.str());
   }
-  if (!in.rigid && o.max_depth < o.element_length) {
-    std::ostringstream e;
-    e << "root.max_depth = " << o.max_depth << " m is shorter than one element (root.element_length = "
-      << o.element_length << " m): the run would end before the first element matures; allowed: "
-      << "root.max_depth >= " << o.element_length << " m";
-    throw ConfigError(e.str());
-  }
   const double steps = std::floor(growthTimeLimit(o, in.u_g) / in.dt);
   if (o.record_interval > steps) {
     std::ostringstream e;

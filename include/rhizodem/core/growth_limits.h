@@ -24,8 +24,10 @@ struct GrowthLimitInputs {
 };
 
 // ConfigError unless: ℓ_g ≥ kMinStepsPerElement u_g δt (a growing root);
-// u_g δt ≤ kMaxTipAdvance min(R_min, R_r); root.max_depth ≥ ℓ_g (a growing
-// root); root.record_interval ≤ the steps of growthTimeLimit.
+// u_g δt ≤ kMaxTipAdvance min(R_min, R_r); root.record_interval ≤ the steps
+// of growthTimeLimit. (root.max_depth < ℓ_g is allowed: a run that ends
+// before its first element matures is short, not wrong; the sweeps' timing
+// runs grow 0.5 mm.)
 void checkGrowthLimits(const GrowthLimitInputs& in);
 
 }  // namespace rhizodem
