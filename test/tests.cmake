@@ -2,6 +2,7 @@
 set(RHIZODEM_TESTS
   test_contact_law
   test_effects
+  test_growth_limits
   test_growth_rules
   test_neighbor_list
   test_packing
@@ -12,6 +13,7 @@ set(RHIZODEM_TESTS
   test_sample_file
   test_scene_yaml
   test_sedimentation
+  test_step_stability
   test_time_step
 )
 foreach(t ${RHIZODEM_TESTS})
