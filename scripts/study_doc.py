@@ -57,6 +57,18 @@ def summary_value(path, key):
     return None
 
 
+def summary_text(path, key):
+    """A summary.yaml value as text: code_version is the binary's own (run.yaml has the tree's)."""
+    try:
+        with open(path) as f:
+            for line in f:
+                if line.startswith(key + ":"):
+                    return line.split(":", 1)[1].split("#")[0].strip()
+    except OSError:
+        return None
+    return None
+
+
 def run_facts(sweep_dir):
     """Sizes of a sweep from its run directories."""
     facts = {"done": 0, "failed": 0, "missing": 0, "core_s": 0.0, "steps": 0, "versions": set(),
@@ -87,7 +99,7 @@ def run_facts(sweep_dir):
             summ = os.path.join(d, "summary.yaml")
             facts["core_s"] += summary_value(summ, "cpu_seconds") or summary_value(summ, "wall_seconds") or 0.0
             facts["steps"] += int(summary_value(summ, "steps") or 0)
-            facts["versions"].add(str(meta.get("code_version")))
+            facts["versions"].add(summary_text(summ, "code_version") or str(meta.get("code_version")))
     return facts
 
 
@@ -130,7 +142,7 @@ def size_lines(name, sweep_dir, facts):
             "- samples: %s; depth %s mm; seed positions x/width = %s; K_b = %s N m" % (
                 ", ".join(facts["samples"]), nums({1e3 * d for d in facts["depths"]}), nums(facts["seeds"]),
                 nums(facts["kbs"])),
-            "- %.3g steps in all, %.2f core-hours of the growth loops here; code %s" % (
+            "- %.3g steps in all, %.2f core-hours of the growth loops here; code (the binaries' versions) %s" % (
                 facts["steps"], facts["core_s"] / 3600, ", ".join(sorted(facts["versions"])))]
 
 
