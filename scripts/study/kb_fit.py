@@ -69,63 +69,43 @@ def pooled_sigma(mean, std, n):
     return np.sqrt(rel2) * np.abs(mean) / np.sqrt(n)
 
 
-def fit_kb(kb, mean, std, n, min_points=4):
-    """Fit of the model to the points; a dict (parameters, errors, chi2) or a 'note'."""
+def fit_kb(kb, mean, std, n, min_points=4, h_fixed=None):
+    """Fit of the model to the points; a dict (parameters, errors, chi2) or a 'note'.
+    h_fixed = (H, H_err): H fixed at the penetrometer's, F0 and a' fitted from as few as 3
+    K_b values (a soil series with a few K_b per sample); H_err is the error of the
+    penetrometer's mean and is not propagated into F0 and a'."""
     kb, mean, std, n = (np.asarray(v, dtype=float) for v in (kb, mean, std, n))
     out = {"points": int(len(kb))}
+    what = "F0 and a' with H fixed" if h_fixed else "F0, H and a'"
     if len(kb) < min_points:
-        out["note"] = ("too few K_b values to fit F0, H and a' (%d, need at least %d)"
-                       % (len(kb), min_points))
+        out["note"] = "too few K_b values to fit %s (%d, need at least %d)" % (what, len(kb), min_points)
         return out
     sigma = pooled_sigma(mean, std, n)
     scale = max(float(np.median(kb)), 1e-12)
-    starts = [(mean[0], mean[-1], a / scale) for a in np.logspace(-2, 2, 9)]
-    best = fit_curve(mean_force_model, kb, mean, sigma, starts,
-                     ([-np.inf, -np.inf, 0.0], [np.inf, np.inf, np.inf]))
+    a_starts = np.logspace(-2, 2, 9) / scale
+    if h_fixed:
+        model = lambda k, f0, a_prime: mean_force_model(k, f0, h_fixed[0], a_prime)  # noqa: E731
+        starts, bounds = [(mean[0], a) for a in a_starts], ([-np.inf, 0.0], [np.inf, np.inf])
+    else:
+        model = mean_force_model
+        starts = [(mean[0], mean[-1], a) for a in a_starts]
+        bounds = ([-np.inf, -np.inf, 0.0], [np.inf, np.inf, np.inf])
+    best = fit_curve(model, kb, mean, sigma, starts, bounds)
     if best is None:
-        out["note"] = "the fit did not converge"
+        out["note"] = "the fit of %s did not converge" % what
         return out
     p, cov, chi2 = best
-    dof = len(kb) - 3
-    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(3, np.nan)
-    inflate = sigma is not None and chi2 > dof
-    if inflate:
-        err = err * np.sqrt(chi2 / dof)
-    out.update(F0=float(p[0]), H=float(p[1]), a_prime=float(p[2]), F0_err=float(err[0]),
-               H_err=float(err[1]), a_prime_err=float(err[2]), chi2=chi2, dof=dof,
-               weighted=sigma is not None, errors_scaled=bool(inflate))
-    if sigma is None:
-        out["weighting"] = "unweighted (no seed spread); errors from the scatter"
-    return out
-
-
-def fit_kb_fixed_h(kb, mean, std, n, h, h_err, min_points=3):
-    """The same model with H fixed at the penetrometer's: F0 and a' from as few as 3 K_b
-    values (a soil series with a few K_b per sample). H_err is the penetrometer's error of
-    its mean; it is not propagated into F0 and a'."""
-    kb, mean, std, n = (np.asarray(v, dtype=float) for v in (kb, mean, std, n))
-    out = {"points": int(len(kb))}
-    if len(kb) < min_points:
-        out["note"] = ("too few K_b values to fit F0 and a' with H fixed (%d, need at least %d)"
-                       % (len(kb), min_points))
-        return out
-    sigma = pooled_sigma(mean, std, n)
-    scale = max(float(np.median(kb)), 1e-12)
-    model = lambda k, f0, a_prime: mean_force_model(k, f0, h, a_prime)  # noqa: E731
-    starts = [(mean[0], a / scale) for a in np.logspace(-2, 2, 9)]
-    best = fit_curve(model, kb, mean, sigma, starts, ([-np.inf, 0.0], [np.inf, np.inf]))
-    if best is None:
-        out["note"] = "the fit with H fixed did not converge"
-        return out
-    p, cov, chi2 = best
-    dof = len(kb) - 2
-    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(2, np.nan)
+    dof = len(kb) - len(p)
+    err = np.sqrt(np.diag(cov)) if np.all(np.isfinite(cov)) else np.full(len(p), np.nan)
     inflate = sigma is not None and dof > 0 and chi2 > dof
     if inflate:
         err = err * np.sqrt(chi2 / dof)
-    out.update(F0=float(p[0]), H=float(h), a_prime=float(p[1]), F0_err=float(err[0]),
-               H_err=float(h_err), a_prime_err=float(err[1]), chi2=chi2, dof=dof,
-               weighted=sigma is not None, errors_scaled=bool(inflate), H_fixed=True)
+    if h_fixed:
+        p, err = (p[0], h_fixed[0], p[1]), (err[0], h_fixed[1], err[1])
+        out["H_fixed"] = True
+    out.update(F0=float(p[0]), H=float(p[1]), a_prime=float(p[2]), F0_err=float(err[0]),
+               H_err=float(err[1]), a_prime_err=float(err[2]), chi2=chi2, dof=dof,
+               weighted=sigma is not None, errors_scaled=bool(inflate))
     if sigma is None:
         out["weighting"] = "unweighted (no seed spread); errors from the scatter"
     return out
@@ -165,7 +145,7 @@ def kb_study(grow_runs, pen_runs):
         match = [p for p in pen_runs if p.sample == key[0] and same(p.value("root.gap_ratio"), s)]
         h = hardness(match)
         if "note" in fit and h and len(pts) >= 3:
-            fit = fit_kb_fixed_h(*cols, h["H_mg"], h["H_std_mg"] / np.sqrt(h["n"]))
+            fit = fit_kb(*cols, min_points=3, h_fixed=(h["H_mg"], h["H_std_mg"] / np.sqrt(h["n"])))
         mgs = [r.series.mg for r in runs if r.series.mg]
         out[key] = {"points": pts, "fit": fit, "H_measured": h,
                     "mg": float(np.median(mgs)) if mgs else None,

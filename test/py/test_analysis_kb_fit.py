@@ -66,15 +66,15 @@ class FitTest(unittest.TestCase):
         inside = 0
         for seed in range(40):
             m, s, n = sweep(500 + seed)
-            fit = kb_fit.fit_kb_fixed_h(KB[idx], m[idx], s[idx], n[idx], H, 0.5)
+            fit = kb_fit.fit_kb(KB[idx], m[idx], s[idx], n[idx], 3, (H, 0.5))
             self.assertTrue(fit["H_fixed"])
             self.assertEqual((fit["H"], fit["dof"]), (H, 1))
             inside += abs(fit["F0"] - F0) < 3 * fit["F0_err"] and abs(fit["a_prime"] - A) < 3 * fit["a_prime_err"]
         self.assertGreaterEqual(inside, 34)
         m, s, n = sweep(7)
-        wrong = kb_fit.fit_kb_fixed_h(KB[idx], m[idx], s[idx], n[idx], 0.5 * H, 0.5)
+        wrong = kb_fit.fit_kb(KB[idx], m[idx], s[idx], n[idx], 3, (0.5 * H, 0.5))
         self.assertGreater(wrong["chi2"], 20.0)  # a wrong H does not fit (chi2 on 1 dof)
-        self.assertIn("need at least 3", kb_fit.fit_kb_fixed_h(KB[:2], m[:2], s[:2], n[:2], H, 0.5)["note"])
+        self.assertIn("need at least 3", kb_fit.fit_kb(KB[:2], m[:2], s[:2], n[:2], 3, (H, 0.5))["note"])
 
     def test_too_few_points_say_so(self):
         m, s, n = sweep(3)
