@@ -78,12 +78,9 @@ def kb_figure(curves, label, out_dir):
             ax.axhline(h["H_mg"], color=color, ls="--", lw=1)
     if curves and all(p["kb"] > 0 for c in curves.values() for p in c["points"]):
         ax.set_xscale("log")
-    ax.set_xlabel("K_b [N m/rad]")
-    ax.set_ylabel("<F> / <m>g  (mean +- std over seeds)")
-    ax.set_title("mean cap force against K_b; dashed: penetrometer H +- std")
-    ax.legend(fontsize=6, loc="best")
-    fig.tight_layout()
-    return _save(fig, out_dir, "mean_force_kb.png")
+    return _finish(fig, ax, out_dir, "mean_force_kb.png", "K_b [N m/rad]",
+                   "<F> / <m>g  (mean +- std over seeds)",
+                   "mean cap force against K_b; dashed: penetrometer H +- std")
 
 
 def collapse_figure(samples, fit, out_dir):
@@ -101,12 +98,16 @@ def collapse_figure(samples, fit, out_dir):
                 label="fit: a = %.3g, F0/H = %.3g" % (fit["a"], fit["F0_over_H"]))
     if logx:
         ax.set_xscale("log")
-    ax.set_xlabel("K_b / (H <d>)")
-    ax.set_ylabel("<F> / H")
-    ax.set_title("scaling collapse")
+    return _finish(fig, ax, out_dir, "collapse.png", "K_b / (H <d>)", "<F> / H", "scaling collapse")
+
+
+def _finish(fig, ax, out_dir, name, xlabel, ylabel, title):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.legend(fontsize=6, loc="best")
     fig.tight_layout()
-    return _save(fig, out_dir, "collapse.png")
+    return _save(fig, out_dir, name)
 
 
 def _save(fig, out_dir, name):
