@@ -181,6 +181,20 @@ def collapse_lines(res):
     return out
 
 
+def shared_runs(results):
+    """Runs that two sweeps both made (same kind, sample file and overrides): how many, and
+    whether their statistics agree to the bit (runs are deterministic, whatever the engine)."""
+    seen, pairs = {}, []
+    for name, res in results:
+        for r in res["runs"]:
+            key = (r["kind"], r["sample"], tuple(sorted(r["overrides"].items())))
+            if key in seen and seen[key][0] != name:
+                pairs.append((seen[key][1], r))
+            seen.setdefault(key, (name, r))
+    same = sum(all(a[k] == b[k] for k in ("records", "mean_mg", "std_mg", "max_mg")) for a, b in pairs)
+    return len(pairs), same
+
+
 def full_estimate(spec):
     p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "sweep.py"), spec, "-o",
                         os.path.join("/tmp", "study_doc_dry"), "--dry-run"], cwd=REPO, capture_output=True, text=True)
@@ -211,8 +225,10 @@ def main():
            "the hardness a rigid penetrometer measures; the collapse by ⟨F⟩/H = 1 − (1 − F0/H) "
            "e^{−a K_b/(H⟨d⟩)}." % (" ".join(a.sweeps), datetime.date.today().isoformat(), cpu_name(),
                                     os.cpu_count()), ""]
+    done = []
     for name, d in parts:
         res, report, figs = analyze(name, d)
+        done.append((name, res))
         facts = run_facts(d)
         out += ["## " + TITLES[name], ""] + size_lines(name, d, facts) + \
                ["- the whole analysis: [%s](%s)" % (report, report), ""]
@@ -227,6 +243,12 @@ def main():
             rel = os.path.relpath(png, os.path.dirname(a.doc))
             out.append("![%s](%s)" % (os.path.basename(png), rel))
         out.append("")
+    n, same = shared_runs(done)
+    if n:
+        out += ["## Determinism across sweeps and engines", "",
+                "%d runs were made by two of the sweeps above (the same sample and overrides, run by different "
+                "engines and builds); %d of them gave the same ⟨F⟩, std, max and record count to the last bit."
+                % (n, same), ""]
     if a.full_spec:
         out += ["## For a cluster", "", "`%s` (`--dry-run` here):" % os.path.relpath(a.full_spec, REPO), "", "```"] + \
                full_estimate(a.full_spec)[-8:] + ["```", ""]
