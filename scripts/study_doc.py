@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """docs/STUDY.md: the study's experiments, from the analysis of their real sweeps.
 
-usage: study_doc.py [--doc FILE] [--full-spec SPEC] NAME=DIR [NAME=DIR ...]
+usage: study_doc.py [--doc FILE] [--full-spec SPEC [--full-dir DIR]] NAME=DIR [NAME=DIR ...]
 
 For every NAME=DIR (a sweep output directory; NAME one of pdf, kb, soil) this runs
 `scripts/analyze.py DIR --report docs/study/NAME.md --figures docs/figures/study/NAME`,
@@ -195,9 +195,9 @@ def shared_runs(results):
     return len(pairs), same
 
 
-def full_estimate(spec):
-    p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "sweep.py"), spec, "-o",
-                        os.path.join("/tmp", "study_doc_dry"), "--dry-run"], cwd=REPO, capture_output=True, text=True)
+def full_estimate(spec, out_dir):
+    p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "sweep.py"), spec, "-o", out_dir,
+                        "--dry-run"], cwd=REPO, capture_output=True, text=True)
     lines = [l for l in (p.stdout + p.stderr).splitlines() if l.startswith("[sweep]")]
     return lines
 
@@ -207,6 +207,9 @@ def main():
     ap.add_argument("sweeps", nargs="+", metavar="NAME=DIR")
     ap.add_argument("--doc", default=os.path.join(REPO, "docs", "STUDY.md"))
     ap.add_argument("--full-spec", metavar="SPEC")
+    ap.add_argument("--full-dir", metavar="DIR", default="/tmp/study_doc_dry",
+                    help="output directory of the cluster sweep's dry run (its samples, if prepared there, "
+                         "are timed)")
     a = ap.parse_args()
     parts = []
     for item in a.sweeps:
@@ -250,8 +253,10 @@ def main():
                 "engines and builds); %d of them gave the same ⟨F⟩, std, max and record count to the last bit."
                 % (n, same), ""]
     if a.full_spec:
-        out += ["## For a cluster", "", "`%s` (`--dry-run` here):" % os.path.relpath(a.full_spec, REPO), "", "```"] + \
-               full_estimate(a.full_spec)[-8:] + ["```", ""]
+        out += ["## For a cluster", "", "`scripts/rhizodem sweep %s -o %s --dry-run` here (steps/s from a short "
+                "timing run per sample and kind):" % (os.path.relpath(a.full_spec, REPO),
+                                                      os.path.relpath(a.full_dir, REPO)), "", "```"] + \
+               full_estimate(a.full_spec, a.full_dir) + ["```", ""]
     with open(a.doc + ".tmp", "w") as f:
         f.write("\n".join(re.sub(r"\s+$", "", l) for l in out) + "\n")
     os.replace(a.doc + ".tmp", a.doc)
