@@ -1,7 +1,7 @@
 # Experiment 3 of docs/STUDY.md (MODEL.md §3, §6): <F>(K_b) and the hardness H in a series
 # of soils, then the collapse <F>/H against K_b/(H<d>) across all of them. As run on a
-# 2-core machine: 3 K_b x 3 seed positions + 3 penetrometer runs per sample, grown 10 mm
-# deep, s = 0.86, 5 samples, 60 runs (about 1.6 core-hours here). The full series for a
+# 2-core machine: 4 K_b x 3 seed positions + 3 penetrometer runs per sample, grown 10 mm
+# deep, s = 0.86, 5 samples, 75 runs. The full series for a
 # cluster — 5 seeds, 6 K_b, 30 mm, and also Phi by N* = 120, <d> = 1.6 mm, s = 1.54 and
 # l_g = 0.5 and 2 mm — is config/study/soil_series_full.yaml.
 #   reference   the bundled sedimentation sample (Phi 0.827, <d> 3.1 mm)
@@ -20,7 +20,7 @@ samples:                      # in the order they run: the most telling first
               penetrometer_scene: config/study/penetrometer_cohesive.yaml}
 set: {root.gap_ratio: 0.86, root.max_depth: 0.010}
 axes:
-  root.kb: [0.1, 1, 10]
+  root.kb: [0.01, 0.1, 1, 10]
   root.seed_x: [0.3, 0.5, 0.7]
 penetrometer:                # the top-level and per-sample sets apply to it too
   scene: config/penetrometer.yaml
