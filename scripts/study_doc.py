@@ -175,10 +175,10 @@ def collapse_lines(res):
         return ["Collapse fit not made: %s." % col["note"]]
     out = ["One fit over all samples: a = %s, F0/H = %s (χ²/dof = %.3g/%d)." % (
         pm(col["a"], col["a_err"]), pm(col["F0_over_H"], col["F0_over_H_err"]), col["chi2"], col["dof"])]
-    for s in col.get("samples", []):
-        out.append("- %s: %s" % (s.get("name"), ", ".join("%s %s" % (k, ("%.3g" % v) if isinstance(v, float) else v)
-                                                         for k, v in s.items() if k != "name")))
-    return out
+    out += ["", "| sample | H from | points | mean residual | rms residual | χ² |", "|---|---|---|---|---|---|"]
+    out += ["| %s | %s | %d | %.3g | %.3g | %.3g |" % (r["sample"], r["H_source"], r["points"], r["mean_residual"],
+                                                    r["rms_residual"], r["chi2"]) for r in col.get("residuals", [])]
+    return out + ["- left out: " + x for x in col.get("left_out", [])]
 
 
 def shared_runs(results):
