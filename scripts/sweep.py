@@ -82,8 +82,8 @@ def check_keys(cli, spec):
 
 def prepare_samples(plan, out_dir, jobs):
     """Prepare the samples that are missing; the runs of a sample that fails get its diagnosis."""
-    todo = [s for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])]
-    if not todo:
+    unprepared = [s for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])]
+    if not unprepared:
         return set()
     os.makedirs(os.path.join(out_dir, "samples"), exist_ok=True)
 
@@ -97,7 +97,7 @@ def prepare_samples(plan, out_dir, jobs):
 
     failed = set()
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        for s, rc, log in pool.map(prep, todo):
+        for s, rc, log in pool.map(prep, unprepared):
             if rc == 0 and os.path.exists(s["file"]):
                 continue
             why = "sample %s could not be prepared (exit %d, log %s): %s" % (
@@ -142,22 +142,22 @@ def main(argv):
         return 0
     plan_mod.write_plan(spec, plan, out_dir)
     unprepared = prepare_samples(plan, out_dir, a.jobs)
-    todo = [i for i in plan_mod.pending(plan, out_dir)
+    to_run = [i for i in plan_mod.pending(plan, out_dir)
             if plan["runs"][i]["sample"] not in unprepared]
     n = len(plan["runs"])
     print("[sweep] %s: %d runs, %d done already, %d to run (engine %s%s)" % (
-        spec.name, n, n - len(plan_mod.pending(plan, out_dir)), len(todo), engine,
+        spec.name, n, n - len(plan_mod.pending(plan, out_dir)), len(to_run), engine,
         ", %d jobs" % a.jobs if engine != "slurm" else ""), flush=True)
-    for i in todo:  # a failed run's old status would count in the progress line
+    for i in to_run:  # a failed run's old status would count in the progress line
         stale = os.path.join(plan_mod.run_dir(out_dir, plan["runs"][i]), "status")
         if os.path.exists(stale):
             os.remove(stale)
-    if todo:
+    if to_run:
         if engine == "local":
-            engines.run_local(plan, out_dir, todo, a.jobs)
+            engines.run_local(plan, out_dir, to_run, a.jobs)
         elif engine == "parallel":
-            engines.run_parallel(plan, out_dir, todo, a.jobs)
-        elif not engines.run_slurm(plan, out_dir, todo, a.throttle, a.wait):
+            engines.run_parallel(plan, out_dir, to_run, a.jobs)
+        elif not engines.run_slurm(plan, out_dir, to_run, a.throttle, a.wait):
             return 0
     return 1 if progress.report(plan, out_dir) else 0
 

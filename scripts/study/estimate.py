@@ -113,12 +113,12 @@ def print_dry_run(plan, out_dir, timing=True):
         print("%d\t%s\t%s\t%s\t%s\t%s\t%s\t%s" % (
             e["index"], e["run_id"], e["kind"], e["sample"], st.split(" ")[0],
             "%.3g" % steps if steps else "?", "%.1f" % secs if secs is not None else "?", e["set_arg"]))
-    todo = [r for r in rows if r[1] != "done"]
-    known = [r[3] for r in todo if r[3] is not None]
+    to_run = [r for r in rows if r[1] != "done"]
+    known = [r[3] for r in to_run if r[3] is not None]
     allk = [r[3] for r in rows if r[3] is not None]
     print("[sweep] %d runs (%d to run); estimated %.3g core-hours for the runs to run, %.3g for all%s"
-          % (len(rows), len(todo), sum(known) / 3600, sum(allk) / 3600,
-             "" if len(known) == len(todo) else " (%d runs without an estimate)" % (len(todo) - len(known))))
+          % (len(rows), len(to_run), sum(known) / 3600, sum(allk) / 3600,
+             "" if len(known) == len(to_run) else " (%d runs without an estimate)" % (len(to_run) - len(known))))
     print("[sweep] how: steps per run = (max_depth + d0) / (u_g dt) (the depth stop; d0: growth "
           "before the tip is below the surface, measured; a floor or time stop "
           "ends a run earlier), time = steps / steps/s measured per sample and kind; done runs: their "
