@@ -23,6 +23,9 @@ import sys
 
 import yaml
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study import runs_io  # noqa: E402
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TITLES = {
     "pdf": "Experiment 1: the cap-force signal and its pdf",
@@ -46,27 +49,16 @@ def cpu_name():
     return platform.processor() or "unknown CPU"
 
 
-def summary_value(path, key):
+def read_summary(run_dir):
+    """(numbers, code version) of a run's summary.yaml; the version is its binary's own
+    (run.yaml has the tree's at run time)."""
     try:
-        with open(path) as f:
-            for line in f:
-                if line.startswith(key + ":"):
-                    return float(line.split(":", 1)[1].split("#")[0])
-    except (OSError, ValueError):
-        return None
-    return None
-
-
-def summary_text(path, key):
-    """A summary.yaml value as text: code_version is the binary's own (run.yaml has the tree's)."""
-    try:
-        with open(path) as f:
-            for line in f:
-                if line.startswith(key + ":"):
-                    return line.split(":", 1)[1].split("#")[0].strip()
+        with open(os.path.join(run_dir, "summary.yaml")) as f:
+            text = f.read()
     except OSError:
-        return None
-    return None
+        return {}, None
+    m = re.search(r"^code_version:\s*(\S+)", text, re.M)
+    return runs_io.summary_values(text), m.group(1) if m else None
 
 
 def run_facts(sweep_dir):
@@ -80,13 +72,8 @@ def run_facts(sweep_dir):
         except (OSError, yaml.YAMLError):
             facts["missing"] += 1
             continue
-        try:
-            with open(os.path.join(d, "status")) as f:
-                status = f.read().split()[0]
-        except (OSError, IndexError):
-            status = "missing"
-        key = status if status in ("done", "failed") else "missing"
-        facts[key] += 1
+        status, _ = runs_io.read_status(d)
+        facts[status] += 1
         over = meta.get("overrides") or {}
         if meta.get("sample") not in facts["samples"]:
             facts["samples"].append(meta.get("sample"))
@@ -96,10 +83,10 @@ def run_facts(sweep_dir):
             if k in over and (k != "root.kb" or kind == "grow"):
                 facts[dest].add(float(over[k]))
         if status == "done":
-            summ = os.path.join(d, "summary.yaml")
-            facts["core_s"] += summary_value(summ, "cpu_seconds") or summary_value(summ, "wall_seconds") or 0.0
-            facts["steps"] += int(summary_value(summ, "steps") or 0)
-            facts["versions"].add(summary_text(summ, "code_version") or str(meta.get("code_version")))
+            nums, version = read_summary(d)
+            facts["core_s"] += nums.get("cpu_seconds") or nums.get("wall_seconds") or 0.0
+            facts["steps"] += int(nums.get("steps") or 0)
+            facts["versions"].add(version or str(meta.get("code_version")))
     return facts
 
 
