@@ -40,6 +40,7 @@ add_library(rhizodem_core
   src/core/sedimentation.cpp
   src/core/simulation.cpp
   src/core/simulation_root.cpp
+  src/core/simulation_respa.cpp
   src/core/time_step.cpp
 )
 target_include_directories(rhizodem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

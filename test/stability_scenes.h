@@ -113,6 +113,7 @@ inline Simulation jointAt(double fraction) {
 }
 
 // (c) A root contact: a meristem held by joint springs too weak to matter,
+// on the soil's step (time.root_respa = 0) or on the sub-step (= 1),
 // squeezed between two fixed disks along x, frictionless. Its mode has
 // ω² = 2 K_n/m_r; the root-contact bound has K_n (1/m_r + 1/m_p), the same
 // mode when m_p ≈ m_r, so the disks are given 1.1 × the meristem's mass
@@ -120,9 +121,10 @@ inline Simulation jointAt(double fraction) {
 // The squeeze is 0.3 min(R_min, R_r), as in (a).
 constexpr double kRootDiskR = 1e-3, kRootSqueeze = 0.3 * 0.5e-3;
 
-inline Scene rootContactScene() {
+inline Scene rootContactScene(bool respa) {
   Scene s;
   s.kind = SceneKind::Grow;
+  s.time.root_respa = respa ? 1 : 0;
   s.effects = effects({Effect::Damping, Effect::Root});
   s.root.kb = 1e-6;
   s.root.kb_ratio = 1;
@@ -142,17 +144,21 @@ inline Particles disksBesideTheSeed(const RootOptions& o) {
   return p;
 }
 
-inline double rootContactBound() {
-  const Scene s = rootContactScene();
+// The root contact's bound: what sets δt without time.root_respa, the
+// sub-step with it.
+inline double rootContactBound(bool respa) {
+  const Scene s = rootContactScene(respa);
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
   sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
-  return sim.stableStep().bound;
+  return respa ? sim.jointStepBound() : sim.stableStep().bound;
 }
 
-inline Simulation rootContactAt(double fraction) {
-  Scene s = rootContactScene();
-  s.time.dt = fraction * rootContactBound();
+// With time.root_respa one sub-step per step, so that the sub-step is δt.
+inline Simulation rootContactAt(double fraction, bool respa) {
+  Scene s = rootContactScene(respa);
+  s.time.dt = fraction * rootContactBound(respa);
   s.time.unsafe = 1;
+  if (respa) s.root.substeps = 1;
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
   sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
   sim.mutableRoot().bodies.back().v.x() = 0.01;  // the kick that starts the oscillation

@@ -147,8 +147,27 @@ TEST(RootJoints, CantileveredChainDeflectsAsTheDiscreteChainFormulaSays) {
   EXPECT_NEAR(deflection / beam, 1.0 + 1.5 / n, 0.1);
 }
 
+TEST(RootTimeStep, WithRespaTheSoilKeepsItsStepAndTheRootContactsAreSubStepped) {
+  Scene s = test::rootScene();
+  s.time.root_respa = 1;
+  Simulation sim(s, test::parkedDisk(), 1.0);
+  const double soil_dt = sim.dt();
+  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  const StepPolicy& p = sim.stepPolicy();
+  EXPECT_TRUE(p.respa);
+  EXPECT_EQ(sim.dt(), soil_dt) << "the meristem no longer sets the soil's step";
+  EXPECT_LT(p.root_contact.bound, p.soil.bound) << "the scene this test needs";
+  EXPECT_EQ(sim.jointStepBound(), std::min(p.joint.bound, p.root_contact.bound));
+  EXPECT_LE(sim.dt() / sim.rootSubsteps(), s.time.safety * sim.jointStepBound() * (1 + 1e-12));
+  EXPECT_GT(sim.dt() / (sim.rootSubsteps() - 1), s.time.safety * sim.jointStepBound())
+      << "the fewest sub-steps that do";
+  EXPECT_NE(p.describe().find("root contacts on the sub-step level"), std::string::npos);
+  EXPECT_NE(p.yaml().find("root_respa: 1"), std::string::npos);
+}
+
 TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
   Scene s = test::rootScene();
+  s.time.root_respa = 0;
   Simulation sim(s, test::parkedDisk(), 1.0);
   const double soil_dt = sim.dt();
   sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
@@ -173,7 +192,7 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
     FAIL() << "accepted too few sub-steps";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("root.substeps = 1"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("joint stability bound"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sub-step's stability bound"), std::string::npos) << e.what();
   }
 }
 

@@ -48,15 +48,24 @@ TEST(JointSpringStep, StableAt08AndStopsAt15OfTheBound) {
   expectDiagnosis(test::runSteps(unstable, 2000), "root body", "is stretched by");
 }
 
-TEST(RootContactStep, StableAt08AndStopsAt15OfTheBound) {
-  EXPECT_NE(test::rootContactAt(0.8).stableStep().limited_by.find("root–particle contact"),
-            std::string::npos);
-  Simulation stable = test::rootContactAt(0.8);
+class RootContactStep : public ::testing::TestWithParam<bool> {};
+
+TEST_P(RootContactStep, StableAt08AndStopsAt15OfTheBound) {
+  const bool respa = GetParam();
+  const Simulation probe = test::rootContactAt(0.8, respa);
+  const StableStep& limit = respa ? probe.jointStep() : probe.stableStep();
+  EXPECT_NE(limit.limited_by.find("root–particle contact"), std::string::npos) << limit.limited_by;
+  Simulation stable = test::rootContactAt(0.8, respa);
   expectStable(test::runSteps(stable, 2000), test::kRootSqueeze / 0.5e-3 + 0.01);
-  Simulation unstable = test::rootContactAt(1.5);
+  Simulation unstable = test::rootContactAt(1.5, respa);
   expectDiagnosis(test::runSteps(unstable, 2000), "root body 1 overlaps particle",
                   "min(R_min, R_r), above diagnostics.max_overlap");
 }
+
+INSTANTIATE_TEST_SUITE_P(RootRespa, RootContactStep, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                           return i.param ? "SubStepped" : "OnTheSoilStep";
+                         });
 
 // A settled bed does not stop when its step is too large: its disks, squeezed
 // by several contacts, heat up while every overlap stays small. This is the

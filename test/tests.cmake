@@ -6,6 +6,7 @@ set(RHIZODEM_TESTS
   test_growth_rules
   test_neighbor_list
   test_packing
+  test_respa
   test_root
   test_root_contact
   test_root_effects

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "args.h"
 #include "commands.h"
@@ -72,13 +73,13 @@ int grow(const Args& args) {
   const Root& root = sim.root();
   std::fprintf(stderr,
                "[grow] %s in %s: %s, d_root %.3g m, s %.3g, u_g %.4g m/s (tau/t_g %.3g), "
-               "K_b %.3g N m, K'_b/K_b %.3g\n"
-               "[grow] dt %.3g s (bound %.3g s, %s), %d joint sub-steps (joint bound %.3g s)\n",
+               "K_b %.3g N m, K'_b/K_b %.3g\n",
                scene_path.c_str(), sample.c_str(), sceneKindName(run.kind).c_str(),
                root.options().diameter, root.options().gap_ratio, root.growthRate(),
                sim.particles().meanDiameter() / root.growthRate() / tg, root.options().kb,
-               root.options().kb_ratio, sim.dt(), sim.stableStep().bound,
-               sim.stableStep().limited_by.c_str(), sim.rootSubsteps(), sim.jointStepBound());
+               root.options().kb_ratio);
+  std::istringstream policy(sim.stepPolicy().describe());
+  for (std::string line; std::getline(policy, line);) std::fprintf(stderr, "[grow] %s\n", line.c_str());
   if (sim.scene().time.unsafe)
     std::fprintf(stderr,
                  "[grow] time.unsafe: 1 - a given time.dt or root.substeps may exceed %.2g x its "
@@ -146,6 +147,7 @@ int grow(const Args& args) {
                 sim.dt(), sim.rootSubsteps(), sim.scene().time.unsafe, sim.particles().size(),
                 sim.boxWidth(), wall, cpu, summary.steps / wall, codeVersion());
   text += extra;
+  text += sim.stepPolicy().yaml();
   std::ofstream(out + "/summary.yaml") << text;
   std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",
               text.c_str(), out.c_str());

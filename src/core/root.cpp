@@ -115,7 +115,7 @@ bool Root::elongate(double dt) {
   RootBody& m = bodies.back();
   const Eigen::Vector2d e = m.axis();
   const Eigen::Vector2d a = m.start();
-  const double len = m.length + u_g_ * dt;
+  const double len = m.length + excess_ + u_g_ * dt;
   const bool fixed = m.inv_mass == 0.0;
   if (rigid_ || len < opt_.element_length) {
     const double inv_m = m.inv_mass, inv_i = m.inv_inertia;
@@ -146,6 +146,7 @@ void Root::mature(const GrowthCommand& c) {
   n.f_slow.setZero();
   n.t_slow = 0;
   bodies.push_back(n);
+  excess_ = 0;
   adopt(c);
 }
 

@@ -41,6 +41,7 @@ void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, do
                    : &RootCoupling::wallAndSelfContacts<false>;
   body_.clear();
   part_.clear();
+  listed_.clear();
   hist_.clear();
   ref_a_.clear();
   ref_b_.clear();
@@ -75,6 +76,7 @@ void RootCoupling::build(const Root& root, const Particles& p) {
   old_body.swap(body_);
   old_part.swap(part_);
   old_hist.swap(hist_);
+  listed_.clear();
   std::size_t o = 0;  // merge cursor: both lists are sorted by (particle, body)
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Eigen::Vector2d x = p.x.col(i);
@@ -92,6 +94,8 @@ void RootCoupling::build(const Root& root, const Particles& p) {
       if (o < old_part.size() && old_part[o] == static_cast<int>(i) &&
           old_body[o] == static_cast<int>(b))
         h = old_hist[o];
+      if (listed_.empty() || listed_.back() != static_cast<int>(i))
+        listed_.push_back(static_cast<int>(i));
       part_.push_back(static_cast<int>(i));
       body_.push_back(static_cast<int>(b));
       hist_.push_back(h);
@@ -99,19 +103,21 @@ void RootCoupling::build(const Root& root, const Particles& p) {
   }
 }
 
-RootForceStats RootCoupling::forces(Root& root, Particles& p) {
+RootForceStats RootCoupling::forces(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
+                                    Eigen::VectorXd& torque) {
   RootForceStats s;
   for (RootBody& b : root.bodies) {
     b.f_slow = b.inv_mass > 0 ? Eigen::Vector2d(b.mass * gravity_) : Eigen::Vector2d::Zero();
     b.t_slow = 0;
   }
-  (this->*particle_kernel_)(root, p, s);
+  (this->*particle_kernel_)(root, p, f, torque, s);
   (this->*wall_kernel_)(root, s);
   return s;
 }
 
 template <bool Damp, bool Fric>
-void RootCoupling::particleContacts(Root& root, Particles& p, RootForceStats& s) {
+void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matrix2Xd& f_out,
+                                    Eigen::VectorXd& torque, RootForceStats& s) {
   const double rr = root.radius();
   const std::size_t cap = root.meristemIndex();
   ForceStats law_stats;
@@ -146,8 +152,8 @@ void RootCoupling::particleContacts(Root& root, Particles& p, RootForceStats& s)
                                             p.omega[i], 0.0, p.inv_mass[i] + body.inv_mass, mu,
                                             0.0, coef_, h, fn, ft, law_stats);
     const Eigen::Vector2d f = fn * n + ft * perp(n);  // on the particle
-    p.f.col(i) += f;
-    if constexpr (Fric) p.torque[i] -= rp * ft;
+    f_out.col(i) += f;
+    if constexpr (Fric) torque[i] -= rp * ft;
     body.f_slow -= f;
     body.t_slow -= cross(c - body.c, f);
     ++s.particle_contacts;

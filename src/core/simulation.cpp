@@ -100,6 +100,17 @@ void Simulation::computeForces() {
 }
 
 void Simulation::forceStage() {
+  soilForces();
+  if (root_) {
+    if (policy_.respa)
+      rootFastForces();
+    else
+      root_stats_ = coupling_.forces(*root_, p_);
+    updateCapForce();
+  }
+}
+
+void Simulation::soilForces() {
   p_.f.row(0) = gravity_.x() * p_.mass.transpose();
   p_.f.row(1) = gravity_.y() * p_.mass.transpose();
   p_.torque.setZero();
@@ -109,10 +120,6 @@ void Simulation::forceStage() {
   counters_.friction_evals += s.friction_evals;
   counters_.cohesion_evals += s.cohesion_evals;
   counters_.contact_evals += s.pair_contacts + s.wall_contacts;
-  if (root_) {
-    root_stats_ = coupling_.forces(*root_, p_);
-    updateCapForce();
-  }
 }
 
 void Simulation::integrateFirstHalf() {
@@ -160,6 +167,22 @@ bool Simulation::updateNeighbors() {
 }
 
 void Simulation::step() {
+  if (root_ && policy_.respa)
+    advanceRespa();
+  else
+    advance();
+  ++step_;
+  checkStability();
+  if (root_) {
+    // The forces were computed at the new positions: they belong to the new step.
+    cap_.step = step_;
+    cap_.time = time();
+    if (new_element_ && root_observer_.on_new_element) root_observer_.on_new_element(step_, *root_);
+    if (root_observer_.on_cap && step_ % scene_.root.record_interval == 0) root_observer_.on_cap(cap_);
+  }
+}
+
+void Simulation::advance() {
   auto t0 = Clock::now();
   integrateFirstHalf();
   times_.integrate += since(t0);
@@ -182,15 +205,6 @@ void Simulation::step() {
   integrateSecondHalf();
   if (root_) root_->kickSlow(0.5 * dt_);
   times_.integrate += since(t0);
-  ++step_;
-  checkStability();
-  if (root_) {
-    // The forces were computed at the new positions: they belong to the new step.
-    cap_.step = step_;
-    cap_.time = time();
-    if (new_element_ && root_observer_.on_new_element) root_observer_.on_new_element(step_, *root_);
-    if (root_observer_.on_cap && step_ % scene_.root.record_interval == 0) root_observer_.on_cap(cap_);
-  }
 }
 
 void Simulation::checkStability() const {

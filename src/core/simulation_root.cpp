@@ -53,26 +53,19 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
   root_.emplace(o, rigid, seed, coef_.kn, 0.0);
   root_->apply(askGrowthRules(GrowthRequest::Kind::Start));
 
-  // Root contacts: the lightest root body against the lightest disk, with the
-  // spin/lever term (~4/m for a spheroline) when friction is on.
-  const bool fric = scene_.effects.has(Effect::Friction);
-  const double inv_r = rigid ? 0.0 : 1.0 / root_->minMass();
-  const double w2 = coef_.kn * (fric ? 4.0 * inv_r + 3.0 / p_.minMass() : inv_r + 1.0 / p_.minMass());
-  const double zeta = scene_.effects.has(Effect::Damping) ? scene_.contact.alpha_n : 0.0;
-  const double root_bound = 2.0 / std::sqrt(w2) * (std::sqrt(1 + zeta * zeta) - zeta);
-  if (root_bound < stable_.bound) {
-    stable_.bound = root_bound;
-    stable_.omega_max = std::sqrt(w2);
-    stable_.limited_by = "root–particle contact on the lightest root body (mass " +
-                         std::to_string(rigid ? INFINITY : root_->minMass()) + " kg)";
-  }
-  dt_ = chooseTimeStep(stable_, scene_.time);
+  const StableStep contact = rootContactStep(
+      rigid ? INFINITY : root_->minMass(), p_.minMass(), coef_.kn, scene_.contact.alpha_n,
+      scene_.effects.has(Effect::Damping), scene_.effects.has(Effect::Friction));
+  policy_ = chooseStepPolicy(stable_, contact, root_->jointStep(), o.substeps, scene_.time);
+  stable_ = policy_.outer;
+  joint_ = policy_.inner;
+  dt_ = policy_.dt;
+  substeps_ = policy_.substeps;
   coef_.dt = dt_;
-  joint_ = root_->jointStep();
-  substeps_ = chooseSubsteps(dt_, joint_, o.substeps, scene_.time);
   checkGrowthLimits({o, rigid, root_->growthRate(), dt_, r_min_});
   coupling_.configure(coef_, scene_.effects, d_gap / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
+  if (policy_.respa) coupling_.setStep(dt_ / substeps_);
   coupling_.build(*root_, p_);
   computeForces();
 }

@@ -48,16 +48,78 @@ int chooseSubsteps(double dt, const StableStep& joint, int requested, const Time
   const double largest = kSafeStepFraction * joint.bound;
   if (dt / requested > largest && !t.unsafe) {
     std::ostringstream os;
-    os << "root.substeps = " << requested << " gives a joint step δt/substeps = "
+    os << "root.substeps = " << requested << " gives a sub-step δt/substeps = "
        << dt / requested << " s above " << kSafeStepFraction
-       << " x the joint stability bound " << joint.bound << " s (set by " << joint.limited_by
-       << "); the largest allowed joint step is " << largest << " s: use root.substeps >= "
+       << " x the sub-step's stability bound " << joint.bound << " s (set by " << joint.limited_by
+       << "); the largest allowed sub-step is " << largest << " s: use root.substeps >= "
        << std::ceil(dt / largest)
        << ", 0 (automatic) or raise root.mass_scale (time.unsafe: 1 runs it anyway and records "
           "that it did)";
     throw ConfigError(os.str());
   }
   return requested;
+}
+
+StableStep rootContactStep(double m_root, double m_particle, double kn, double alpha_n,
+                           bool damping, bool friction) {
+  StableStep s;
+  const double inv_r = std::isfinite(m_root) ? 1.0 / m_root : 0.0;
+  const double w2 = kn * (friction ? 4.0 * inv_r + 3.0 / m_particle : inv_r + 1.0 / m_particle);
+  const double zeta = damping ? alpha_n : 0.0;
+  s.omega_max = std::sqrt(w2);
+  s.bound = 2.0 / s.omega_max * (std::sqrt(1 + zeta * zeta) - zeta);
+  std::ostringstream os;
+  os << "root–particle contact on the lightest root body (mass " << m_root << " kg)";
+  s.limited_by = os.str();
+  return s;
+}
+
+namespace {
+
+const StableStep& tighter(const StableStep& a, const StableStep& b) {
+  return b.bound < a.bound ? b : a;
+}
+
+}  // namespace
+
+StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_contact,
+                            const StableStep& joint, int requested_substeps, const TimeOptions& t) {
+  StepPolicy p;
+  p.respa = t.root_respa != 0;
+  p.soil = soil;
+  p.root_contact = root_contact;
+  p.joint = joint;
+  p.outer = p.respa ? soil : tighter(soil, root_contact);
+  p.inner = p.respa ? tighter(joint, root_contact) : joint;
+  p.dt = chooseTimeStep(p.outer, t);
+  p.substeps = chooseSubsteps(p.dt, p.inner, requested_substeps, t);
+  return p;
+}
+
+std::string StepPolicy::describe() const {
+  std::ostringstream os;
+  os << "dt " << dt << " s = " << dt / outer.bound << " x bound " << outer.bound << " s, set by the "
+     << outer.limited_by << "\n";
+  os << substeps << " sub-steps of " << dt / substeps << " s = " << dt / substeps / inner.bound
+     << " x bound " << inner.bound << " s, set by " << inner.limited_by << " ("
+     << (respa ? "joint springs and root contacts" : "joint springs") << " on the sub-step level)";
+  return os.str();
+}
+
+std::string StepPolicy::yaml() const {
+  const auto quoted = [](const std::string& text) {
+    std::string q = "'";
+    for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
+    return q + "'";
+  };
+  std::ostringstream os;
+  os.precision(6);
+  os << "root_respa: " << (respa ? 1 : 0)
+     << "  # 1: root contacts on the sub-step level with the joints\n"
+     << "dt_bound: " << outer.bound << "  # s\ndt_limited_by: " << quoted(outer.limited_by) << "\n"
+     << "substep_bound: " << inner.bound << "  # s\nsubstep_limited_by: " << quoted(inner.limited_by)
+     << "\n";
+  return os.str();
 }
 
 }  // namespace rhizodem

@@ -96,6 +96,9 @@ const std::vector<Field>& fields() {
        RHZ_REF(time.safety)},
       {"time", "unsafe", Type::Int, 0, 1, false, false, 0,
        "- (1: run a given dt or root.substeps beyond the safe fraction)", RHZ_REF(time.unsafe)},
+      {"time", "root_respa", Type::Int, 0, 1, false, false, 0,
+       "- (1: root contacts on the joints' sub-step level; 0: the soil steps at their dt)",
+       RHZ_REF(time.root_respa)},
 
       {"neighbor", "skin", Type::Real, 0, 1, true, false, 0, "m", RHZ_REF(neighbor.skin)},
 

@@ -255,14 +255,14 @@ void SoilSimNode::run() {
     for (const auto& [key, v] : opt_.experiment.overrides) info << "# override " << key << ": " << v << "\n";
     info << "dt: " << sim.dt() << "\nsubsteps: " << sim.rootSubsteps()
          << "\ntime_unsafe: " << sim.scene().time.unsafe
-         << "\ncode_version: " << codeVersion() << "\n" << sceneToYaml(sim.scene());
+         << "\ncode_version: " << codeVersion() << "\n" << sim.stepPolicy().yaml()
+         << sceneToYaml(sim.scene());
     std_msgs::String scene_msg;
     scene_msg.data = info.str();
     scene_.publish(scene_msg);
-    ROS_INFO("soil_sim: %zu disks, u_g %.4g m/s, K_b %.3g N m, dt %.3g s, %d joint sub-steps; "
-             "growing to %.1f mm",
-             sim.particles().size(), sim.root().growthRate(), sim.root().options().kb, sim.dt(),
-             sim.rootSubsteps(), 1e3 * sim.scene().root.max_depth);
+    ROS_INFO("soil_sim: %zu disks, u_g %.4g m/s, K_b %.3g N m; growing to %.1f mm\n%s",
+             sim.particles().size(), sim.root().growthRate(), sim.root().options().kb,
+             1e3 * sim.scene().root.max_depth, sim.stepPolicy().describe().c_str());
     publishSnapshot(sim.stepCount(), true);
     RootObserver obs;
     obs.on_cap = [this](const CapForce& c) { onCap(c); };
@@ -277,7 +277,7 @@ void SoilSimNode::run() {
     text << formatGrowthSummary(s) << "dt: " << sim.dt() << "  # s\nsubsteps: " << sim.rootSubsteps()
          << "\ntime_unsafe: " << sim.scene().time.unsafe
          << "\nparticles: " << sim.particles().size() << "\nbox_width: " << sim.boxWidth()
-         << "  # m\ncode_version: " << codeVersion() << "\n";
+         << "  # m\ncode_version: " << codeVersion() << "\n" << sim.stepPolicy().yaml();
     summary = text.str();
     status = "done";
     reason = s.stop_reason;

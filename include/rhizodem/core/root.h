@@ -77,7 +77,9 @@ class Root {
   void apply(const GrowthCommand& c);
   // Elongates the meristem by u_g·dt. Returns true when it reached ℓ_g: it
   // is then a mature element of length ℓ_g, and `mature` must be called
-  // with the rules' answer to start the new meristem.
+  // with the rules' answer to start the new meristem. Called again before
+  // that (the sub-steps of a step), it stays at ℓ_g and the new meristem's
+  // length grows.
   bool elongate(double dt);
   // A Mature command: remodeled rest angles, stiffnesses, the new meristem.
   void mature(const GrowthCommand& c);

@@ -39,17 +39,29 @@ class RootCoupling {
 
   // Zeroes the root's slow forces, then adds gravity, particle, wall and
   // self contacts; particle forces/torques are accumulated into `p`.
-  RootForceStats forces(Root& root, Particles& p);
+  RootForceStats forces(Root& root, Particles& p) { return forces(root, p, p.f, p.torque); }
+  // The same with the particles' share accumulated into f and torque
+  // (indexed as the particles) instead: the sub-stepped root contacts.
+  RootForceStats forces(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
+                        Eigen::VectorXd& torque);
 
   std::vector<double>& histories() { return hist_; }
+  // The particles on the pair list (sorted, each once): all that can touch
+  // the root before the list is rebuilt.
+  const std::vector<int>& particles() const { return listed_; }
+  // δt of the tangential springs' increments (the sub-step when the root
+  // contacts are sub-stepped).
+  void setStep(double dt) { coef_.dt = dt; }
 
  private:
   template <bool Damp, bool Fric>
-  void particleContacts(Root& root, Particles& p, RootForceStats& s);
+  void particleContacts(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
+                        Eigen::VectorXd& torque, RootForceStats& s);
   template <bool Damp>
   void wallAndSelfContacts(Root& root, RootForceStats& s);
 
-  using Kernel = void (RootCoupling::*)(Root&, Particles&, RootForceStats&);
+  using Kernel = void (RootCoupling::*)(Root&, const Particles&, Eigen::Matrix2Xd&,
+                                        Eigen::VectorXd&, RootForceStats&);
   Kernel particle_kernel_ = nullptr;
   void (RootCoupling::*wall_kernel_)(Root&, RootForceStats&) = nullptr;
 
@@ -57,7 +69,7 @@ class RootCoupling {
   double shrink_ = 0, mu_cap_ = 0, mu_mature_ = 0, skin_ = 0;
   Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();
   bool self_contact_ = false;
-  std::vector<int> body_, part_;
+  std::vector<int> body_, part_, listed_;
   std::vector<double> hist_;
   std::vector<Eigen::Vector2d> ref_a_, ref_b_;
 };

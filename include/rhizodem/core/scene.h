@@ -41,6 +41,7 @@ struct TimeOptions {
   double dt = 0.0;        // [s]; 0 = safety · stable bound
   double safety = 0.1;    // fraction of the stable bound used when dt = 0
   int unsafe = 0;         // 1: run a given dt or root.substeps beyond kSafeStepFraction of its bound
+  int root_respa = 1;     // 1: root contacts on the joints' sub-step level; 0: the soil steps at their δt
 };
 
 struct NeighborOptions {

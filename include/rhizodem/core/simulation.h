@@ -107,8 +107,12 @@ class Simulation {
   const RootForceStats& lastRootStats() const { return root_stats_; }
   const RootCoupling& rootCoupling() const { return coupling_; }
   int rootSubsteps() const { return substeps_; }
+  // The bound the sub-step δt/rootSubsteps() was chosen against: the joint
+  // springs, and with time.root_respa the root contacts too.
   double jointStepBound() const { return joint_.bound; }
   const StableStep& jointStep() const { return joint_; }
+  // δt and the sub-steps of the root run, with the bound and body behind each.
+  const StepPolicy& stepPolicy() const { return policy_; }
   double surfaceAtPlanting() const { return surface_; }
   void setRootObserver(RootObserver obs) { root_observer_ = std::move(obs); }
   // Who answers the root's growth requests (default: GrowthRules of the
@@ -116,10 +120,18 @@ class Simulation {
   void setGrowthController(GrowthController c) { growth_controller_ = std::move(c); }
 
  private:
+  void advance();
   void integrateFirstHalf();
   void integrateSecondHalf();
+  // time.root_respa: the step with the root's contacts and joints sub-stepped
+  // (simulation_respa.cpp).
+  void advanceRespa();
+  void rootFastForces();
+  void kickFast(double h);
+  void driftFast(double h);
   bool updateNeighbors();
   void forceStage();
+  void soilForces();
   void rootMotionStage();
   void updateCapForce();
   void checkStability() const;
@@ -152,6 +164,11 @@ class Simulation {
   GrowthController growth_controller_;
   int substeps_ = 0;
   StableStep joint_;
+  StepPolicy policy_;
+  Eigen::Matrix2Xd fast_f_;  // root contact forces on the listed particles
+  Eigen::VectorXd fast_t_;
+  std::vector<int> fast_ids_;       // the listed particles at the step's start
+  std::vector<double> fast_save_;   // their x, y, θ there
   double surface_ = 0;
   bool new_element_ = false;
 };

@@ -37,4 +37,36 @@ double chooseTimeStep(const StableStep& s, const TimeOptions& t);
 // δt/substeps exceed kSafeStepFraction · the joint bound (unless time.unsafe).
 int chooseSubsteps(double dt, const StableStep& joint, int requested, const TimeOptions& t);
 
+// Bound of a root–particle contact: the lightest root body (mass m_root, or
+// immobile if m_root is infinite) against the lightest disk, with the
+// spin/lever term (~4/m for a spheroline end, 3/m for a disk) when friction is on.
+StableStep rootContactStep(double m_root, double m_particle, double kn, double alpha_n,
+                           bool damping, bool friction);
+
+// The time-step policy of a root run: one δt for the soil and one sub-step
+// level (δt / substeps) for the joint springs and, with time.root_respa = 1,
+// the root's contacts, each chosen against the bound that limits it.
+struct StepPolicy {
+  bool respa = false;       // root contacts on the sub-step level
+  StableStep soil;          // soil contacts on the lightest disk
+  StableStep root_contact;  // the lightest root body against the lightest disk
+  StableStep joint;         // the joint springs
+  StableStep outer;         // what δt was chosen against
+  StableStep inner;         // what the sub-step δt/substeps was chosen against
+  double dt = 0;
+  int substeps = 1;
+  // Two lines: δt and the sub-step, each with its bound and what sets it.
+  std::string describe() const;
+  // The same as YAML lines (root_respa, dt_bound, dt_limited_by,
+  // substep_bound, substep_limited_by) for summaries and bags.
+  std::string yaml() const;
+};
+
+// Without respa δt follows min(soil, root contact) and the sub-steps the
+// joints; with respa δt follows the soil and the sub-steps min(joint, root
+// contact). A given time.dt or root.substeps is checked as in chooseTimeStep
+// and chooseSubsteps.
+StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_contact,
+                            const StableStep& joint, int requested_substeps, const TimeOptions& t);
+
 }  // namespace rhizodem

@@ -1,0 +1,132 @@
+// The step with the root sub-stepped (time.root_respa = 1, docs/ACCURACY.md):
+// impulse RESPA with two levels. The soil's contacts are slow forces, applied
+// as half kicks of δt to every particle; the root's contacts (particles, walls,
+// itself), its gravity and its joint springs are fast forces, integrated with
+// `substeps` velocity-Verlet sub-steps of δt/substeps that move the root
+// bodies and the particles on the root's pair list. The other particles feel
+// no fast force, so they drift once by δt. The light root bodies then no
+// longer set the δt of every disk.
+#include <chrono>
+
+#include "rhizodem/core/simulation.h"
+
+namespace rhizodem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+void Simulation::rootFastForces() {
+  if (fast_f_.cols() != static_cast<Eigen::Index>(p_.size())) {
+    fast_f_ = Eigen::Matrix2Xd::Zero(2, p_.size());
+    fast_t_ = Eigen::VectorXd::Zero(p_.size());
+  }
+  for (int i : coupling_.particles()) {
+    fast_f_.col(i).setZero();
+    fast_t_[i] = 0.0;
+  }
+  root_stats_ = coupling_.forces(*root_, p_, fast_f_, fast_t_);
+  root_->jointForces();
+}
+
+void Simulation::kickFast(double h) {
+  for (RootBody& b : root_->bodies) {
+    b.v += h * b.inv_mass * (b.f_slow + b.f_joint);
+    b.w += h * b.inv_inertia * (b.t_slow + b.t_joint);
+  }
+  for (int i : coupling_.particles()) {
+    p_.v.col(i) += h * p_.inv_mass[i] * fast_f_.col(i);
+    p_.omega[i] += h * p_.inv_inertia[i] * fast_t_[i];
+  }
+}
+
+void Simulation::driftFast(double h) {
+  for (RootBody& b : root_->bodies) {
+    b.c += h * b.v;
+    b.alpha += h * b.w;
+  }
+  for (int i : coupling_.particles()) {
+    p_.x.col(i) += h * p_.v.col(i);
+    p_.theta[i] += h * p_.omega[i];
+  }
+}
+
+void Simulation::advanceRespa() {
+  const double h = dt_ / substeps_;
+  fast_ids_ = coupling_.particles();
+  const std::vector<int>& listed = fast_ids_;
+  auto t0 = Clock::now();
+  // Slow half kick of every particle and the drift of the unlisted ones: the
+  // listed particles are put back, they drift in the sub-steps.
+  fast_save_.resize(3 * listed.size());
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    fast_save_[3 * k] = p_.x(0, listed[k]);
+    fast_save_[3 * k + 1] = p_.x(1, listed[k]);
+    fast_save_[3 * k + 2] = p_.theta[listed[k]];
+  }
+  integrateFirstHalf();
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    p_.x(0, listed[k]) = fast_save_[3 * k];
+    p_.x(1, listed[k]) = fast_save_[3 * k + 1];
+    p_.theta[listed[k]] = fast_save_[3 * k + 2];
+  }
+  times_.integrate += since(t0);
+
+  t0 = Clock::now();
+  // The meristem grows with the sub-steps, so that its length keeps time with
+  // the positions the fast forces see; an element that matures in them is
+  // split off after the last one.
+  new_element_ = false;
+  for (int s = 0; s < substeps_; ++s) {
+    kickFast(0.5 * h);
+    driftFast(h);
+    new_element_ = root_->elongate(h) || new_element_;
+    if (s + 1 == substeps_) break;  // the last fast forces come after the slow ones
+    rootFastForces();
+    kickFast(0.5 * h);
+  }
+  if (new_element_) root_->mature(askGrowthRules(GrowthRequest::Kind::Mature));
+  times_.root += since(t0);
+
+  t0 = Clock::now();
+  updateNeighbors();
+  times_.neighbors += since(t0);
+
+  t0 = Clock::now();
+  // The soil's contacts see every particle at its mean velocity over the
+  // step, Δx/δt: v(t + δt/2) for the unlisted ones, as in the plain step, and
+  // the same for the listed ones, whose velocity the sub-steps have moved on
+  // (the friction springs' increments stay second order).
+  fast_save_.resize(6 * listed.size());
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    const int i = listed[k];
+    double* v = &fast_save_[3 * listed.size() + 3 * k];
+    v[0] = p_.v(0, i);
+    v[1] = p_.v(1, i);
+    v[2] = p_.omega[i];
+    p_.v(0, i) = (p_.x(0, i) - fast_save_[3 * k]) / dt_;
+    p_.v(1, i) = (p_.x(1, i) - fast_save_[3 * k + 1]) / dt_;
+    p_.omega[i] = (p_.theta[i] - fast_save_[3 * k + 2]) / dt_;
+  }
+  soilForces();
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    const double* v = &fast_save_[3 * listed.size() + 3 * k];
+    p_.v(0, listed[k]) = v[0];
+    p_.v(1, listed[k]) = v[1];
+    p_.omega[listed[k]] = v[2];
+  }
+  rootFastForces();
+  updateCapForce();
+  times_.forces += since(t0);
+
+  t0 = Clock::now();
+  kickFast(0.5 * h);
+  integrateSecondHalf();
+  times_.integrate += since(t0);
+}
+
+}  // namespace rhizodem
