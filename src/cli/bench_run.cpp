@@ -62,14 +62,39 @@ void exportLammps(const Simulation& sim, const std::string& path) {
         << p.x(0, i) << " " << p.x(1, i) << " 0.0\n";
 }
 
+// The sample's disks under the effect set `effects` (the soil's and the
+// root's, comma-separated), the root of the grow scene planted and grown
+// `depth` deep before the timing starts: the cost of an effect on a root run.
+std::unique_ptr<Simulation> plantRoot(const Simulation& sample, const std::string& grow_path,
+                                      const std::string& effects, double depth) {
+  Scene grow = loadScene(grow_path);
+  if (!effects.empty()) {
+    std::vector<std::string> names;
+    std::stringstream in(effects);
+    for (std::string n; std::getline(in, n, ',');) names.push_back(n);
+    grow.effects = parseEffects(names, "--effects");
+  }
+  const EffectSet root_only =
+      EffectSet().with(Effect::Root).with(Effect::RootSelfContact).with(Effect::RootGravity);
+  Scene soil = sample.scene();
+  soil.effects = EffectSet(grow.effects.bits() & ~root_only.bits());
+  if (soil.effects.has(Effect::Cohesion) && !(soil.contact.cohesion_mg > 0))
+    soil.contact.cohesion_mg = grow.contact.cohesion_mg > 0 ? grow.contact.cohesion_mg : 2.0;
+  auto sim = std::make_unique<Simulation>(soil, sample.particles(), sample.boxWidth());
+  sim->adoptRunScene(grow);
+  sim->addRoot(grow.kind == SceneKind::Penetrometer);
+  while (sim->capForce().depth < depth) sim->step();
+  return sim;
+}
+
 }  // namespace
 
 int benchRun(const Args& args) {
   const Parsed a = parse(args, {"scene", "lattice", "width", "sample", "steps", "dt", "save",
-                                 "export-lammps"},
+                                 "export-lammps", "root", "effects", "depth"},
                          {"settle"}, 0, "bench-run");
-  if (!a.has("scene")) throw ConfigError("bench-run: --scene SCENE.yaml is required");
-  Scene scene = loadScene(a.get("scene"));
+  if (!a.has("scene") && !a.has("sample"))
+    throw ConfigError("bench-run: --scene SCENE.yaml (with --lattice) or --sample FILE is required");
   const long steps = static_cast<long>(a.num("steps", 0));
 
   std::unique_ptr<Simulation> sim;
@@ -77,6 +102,8 @@ int benchRun(const Args& args) {
     sim = std::make_unique<Simulation>(loadSample(a.get("sample")));
   } else if (a.has("lattice")) {
     if (!a.has("width")) throw ConfigError("bench-run: --lattice needs --width W");
+    if (!a.has("scene")) throw ConfigError("bench-run: --lattice needs --scene SCENE.yaml");
+    const Scene scene = loadScene(a.get("scene"));
     Particles p = readLattice(a.get("lattice"), scene.particles.density);
     sim = std::make_unique<Simulation>(scene, std::move(p), a.num("width", 0));
   } else {
@@ -98,6 +125,11 @@ int benchRun(const Args& args) {
     Simulation timed(s, sim->particles(), sim->boxWidth());
     sim = std::make_unique<Simulation>(std::move(timed));
   }
+  if (a.has("root")) {
+    if (!a.has("sample")) throw ConfigError("bench-run: --root needs --sample FILE");
+    sim = plantRoot(*sim, a.get("root"), a.has("effects") ? a.get("effects") : "",
+                    a.num("depth", 0.003));
+  }
   const StageTimes before = sim->stageTimes();
   const auto builds0 = sim->neighbors().builds;
   const auto t0 = std::chrono::steady_clock::now();
@@ -109,12 +141,15 @@ int benchRun(const Args& args) {
       "{\"n\": %.0f, \"steps\": %ld, \"dt\": %.6g, \"seconds\": %.6f, "
       "\"ns_per_particle_step\": %.3f, \"integrate_s\": %.6f, \"neighbors_s\": %.6f, "
       "\"forces_s\": %.6f, \"contacts\": %lld, \"neighbor_builds\": %lld, "
-      "\"effects\": \"%s\"}\n",
+      "\"effects\": \"%s\", \"root_elements\": %d, \"root_contacts\": %lld, "
+      "\"substeps\": %d, \"root_s\": %.6f}\n",
       n, steps, sim->dt(), wall, wall / (steps * n) * 1e9, st.integrate - before.integrate,
       st.neighbors - before.neighbors, st.forces - before.forces,
       static_cast<long long>(sim->lastForceStats().pair_contacts),
       static_cast<long long>(sim->neighbors().builds - builds0),
-      sim->scene().effects.describe().c_str());
+      sim->scene().effects.describe().c_str(), sim->hasRoot() ? sim->root().elements() : 0,
+      static_cast<long long>(sim->hasRoot() ? sim->lastRootStats().particle_contacts : 0),
+      sim->hasRoot() ? sim->rootSubsteps() : 0, st.root - before.root);
   return 0;
 }
 

@@ -70,7 +70,11 @@ std::string usage() {
          "                                           grow a root (or push a penetrometer) through a sample\n"
          "  bench-run --scene SCENE.yaml (--lattice TXT --width W | --sample FILE)\n"
          "            --steps S [--dt DT] [--settle] [--save FILE] [--export-lammps DATA]\n"
-         "                                           time S steps, print one JSON line\n";
+         "            [--root GROW.yaml [--effects E1,E2,...] [--depth M]]\n"
+         "                                           time S steps, print one JSON line; with\n"
+         "                                           --root, of the sample's disks under the\n"
+         "                                           effects E (default: the grow scene's) with\n"
+         "                                           the root grown M (0.003) m deep first\n";
 }
 
 int prepare(const Args& args) {

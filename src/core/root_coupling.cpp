@@ -37,8 +37,12 @@ void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, do
                             : &RootCoupling::particleContacts<true, false>)
                        : (f ? &RootCoupling::particleContacts<false, true>
                             : &RootCoupling::particleContacts<false, false>);
-  wall_kernel_ = d ? &RootCoupling::wallAndSelfContacts<true>
-                   : &RootCoupling::wallAndSelfContacts<false>;
+  wall_kernel_ = d ? (self_contact_ ? &RootCoupling::wallAndSelfContacts<true, true>
+                                   : &RootCoupling::wallAndSelfContacts<true, false>)
+                   : (self_contact_ ? &RootCoupling::wallAndSelfContacts<false, true>
+                                    : &RootCoupling::wallAndSelfContacts<false, false>);
+  start_kernel_ = effects.has(Effect::RootGravity) ? &RootCoupling::startForces<true>
+                                                   : &RootCoupling::startForces<false>;
   body_.clear();
   part_.clear();
   listed_.clear();
@@ -106,10 +110,7 @@ void RootCoupling::build(const Root& root, const Particles& p) {
 RootForceStats RootCoupling::forces(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
                                     Eigen::VectorXd& torque) {
   RootForceStats s;
-  for (RootBody& b : root.bodies) {
-    b.f_slow = b.inv_mass > 0 ? Eigen::Vector2d(b.mass * gravity_) : Eigen::Vector2d::Zero();
-    b.t_slow = 0;
-  }
+  (this->*start_kernel_)(root);
   (this->*particle_kernel_)(root, p, f, torque, s);
   (this->*wall_kernel_)(root, s);
   return s;
@@ -164,7 +165,18 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
   }
 }
 
-template <bool Damp>
+template <bool Gravity>
+void RootCoupling::startForces(Root& root) const {
+  for (RootBody& b : root.bodies) {
+    if constexpr (Gravity)
+      b.f_slow = b.inv_mass > 0 ? Eigen::Vector2d(b.mass * gravity_) : Eigen::Vector2d::Zero();
+    else
+      b.f_slow.setZero();
+    b.t_slow = 0;
+  }
+}
+
+template <bool Damp, bool Self>
 void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
   const double rr = root.radius(), w = coef_.box_width;
   ForceStats law_stats;
@@ -201,7 +213,7 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
         }
     }
   }
-  if (!self_contact_) return;
+  if constexpr (!Self) return;
   // Non-adjacent bodies (the seed included), frictionless.
   for (std::size_t i = 0; i < root.bodies.size(); ++i)
     for (std::size_t j = i + 2; j < root.bodies.size(); ++j) {

@@ -2,7 +2,9 @@
 // Verlet list of particle–body pairs with their friction histories, using the
 // particles' reduced radius R'_p = R_p − d_gap/2), the box walls, the root
 // itself (non-adjacent elements, an optional effect) and gravity (optional).
-// The kernel is chosen once for the scene's effect set, like the soil's.
+// The kernels are chosen once for the scene's effect set, like the soil's:
+// an effect that is off (damping, friction, self-contact, root gravity) is
+// not in the compiled kernel at all.
 #pragma once
 
 #include <Eigen/Core>
@@ -57,13 +59,16 @@ class RootCoupling {
   template <bool Damp, bool Fric>
   void particleContacts(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
                         Eigen::VectorXd& torque, RootForceStats& s);
-  template <bool Damp>
+  template <bool Damp, bool Self>
   void wallAndSelfContacts(Root& root, RootForceStats& s);
+  template <bool Gravity>
+  void startForces(Root& root) const;
 
   using Kernel = void (RootCoupling::*)(Root&, const Particles&, Eigen::Matrix2Xd&,
                                         Eigen::VectorXd&, RootForceStats&);
   Kernel particle_kernel_ = nullptr;
   void (RootCoupling::*wall_kernel_)(Root&, RootForceStats&) = nullptr;
+  void (RootCoupling::*start_kernel_)(Root&) const = nullptr;
 
   ContactCoefficients coef_;
   double shrink_ = 0, mu_cap_ = 0, mu_mature_ = 0, skin_ = 0;
