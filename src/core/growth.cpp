@@ -69,19 +69,23 @@ GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
 std::string formatGrowthSummary(const GrowthSummary& s) {
   std::ostringstream os;
   os.precision(6);
+  // With gravity = 0 (the core API allows it; scene files do not) there is
+  // no t_g or <m>g to scale by: those keys are left out rather than inf.
+  const bool scaled = s.mg > 0 && std::isfinite(s.tg) && s.tg > 0;
   os << "stop_reason: " << s.stop_reason << "\n"
      << "steps: " << s.steps << "\n"
-     << "time: " << s.time << "  # s\n"
-     << "time_tg: " << s.time / s.tg << "  # t / t_g\n"
-     << "growth_rate: " << s.growth_rate << "  # m/s (u_g)\n"
+     << "time: " << s.time << "  # s\n";
+  if (scaled) os << "time_tg: " << s.time / s.tg << "  # t / t_g\n";
+  os << "growth_rate: " << s.growth_rate << "  # m/s (u_g)\n"
      << "depth: " << s.depth << "  # m below the surface\n"
      << "depth_d: " << s.depth / s.mean_d << "  # in <d>\n"
      << "elements: " << s.elements << "\n"
-     << "records_below_surface: " << s.samples << "\n"
-     << "mean_force_mg: " << s.mean_f / s.mg << "  # <F> / <m>g\n"
-     << "std_force_mg: " << s.std_f / s.mg << "\n"
-     << "max_force_mg: " << s.max_f / s.mg << "\n"
-     << "mean_force: " << s.mean_f << "  # N per unit thickness\n"
+     << "records_below_surface: " << s.samples << "\n";
+  if (scaled)
+    os << "mean_force_mg: " << s.mean_f / s.mg << "  # <F> / <m>g\n"
+       << "std_force_mg: " << s.std_f / s.mg << "\n"
+       << "max_force_mg: " << s.max_f / s.mg << "\n";
+  os << "mean_force: " << s.mean_f << "  # N per unit thickness\n"
      << "mg: " << std::setprecision(17) << s.mg << "  # <m>g, N (every digit: forces are divided by it)\n";
   return os.str();
 }

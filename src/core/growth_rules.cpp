@@ -1,5 +1,7 @@
 #include "rhizodem/core/growth_rules.h"
 
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "rhizodem/core/errors.h"
@@ -15,6 +17,14 @@ GrowthCommand GrowthRules::decide(const GrowthRequest& r) const {
   c.step = r.step;
   c.growth_rate = opt_.growth_rate > 0 ? opt_.growth_rate
                                        : r.mean_diameter / (opt_.tau_over_tg * r.relaxation_time);
+  if (!(opt_.growth_rate > 0) && !(std::isfinite(c.growth_rate) && c.growth_rate > 0)) {
+    // t_g = √(⟨d⟩/g) is infinite with gravity = 0: τ/t_g gives no speed.
+    std::ostringstream os;
+    os << "root.growth_rate must be given (> 0) when gravity is 0: u_g = <d> / (root.tau_over_tg"
+       << " t_g) with t_g = sqrt(<d>/g) = " << r.relaxation_time << " s gives u_g = "
+       << c.growth_rate << " m/s";
+    throw ConfigError(os.str());
+  }
   const std::size_t joints = r.kind == GrowthRequest::Kind::Start ? bodies - 1 : bodies;
   c.rest.assign(joints + 1, 0.0);
   c.stiffness.assign(joints + 1, opt_.kb * opt_.kb_ratio);

@@ -23,6 +23,10 @@ double meanSpeedRatio(const Simulation& sim) {
 
 SettleResult settle(Simulation& sim, const std::string& phase, const ProgressFn& progress) {
   const SettleOptions& o = sim.scene().settle;
+  if (!(sim.scene().gravity > 0))
+    throw ConfigError(phase + ": gravity = " + std::to_string(sim.scene().gravity) +
+                      " m/s^2; settling needs gravity > 0 (its criterion is settle.speed_ratio " +
+                      "sqrt(g<d>) held for settle.hold_tg sqrt(<d>/g))");
   const double tg = sim.relaxationTime();
   const double dt = sim.dt();
   const auto check = std::max<std::int64_t>(1, std::llround(o.check_tg * tg / dt));
