@@ -4,6 +4,7 @@ set(RHIZODEM_TESTS
   test_effects
   test_growth_limits
   test_growth_rules
+  test_hard_cases
   test_neighbor_list
   test_packing
   test_root
