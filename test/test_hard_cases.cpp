@@ -46,18 +46,22 @@ struct CaseRun {
 CaseRun runUntil(Simulation& sim, std::int64_t max_steps, const std::function<bool()>& done) {
   CaseRun r;
   const double r_min = sim.particles().minRadius();
+  const auto measure = [&] {
+    r.soil_overlap = std::max(r.soil_overlap, -sim.lastForceStats().min_gap / r_min);
+    if (sim.hasRoot())
+      r.root_overlap = std::max(r.root_overlap, -sim.lastRootStats().min_gap /
+                                                    std::min(r_min, sim.root().radius()));
+  };
   try {
     while (r.steps < max_steps && !done()) {
-      sim.step();
       ++r.steps;
-      r.soil_overlap = std::max(r.soil_overlap, -sim.lastForceStats().min_gap / r_min);
-      if (sim.hasRoot())
-        r.root_overlap = std::max(r.root_overlap, -sim.lastRootStats().min_gap /
-                                                      std::min(r_min, sim.root().radius()));
+      sim.step();
+      measure();
     }
   } catch (const SimulationError& e) {
     r.stopped = true;
     r.message = e.what();
+    measure();  // the forces of the step that stopped
   }
   r.finite = test::allFinite(sim);
   return r;
@@ -412,6 +416,22 @@ TEST(HardCases, RootAtTheSideWallFromItsSeed) {
   expectInTheBox(sim);
   reportHardCase("root_at_side_wall", run.stopped ? "clean_stop" : "stable",
                  run.maxOverlap() / guard(sim), "max overlap / diagnostics.max_overlap",
+                 sim.particles().size(), run.steps);
+}
+
+// The seed's centre on the wall (root.seed_x = 0): the meristem starts half
+// inside the wall; the run stops at once naming the root body and the wall.
+TEST(HardCases, RootSeededInTheSideWallStopsCleanly) {
+  RootOptions o;
+  o.seed_x = 0;
+  o.tau_over_tg = 5;
+  o.max_depth = 5e-3;
+  Simulation sim = test::plantedIn(sample(), o, SceneKind::Grow);
+  const CaseRun run = runUntil(sim, stepsFor(sim, 3 * o.max_depth / sim.root().growthRate()),
+                               [&] { return sim.capForce().depth >= o.max_depth; });
+  expectCleanStop(run, "overlaps the left wall", "min(R_min, R_r), above diagnostics.max_overlap");
+  reportHardCase("root_seeded_in_side_wall", run.stopped ? "clean_stop" : "stable",
+                 run.maxOverlap() / guard(sim), "max overlap / diagnostics.max_overlap at the stop",
                  sim.particles().size(), run.steps);
 }
 
