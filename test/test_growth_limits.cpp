@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "hard_case_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth_limits.h"
 #include "rhizodem/io/sample_file.h"
@@ -60,6 +61,9 @@ TEST(GrowthLimits, AnElementLengthOf1e9IsRefusedAsANewUserWouldMeetIt) {
     const double per_step = sim.root().growthRate() * sim.dt();
     expectHas(e.what(), {"root.element_length = 1e-09 m", "less than 100 growth steps",
                          "root.element_length >= " + num(100 * per_step) + " m"});
+    test::reportHardCase("element_length_1e-9", "refused", 1e-9 / (100 * per_step),
+                         "root.element_length / its lower bound (refused below 1)",
+                         sim.particles().size(), 0);
   }
 }
 
@@ -81,6 +85,8 @@ TEST(GrowthLimits, ATipThatAdvancesMoreThanAHundredthOfTheRadiusPerStepIsRefused
   const double dt = probe.dt(), largest = 0.01 * 0.5e-3;  // min(R_min, R_r) = R_r
   expectHas(plantingError(s), {"u_g = 10 m/s", "0.01 min(R_min, R_r) = " + num(largest) + " m",
                                "u_g <= " + num(largest / dt) + " m/s"});
+  test::reportHardCase("growth_rate_10_m_per_s", "refused", 10.0 / (largest / dt),
+                       "u_g / its upper bound (refused above 1)", 1, 0);
 }
 
 TEST(GrowthLimits, AMaxDepthShorterThanOneElementIsAllowed) {
@@ -102,6 +108,8 @@ TEST(GrowthLimits, ARecordIntervalLongerThanTheRunIsRefused) {
   expectHas(plantingError(s), {"root.record_interval = " + std::to_string(s.root.record_interval),
                                "longer than the whole run",
                                "root.record_interval <= " + num(steps)});
+  test::reportHardCase("record_interval_past_the_run", "refused", s.root.record_interval / steps,
+                       "root.record_interval / the run's steps (refused above 1)", 1, 0);
   s.root.record_interval = static_cast<int>(steps);
   EXPECT_EQ(plantingError(s), "");
 }

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "hard_case_report.h"
 #include "rhizodem/core/errors.h"
 #include "root_fixture.h"
 
@@ -25,6 +27,17 @@ void expectSane(const Simulation& sim, double overlap_bound = 0.2) {
   EXPECT_LT(-sim.lastRootStats().min_gap, overlap_bound * r.radius()) << "root overlap bounded";
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     ASSERT_TRUE(sim.particles().x.col(i).allFinite());
+}
+
+// The HARDCASE line: the root overlap at the end (or at the stop) against the guard.
+void report(const std::string& name, const Simulation& sim, bool stopped) {
+  const double scale = std::min(sim.particles().minRadius(), sim.root().radius());
+  test::reportHardCase(name, stopped ? "clean_stop" : "stable",
+                       std::max(0.0, -sim.lastRootStats().min_gap / scale) /
+                           sim.scene().diagnostics.max_overlap,
+                       stopped ? "root overlap at the stop / diagnostics.max_overlap"
+                               : "root overlap at the end / diagnostics.max_overlap",
+                       sim.particles().size(), sim.stepCount());
 }
 
 const Simulation& sample() {
@@ -47,6 +60,9 @@ TEST_P(BendingStiffness, GrowthInSoilStaysStableFromSoftToStiff) {
       << s.stop_reason;
   EXPECT_GE(s.elements, 4);
   expectSane(sim);
+  char name[64];
+  std::snprintf(name, sizeof name, "root_kb_%g_in_soil", GetParam());
+  report(name, sim, false);
 }
 
 // K_b from 1e-3 to 1e3 times the default 1 N·m.
@@ -63,6 +79,7 @@ TEST(RootStability, VeryStiffOldJointsKbRatio1e4) {
   EXPECT_EQ(s.stop_reason, "depth");
   EXPECT_GT(sim.rootSubsteps(), 50) << "the stiff joints are sub-stepped";
   expectSane(sim);
+  report("root_kb_ratio_1e4", sim, false);
 }
 
 void runFor(Simulation& sim, double seconds) {
@@ -88,6 +105,7 @@ TEST(RootStability, ASoftRootPressedAgainstTheFloorBucklesAndStaysStable) {
   expectSane(sim);
   EXPECT_LT(sim.root().tip().y(), 3 * sim.root().radius()) << "the tip stays on the floor";
   EXPECT_GT(std::fabs(sim.root().tip().x() - 0.5), 2e-3) << "it buckled sideways";
+  report("soft_root_on_the_floor", sim, false);
 }
 
 TEST(RootStability, AStiffRootPressedAgainstTheFloorStopsWithADiagnosis) {
@@ -102,6 +120,7 @@ TEST(RootStability, AStiffRootPressedAgainstTheFloorStopsWithADiagnosis) {
     EXPECT_NE(std::string(e.what()).find("overlaps the floor"), std::string::npos) << e.what();
   }
   expectSane(sim, sim.scene().diagnostics.max_overlap * 1.1);
+  report("stiff_root_on_the_floor", sim, true);
 }
 
 TEST(RootStability, RootSqueezedAlongASideWallByAFixedDisk) {
@@ -114,6 +133,7 @@ TEST(RootStability, RootSqueezedAlongASideWallByAFixedDisk) {
   runFor(sim, 0.3);
   expectSane(sim);
   EXPECT_GT(sim.capForce().depth, 10e-3) << "it got through";
+  report("root_squeezed_along_a_wall", sim, false);
 }
 
 TEST(RootStability, AJammedRootStopsWithADiagnosis) {
@@ -134,6 +154,7 @@ TEST(RootStability, AJammedRootStopsWithADiagnosis) {
     EXPECT_NE(msg.find("max_overlap"), std::string::npos) << msg;
   }
   expectSane(sim, sim.scene().diagnostics.max_overlap * 1.1);
+  report("jammed_root", sim, true);
 }
 
 TEST(RootStability, GrainTrappedBetweenRootAndWall) {
@@ -144,6 +165,7 @@ TEST(RootStability, GrainTrappedBetweenRootAndWall) {
   runFor(sim, 0.3);
   expectSane(sim);
   EXPECT_GT(sim.particles().x(0, 0), 0.0) << "the grain stays in the box";
+  report("grain_trapped_between_root_and_wall", sim, false);
 }
 
 }  // namespace

@@ -7,12 +7,23 @@
 // contact 1.10; a settled bed heats up from 0.66.
 #include <gtest/gtest.h>
 
+#include "hard_case_report.h"
 #include "stability_scenes.h"
 
 namespace rhizodem {
 namespace {
 
 using test::StabilityRun;
+
+// The HARDCASE line of a run at a fraction of its bound.
+void report(const std::string& name, const StabilityRun& r, const Simulation& sim) {
+  if (r.stopped)
+    test::reportHardCase(name, "clean_stop", static_cast<double>(r.steps),
+                         "steps from the kick to the stop", sim.particles().size(), r.steps);
+  else
+    test::reportHardCase(name, "stable", r.max_overlap / sim.scene().diagnostics.max_overlap,
+                         "max overlap / diagnostics.max_overlap", sim.particles().size(), r.steps);
+}
 
 void expectStable(const StabilityRun& r, double max_overlap) {
   EXPECT_FALSE(r.stopped) << r.message;
@@ -32,10 +43,15 @@ void expectDiagnosis(const StabilityRun& r, const std::string& body, const std::
 class SoilContactStep : public ::testing::TestWithParam<bool> {};
 
 TEST_P(SoilContactStep, StableAt08AndStopsAt15OfTheBound) {
+  const std::string name = GetParam() ? "soil_contact_damped" : "soil_contact_undamped";
   Simulation stable = test::soilContactAt(0.8, GetParam());
-  expectStable(test::runSteps(stable, 2000), test::kSoilSqueeze / test::kSoilR + 0.01);
+  const StabilityRun a = test::runSteps(stable, 2000);
+  expectStable(a, test::kSoilSqueeze / test::kSoilR + 0.01);
+  report(name + "_0.8x_bound", a, stable);
   Simulation unstable = test::soilContactAt(1.5, GetParam());
-  expectDiagnosis(test::runSteps(unstable, 2000), "particle 1", "R_min, above diagnostics.max_overlap");
+  const StabilityRun b = test::runSteps(unstable, 2000);
+  expectDiagnosis(b, "particle 1", "R_min, above diagnostics.max_overlap");
+  report(name + "_1.5x_bound", b, unstable);
 }
 
 INSTANTIATE_TEST_SUITE_P(Damping, SoilContactStep, ::testing::Values(false, true),
@@ -43,19 +59,26 @@ INSTANTIATE_TEST_SUITE_P(Damping, SoilContactStep, ::testing::Values(false, true
 
 TEST(JointSpringStep, StableAt08AndStopsAt15OfTheBound) {
   Simulation stable = test::jointAt(0.8);
-  expectStable(test::runSteps(stable, 2000), 1e-9);
+  const StabilityRun a = test::runSteps(stable, 2000);
+  expectStable(a, 1e-9);
+  report("joint_spring_0.8x_bound", a, stable);
   Simulation unstable = test::jointAt(1.5);
-  expectDiagnosis(test::runSteps(unstable, 2000), "root body", "is stretched by");
+  const StabilityRun b = test::runSteps(unstable, 2000);
+  expectDiagnosis(b, "root body", "is stretched by");
+  report("joint_spring_1.5x_bound", b, unstable);
 }
 
 TEST(RootContactStep, StableAt08AndStopsAt15OfTheBound) {
   EXPECT_NE(test::rootContactAt(0.8).stableStep().limited_by.find("root–particle contact"),
             std::string::npos);
   Simulation stable = test::rootContactAt(0.8);
-  expectStable(test::runSteps(stable, 2000), test::kRootSqueeze / 0.5e-3 + 0.01);
+  const StabilityRun a = test::runSteps(stable, 2000);
+  expectStable(a, test::kRootSqueeze / 0.5e-3 + 0.01);
+  report("root_contact_0.8x_bound", a, stable);
   Simulation unstable = test::rootContactAt(1.5);
-  expectDiagnosis(test::runSteps(unstable, 2000), "root body 1 overlaps particle",
-                  "min(R_min, R_r), above diagnostics.max_overlap");
+  const StabilityRun b = test::runSteps(unstable, 2000);
+  expectDiagnosis(b, "root body 1 overlaps particle", "min(R_min, R_r), above diagnostics.max_overlap");
+  report("root_contact_1.5x_bound", b, unstable);
 }
 
 // A settled bed does not stop when its step is too large: its disks, squeezed
@@ -73,8 +96,15 @@ TEST(SettledBedStep, RestsAtTheSafeFractionAndHeatsUpSilentlyAbove) {
     return sim.diagnostics().kinetic_energy;
   };
   const double at_rest = kineticEnergyAfter(0.1);
-  EXPECT_LT(kineticEnergyAfter(kSafeStepFraction), 2 * at_rest);
-  EXPECT_GT(kineticEnergyAfter(0.8), 100 * at_rest);
+  const double at_safe = kineticEnergyAfter(kSafeStepFraction), above = kineticEnergyAfter(0.8);
+  EXPECT_LT(at_safe, 2 * at_rest);
+  EXPECT_GT(above, 100 * at_rest);
+  test::reportHardCase("settled_bed_safe_fraction", "stable", at_safe / at_rest,
+                       "kinetic energy after 5000 steps / at 0.1x bound (< 2 expected)",
+                       sample.particles().size(), 5000);
+  test::reportHardCase("settled_bed_0.8x_bound", "stable", above / at_rest,
+                       "kinetic energy after 5000 steps / at 0.1x bound (silent heating, > 100)",
+                       sample.particles().size(), 5000);
 }
 
 }  // namespace
