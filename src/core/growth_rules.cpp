@@ -17,8 +17,10 @@ GrowthCommand GrowthRules::decide(const GrowthRequest& r) const {
   c.step = r.step;
   c.growth_rate = opt_.growth_rate > 0 ? opt_.growth_rate
                                        : r.mean_diameter / (opt_.tau_over_tg * r.relaxation_time);
-  if (!(opt_.growth_rate > 0) && !(std::isfinite(c.growth_rate) && c.growth_rate > 0)) {
-    // t_g = √(⟨d⟩/g) is infinite with gravity = 0: τ/t_g gives no speed.
+  // Only the Start command's rate is used (a Mature request may carry no soil
+  // scales). t_g = √(⟨d⟩/g) is infinite with gravity = 0: τ/t_g gives no speed.
+  if (r.kind == GrowthRequest::Kind::Start && !(opt_.growth_rate > 0) &&
+      !(std::isfinite(c.growth_rate) && c.growth_rate > 0)) {
     std::ostringstream os;
     os << "root.growth_rate must be given (> 0) when gravity is 0: u_g = <d> / (root.tau_over_tg"
        << " t_g) with t_g = sqrt(<d>/g) = " << r.relaxation_time << " s gives u_g = "
