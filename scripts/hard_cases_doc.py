@@ -51,7 +51,7 @@ CASES = [
     (r"root_at_side_wall", "a root whose seed touches the left wall, growing 5 mm down along it in the 200-disk bed",
      "stable: reaches its depth, stays in the box"),
     (r"root_seeded_in_side_wall", "root.seed_x = 0: the seed's centre on the left wall",
-     "clean stop at once: the root body overlaps the left wall"),
+     "refused before the first step: root.seed_x with its allowed range [R_r/W, 1 − R_r/W]"),
     (r"zero_gravity_scene_file", "gravity: 0 in a scene file", "refused: gravity out of range (0, 1000]"),
     (r"zero_gravity_tau_over_tg", "core API, scene.gravity = 0, growth rate from root.tau_over_tg (t_g infinite)",
      "refused: root.growth_rate must be given when gravity is 0"),

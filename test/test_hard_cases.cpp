@@ -419,20 +419,22 @@ TEST(HardCases, RootAtTheSideWallFromItsSeed) {
                  sim.particles().size(), run.steps);
 }
 
-// The seed's centre on the wall (root.seed_x = 0): the meristem starts half
-// inside the wall; the run stops at once naming the root body and the wall.
-TEST(HardCases, RootSeededInTheSideWallStopsCleanly) {
+// The seed's centre on the wall (root.seed_x = 0): refused before the first
+// step, naming root.seed_x and the range that keeps the seed in the box.
+TEST(HardCases, RootSeededInTheSideWallIsRefused) {
   RootOptions o;
   o.seed_x = 0;
-  o.tau_over_tg = 5;
-  o.max_depth = 5e-3;
-  Simulation sim = test::plantedIn(sample(), o, SceneKind::Grow);
-  const CaseRun run = runUntil(sim, stepsFor(sim, 3 * o.max_depth / sim.root().growthRate()),
-                               [&] { return sim.capForce().depth >= o.max_depth; });
-  expectCleanStop(run, "overlaps the left wall", "min(R_min, R_r), above diagnostics.max_overlap");
-  reportHardCase("root_seeded_in_side_wall", run.stopped ? "clean_stop" : "stable",
-                 run.maxOverlap() / guard(sim), "max overlap / diagnostics.max_overlap at the stop",
-                 sim.particles().size(), run.steps);
+  try {
+    test::plantedIn(sample(), o, SceneKind::Grow);
+    FAIL() << "a seed in the wall was accepted";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("root.seed_x = 0 puts the seed"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("allowed: "), std::string::npos) << msg;
+    const double lowest = 0.5 * o.diameter / sample().boxWidth();
+    reportHardCase("root_seeded_in_side_wall", "refused", lowest,
+                   "smallest allowed root.seed_x (R_r / box width)", sample().particles().size(), 0);
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -45,6 +45,13 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
                       " m, not less than the smallest particle radius " + std::to_string(r_min_) +
                       " m (the reduced radius R_p − d_gap/2 must stay > 0)");
   const double rr = o.diameter / 2;
+  if (!seed_at && (o.seed_x * box_width_ < rr || o.seed_x * box_width_ > box_width_ - rr)) {
+    std::ostringstream os;
+    os << "root.seed_x = " << o.seed_x << " puts the seed (radius " << rr
+       << " m) into a side wall of the " << box_width_ << " m wide box; allowed: "
+       << rr / box_width_ << " <= root.seed_x <= " << 1 - rr / box_width_;
+    throw ConfigError(os.str());
+  }
   const Eigen::Vector2d seed =
       seed_at ? *seed_at
               : Eigen::Vector2d(o.seed_x * box_width_,
