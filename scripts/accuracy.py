@@ -1,0 +1,336 @@
+#!/usr/bin/python3
+"""The accuracy-cost map of the numerical knobs (issue #10; scripts/rhizodem accuracy).
+
+usage: accuracy.py [--quick] [--report FILE] [--figures DIR] [-o OUT] [--jobs N]
+                   [--knobs a,b,...] [--engine local|parallel] [--dry-run]
+
+For every knob (scripts/study/accuracy_knobs.py) a sweep of its levels x seed positions is
+planned and run on the sweep tooling (scripts/study: spec, plan, engines, run_one; runs already
+`done` are skipped, so a rerun only makes the report again); each level's ensemble is compared
+with the finest level's: ⟨F⟩ and std (difference of ensemble means with its 95 % CI), the pdf's
+α and β, the tip path over a short early window, and the wall time per run, measured side by
+side in this invocation. The equilibrium criterion of sample preparation is compared by the Φ,
+Z and preparation time of samples prepared per level and particle seed. Writes the report
+(default OUT/ACCURACY.md), one Pareto figure per knob and OUT/accuracy.json.
+
+--quick: the 200-disk sample (prepared once into OUT), 2.5 mm deep, 3 seeds, 3 levels per
+knob. Otherwise: the reference sample, 10 mm deep, 5 seeds, every level; the estimated
+core-hours are printed first (from short timing runs, as `sweep --dry-run`).
+Exit status: 0 the report is written, 1 a run failed (the report lists it), 2 bad usage.
+"""
+import argparse
+import datetime
+import os
+import shutil
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study import accuracy_knobs as ak  # noqa: E402
+from study import accuracy_metrics as am  # noqa: E402
+from study import accuracy_report as ar  # noqa: E402
+from study import accuracy_runs as arun  # noqa: E402
+from study import plan as plan_mod, spec as spec_mod  # noqa: E402
+from study.spec import SpecError  # noqa: E402
+
+REPO = spec_mod.repo_root()
+MODES = {
+    "quick": {"sample_scene": "config/small_sample.yaml", "sample": None, "depth": 0.0025,
+              "seeds": [0.3, 0.5, 0.7], "pseeds": [1, 2, 3], "tip_window_d": 0.5},
+    "full": {"sample_scene": "config/reference_sample.yaml", "sample": "config/samples/reference.sample",
+             "depth": 0.01, "seeds": [0.3, 0.4, 0.5, 0.6, 0.7], "pseeds": [1, 2, 3, 4, 5],
+             "tip_window_d": 1.0},
+}
+DEFAULTS_SCENE = "config/reference_sample.yaml"  # every sample-scene key at its default
+
+
+def positive_int(text):
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if v < 1:
+        raise argparse.ArgumentTypeError("'%s' is not allowed: a whole number >= 1" % text)
+    return v
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog="rhizodem accuracy", description="the accuracy-cost map")
+    ap.add_argument("--quick", action="store_true", help="small sample, 2.5 mm, 3 seeds, 3 levels")
+    ap.add_argument("-o", "--out", default="runs/accuracy", help="output directory (default %(default)s)")
+    ap.add_argument("--report", help="the markdown report (default OUT/ACCURACY.md)")
+    ap.add_argument("--figures", help="folder of the Pareto figures (default OUT/figures)")
+    ap.add_argument("--jobs", type=positive_int, default=2, help="runs at a time (default %(default)s)")
+    ap.add_argument("--knobs", help="comma list of knobs (default: all): " + ", ".join(ak.BY_NAME))
+    ap.add_argument("--engine", choices=("local", "parallel"),
+                    help="default: parallel if GNU parallel is installed, else local")
+    ap.add_argument("--dry-run", action="store_true", help="print the levels and the estimate; run nothing")
+    ap.add_argument("--depth", type=float, help="root.max_depth [m] (default: 2.5 mm quick, 10 mm full)")
+    ap.add_argument("--seeds", help="comma list of root.seed_x values (default: 3 quick, 5 full)")
+    ap.add_argument("--levels", type=positive_int,
+                    help="keep at most N levels per knob (the finest, the default, then the coarsest)")
+    return ap.parse_args(argv)
+
+
+def usage_error(msg):
+    print("accuracy: error: %s" % msg, file=sys.stderr)
+    return 2
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
+
+
+def absrepo(p):
+    return p if os.path.isabs(p) else os.path.join(REPO, p)
+
+
+def sample_default(cfg, key):
+    v = arun.scene_value(arun.read_yaml(cfg["sample_scene"]), key)
+    if v is None:
+        v = arun.scene_value(arun.read_yaml(absrepo(DEFAULTS_SCENE)), key)
+    return float(v) if v is not None else None
+
+
+def trim(levels, finest, default, n):
+    """At most n levels: the finest, the default, then from the coarse end."""
+    if not n or len(levels) <= n:
+        return levels
+    keep = [finest] + ([default] if default is not None and default != finest else [])
+    for v in reversed(levels):
+        if len(keep) >= n:
+            break
+        if v not in keep:
+            keep.append(v)
+    return [v for v in levels if v in keep]
+
+
+def main(argv):
+    t_start = time.monotonic()
+    a = parse_args(argv)
+    try:
+        knobs = ak.select(a.knobs)
+    except ak.KnobError as e:
+        return usage_error(str(e))
+    mode = "quick" if a.quick else "full"
+    cfg = dict(MODES[mode])
+    if a.depth is not None:
+        if not 0 < a.depth <= 1:
+            return usage_error("--depth %g: allowed (0, 1] m" % a.depth)
+        cfg["depth"] = a.depth
+    if a.seeds:
+        try:
+            cfg["seeds"] = [float(x) for x in a.seeds.split(",")]
+        except ValueError:
+            return usage_error("--seeds %s: a comma list of numbers in (0, 1)" % a.seeds)
+        if not all(0 < s < 1 for s in cfg["seeds"]) or len(set(cfg["seeds"])) != len(cfg["seeds"]):
+            return usage_error("--seeds %s: distinct numbers in (0, 1)" % a.seeds)
+    engine = a.engine or ("parallel" if shutil.which("parallel") else "local")
+    cli = plan_mod.default_cli()
+    if not os.access(cli, os.X_OK):
+        return usage_error("rhizodem_cli not found at %s (set RHIZODEM_CLI, or `scripts/rhizodem build`)" % cli)
+    out = os.path.abspath(a.out)
+    report = os.path.abspath(a.report or os.path.join(out, "ACCURACY.md"))
+    figdir = os.path.abspath(a.figures or os.path.join(out, "figures"))
+    if a.report and not os.path.isdir(os.path.dirname(report)):
+        return usage_error("--report %s: its directory does not exist" % a.report)
+    os.makedirs(out, exist_ok=True)
+    cfg["cli"] = cli
+    cfg["scene"] = os.path.join(REPO, "config", "grow_default.yaml")
+    cfg["sample_scene"] = absrepo(cfg["sample_scene"])
+    if cfg["sample"] is None:
+        cfg["sample"] = os.path.join(out, "samples", "small.sample")
+        arun.prepare(cli, cfg["sample_scene"], cfg["sample"], cfg["sample"][:-len(".sample")] + ".log")
+    cfg["sample"] = absrepo(cfg["sample"])
+    cfg["sample_name"] = os.path.basename(cfg["sample"])[:-len(".sample")].replace(".", "_")
+    pscene, psum = arun.probe(cli, cfg["scene"], cfg["sample"], out)
+    auto = int(psum.get("substeps") or 0) or None
+    print("[accuracy] %s mode: sample %s, depth %.3g mm, seeds %s; probe: dt %s s, %s automatic "
+          "joint sub-steps, %s steps/s" % (mode, cfg["sample"], cfg["depth"] * 1e3, cfg["seeds"],
+                                           psum.get("dt"), auto, psum.get("steps_per_second")), flush=True)
+
+    plans = []
+    for k in knobs:
+        entry = {"knob": k}
+        if k.kind == "set":
+            d = arun.scene_value(pscene, k.name)
+            default = float(d) if d is not None else None
+            if d is None or arun.key_refusal(cli, cfg["scene"], k.name, k.levels[0] if not
+                                              isinstance(k.levels[0], str) else 0):
+                entry["unavailable"] = arun.key_refusal(cli, cfg["scene"], k.name, 0) or \
+                    "the effective scene of this build has no key %s" % k.name
+                plans.append(entry)
+                print("[accuracy] %s: not available in this build (%s)" % (k.name, entry["unavailable"]))
+                continue
+        else:
+            default = sample_default(cfg, k.name)
+        levels, finest, default = ak.resolve_levels(k, a.quick, default, auto)
+        levels = trim(levels, finest, default, a.levels)
+        entry.update(levels=levels, finest=finest, default=default, dir=os.path.join(out, k.short))
+        if k.kind != "prep":
+            entry["spec"], entry["sample_levels"] = arun.write_spec(k, levels, cfg["seeds"], cfg, entry["dir"])
+        plans.append(entry)
+        print("[accuracy] %s: levels %s (finest %s, default %s)" % (
+            k.name, ", ".join(spec_mod.fmt(v) for v in levels), spec_mod.fmt(finest),
+            spec_mod.fmt(default) if default is not None else "?"), flush=True)
+
+    if mode == "full" or a.dry_run:
+        total, missing = 0.0, []
+        for p in plans:
+            if "spec" not in p:
+                continue
+            lv_of = (lambda e, p=p: e["overrides"].get(p["knob"].name)) if p["knob"].kind == "set" \
+                else (lambda e: e["sample"])
+            s, m = arun.estimate_knob(p["spec"], p["dir"], cli, lv_of)
+            total += s
+            missing += m
+            print("[accuracy] estimate %s: %.3g core-hours" % (p["knob"].name, s / 3600), flush=True)
+        print("[accuracy] estimated %.3g core-hours for the grow runs to run (%d jobs: about %.3g h of "
+              "wall time)%s" % (total / 3600, a.jobs, total / 3600 / a.jobs,
+                                "; no estimate for %d runs (%s)" % (len(missing), missing[0]) if missing else ""),
+              flush=True)
+        if a.dry_run:
+            return 0
+
+    failed_any = False
+    for p in plans:
+        if "levels" not in p:
+            continue
+        k = p["knob"]
+        if k.kind == "prep":
+            data = arun.run_prep(k, p["levels"], cfg["pseeds"], cfg, p["dir"], a.jobs)
+            rows = am.evaluate(p["levels"], p["finest"], p["default"], data, kind="prep")
+            chosen, why = am.choose_prep(rows)
+            kind = "prep"
+        else:
+            try:
+                failed_any |= arun.run_sweep(p["spec"], p["dir"], cli, engine, a.jobs) > 0
+            except SpecError as e:
+                print("[accuracy] %s: %s" % (k.name, e), file=sys.stderr)
+                p["unavailable"] = str(e)
+                continue
+            raw = arun.collect(p["dir"], k, p.get("sample_levels", {}), cfg["tip_window_d"])
+            data = {}
+            for lv, recs in raw.items():
+                m = arun.match_level(p["levels"], lv)
+                if m is not None:
+                    data[m] = recs
+            rows = am.evaluate(p["levels"], p["finest"], p["default"], data,
+                               tip_window_d=cfg["tip_window_d"])
+            chosen, why = am.choose(rows)
+            kind = "grow"
+        p.update(rows=rows, chosen=chosen, why=why, kind=kind, data=data)
+        p["sentence"] = ar.sentence(k, rows, chosen, why, kind)
+        p["figure"] = ar.pareto_figure(k, rows, chosen, os.path.join(figdir, "pareto_%s.png" % k.short), kind)
+        print("[accuracy] " + p["sentence"], flush=True)
+
+    wall = time.monotonic() - t_start
+    write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum)
+    print("[accuracy] wrote %s, %s/accuracy.json and %d figure(s) in %s (%.0f s)" % (
+        report, out, sum(1 for p in plans if p.get("figure")), figdir, wall))
+    return 1 if failed_any else 0
+
+
+def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
+    runs = [r for p in plans for recs in p.get("data", {}).values() for r in recs.values()]
+    cpu = sum(r.get("cpu") or 0 for r in runs if "failed" not in r)
+    grows = sum(1 for p in plans if p.get("kind") == "grow" for recs in p["data"].values() for _ in recs)
+    preps = sum(1 for p in plans if p.get("kind") == "prep" for recs in p["data"].values() for _ in recs)
+    versions = sorted({r.get("code_version") for r in runs if r.get("code_version")})
+    today = datetime.date.today().isoformat()
+    L = ["# Accuracy against cost: the map of the numerical knobs", "",
+         "Made by `scripts/rhizodem accuracy%s` on %s (%s, %d cores; runs %d at a time, engine %s) in "
+         "%.0f s of wall time. Every number, figure and default below is computed by the script "
+         "(`scripts/accuracy.py`, `scripts/study/accuracy_*.py`) from these runs." % (
+             " --quick" if mode == "quick" else "", today, cpu_model(), os.cpu_count() or 0, a.jobs, engine, wall),
+         "",
+         "## How big the runs were", "",
+         "- mode: %s; sample `%s` (%s disks); grown %.3g mm deep (`root.max_depth`) with the scene "
+         "`config/grow_default.yaml`" % (mode, os.path.relpath(cfg["sample"], REPO) if cfg["sample"].startswith(REPO)
+                                         else cfg["sample"], int(psum.get("particles") or 0), cfg["depth"] * 1e3),
+         "- ensemble per level: seed positions root.seed_x = %s; the preparation criterion: particles.seed = %s"
+         % (", ".join(spec_mod.fmt(s) for s in cfg["seeds"]), ", ".join(str(s) for s in cfg["pseeds"])),
+         "- %d grow runs and %d sample preparations in all, %.3g CPU-hours (%.0f s: the growth loops' "
+         "thread CPU time and the preparations' wall time)" % (grows, preps, cpu / 3600, cpu),
+         "- probe run (defaults of this build): δt %s s, %s automatic joint sub-steps, %s steps/s" % (
+             psum.get("dt"), psum.get("substeps"), psum.get("steps_per_second")),
+         "- code: %s" % (", ".join(versions) or "unknown"), "",
+         "## How the errors are measured", "",
+         "- Each level's ensemble (one run per seed position) is compared with the finest level's: the "
+         "error is the difference of the ensemble means with its 95 % confidence interval, paired by seed "
+         "(the same seed positions in the same sample) when both ensembles are complete, else Welch's; "
+         "`*` marks an error whose CI excludes 0 (significant). ⟨F⟩ and std in ⟨m⟩g (records below the surface).",
+         "- α, β: the pdf fit of `scripts/study/pdf_fit.py` (maximum likelihood, bootstrap over runs) of "
+         "each level, against the finest level's, errors added in quadrature (95 %%: 1.96 σ); "
+         "\"n/a (series too short)\" when a run has fewer than %d records below the surface." % am.MIN_PDF_RECORDS,
+         "- tip path: the RMS distance between the tips of the same seed at equal grown length s = u_g t "
+         "over s ≤ %.2g ⟨d⟩ (the start of growth, before the trajectories decorrelate), in ⟨d⟩, "
+         "mean over the seeds ± 95 %% CI." % cfg["tip_window_d"],
+         "- cost: the median over the ensemble of the run's wall time (`summary.yaml` wall_seconds), the "
+         "levels of a knob run side by side in this invocation on the same machine; CPU s: the growth "
+         "loop's thread CPU time.",
+         "- energy balance: not measured: the batch outputs (cap_force.csv, summary.yaml) hold no work, "
+         "kinetic or dissipated energy terms.",
+         "- the default rule: the cheapest level whose ⟨F⟩ error is within the 95 % CI (not significant); "
+         "the finest level always qualifies. With a few seeds the CI is wide, so the rule only excludes "
+         "errors larger than the ensemble's spread resolves.", "",
+         "## Defaults chosen from the map", ""]
+    for p in plans:
+        if "unavailable" in p:
+            L.append("- %s: not available in this build (%s)." % (p["knob"].name, p["unavailable"]))
+        elif "sentence" in p:
+            L.append("- " + p["sentence"])
+    for p in plans:
+        k = p["knob"]
+        tipw = [r["errors"]["tip"].get("window_d") for r in p.get("rows", []) if "tip" in r["errors"]]
+        if tipw and tipw[0] is not None and tipw[0] < cfg["tip_window_d"] - 1e-9:
+            k_note = "tip path window cut to s ≤ %.2g ⟨d⟩ (the shortest run's growth)" % tipw[0]
+        else:
+            k_note = None
+        L += ["", "## %s" % k.name, "", k.what + ("; " + k.note if k.note else "") + ".", ""]
+        if "unavailable" in p:
+            L.append("Not available in this build: %s" % p["unavailable"])
+            continue
+        if "rows" not in p:
+            continue
+        L += (ar.grow_table if p["kind"] == "grow" else ar.prep_table)(k, p["rows"])
+        ref = next((r for r in p["rows"] if r["reference"]), None)
+        if ref and p["kind"] == "grow" and ref["values"]["mean"][2]:
+            m, ci, n = ref["values"]["mean"]
+            L += ["", "Resolution: the finest level's ⟨F⟩ is %.3g ± %s ⟨m⟩g over %d seeds (%s of ⟨F⟩)." % (
+                m, ar.num(ci, "%.2g"), n, ("%.0f %%" % (100 * ci / m)) if m and ci == ci else "–")]
+        if k_note:
+            L += ["", k_note + "."]
+        L += ["", "![Pareto %s](%s)" % (k.name, ar.relpath(p["figure"], report)), "", p["sentence"]]
+    with open(report, "w") as f:
+        f.write("\n".join(L) + "\n")
+    res = {"mode": mode, "date": today, "cpu": cpu_model(), "wall_seconds": wall, "config": {
+        k: v for k, v in cfg.items() if k != "cli"}, "knobs": []}
+    for p in plans:
+        item = {"knob": p["knob"].name, "kind": p["knob"].kind}
+        for key in ("unavailable", "levels", "finest", "default", "sentence", "why"):
+            if key in p:
+                item[key] = p[key]
+        if "rows" in p:
+            item["rows"] = [{k: v for k, v in r.items()} for r in p["rows"]]
+            item["chosen"] = p["chosen"]["value"] if p["chosen"] else None
+        res["knobs"].append(item)
+    ar.write_results(os.path.join(out, "accuracy.json"), res)
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except (SpecError, ak.KnobError) as e:
+        print("accuracy: error: %s" % e, file=sys.stderr)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        print("accuracy: interrupted; rerun the same command to go on (done runs are kept)", file=sys.stderr)
+        sys.exit(130)

@@ -1,0 +1,214 @@
+"""Errors of a knob's levels against its finest level, with 95 % confidence intervals.
+
+An ensemble is one value per seed position (runs of one level that differ only by
+root.seed_x, or samples that differ only by particles.seed). The error of a level is the
+difference of its ensemble mean and the finest level's, with the 95 % CI of that difference:
+  paired (the default when both ensembles have the same seeds): d_i = a_i - b_i per seed,
+    mean(d) ± t_{0.975, n-1} sd(d)/√n;
+  Welch otherwise: mean(a) - mean(b) ± t_{0.975, ν} √(s_a²/n_a + s_b²/n_b), ν from
+    Welch–Satterthwaite.
+It is significant when the CI does not contain 0.
+
+The tip path: the RMS distance between the tips of two runs of the same seed over a short
+early window, with the tips compared at the same grown length s = u_g t (equal time when
+u_g is the same), in ⟨d⟩.
+"""
+import math
+
+import numpy as np
+from scipy.stats import t as student_t
+
+CONF = 0.95
+
+
+def t_quantile(dof):
+    return float(student_t.ppf(0.5 + CONF / 2, dof))
+
+
+def mean_ci(values):
+    """(mean, CI half-width, n) of an ensemble; the half-width is nan for n < 2."""
+    v = np.asarray([x for x in values if x is not None and math.isfinite(x)], dtype=float)
+    n = len(v)
+    if n == 0:
+        return float("nan"), float("nan"), 0
+    if n < 2:
+        return float(v[0]), float("nan"), 1
+    return float(v.mean()), t_quantile(n - 1) * float(v.std(ddof=1)) / math.sqrt(n), n
+
+
+def welch(a, b):
+    """(mean(a) - mean(b), CI half-width, dof) of the difference of two ensemble means."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    na, nb = len(a), len(b)
+    diff = float(a.mean() - b.mean())
+    if na < 2 or nb < 2:
+        return diff, float("nan"), float("nan")
+    va, vb = a.var(ddof=1) / na, b.var(ddof=1) / nb
+    se2 = va + vb
+    if se2 == 0:
+        return diff, 0.0, float(na + nb - 2)
+    dof = se2 ** 2 / (va ** 2 / (na - 1) + vb ** 2 / (nb - 1))
+    return diff, t_quantile(dof) * math.sqrt(se2), float(dof)
+
+
+def paired(a, b):
+    """(mean(a - b), CI half-width, dof) for ensembles paired member by member."""
+    d = np.asarray(a, float) - np.asarray(b, float)
+    n = len(d)
+    if n < 2:
+        return float(d.mean()) if n else float("nan"), float("nan"), float("nan")
+    return float(d.mean()), t_quantile(n - 1) * float(d.std(ddof=1)) / math.sqrt(n), float(n - 1)
+
+
+def difference(level, ref):
+    """The error of a level's ensemble against the reference's: dict with diff, ci, dof, method,
+    significant. level, ref: seed -> value (None/nan values are left out)."""
+    lv = {k: v for k, v in level.items() if v is not None and math.isfinite(v)}
+    rf = {k: v for k, v in ref.items() if v is not None and math.isfinite(v)}
+    if not lv or not rf:
+        return {"diff": float("nan"), "ci": float("nan"), "dof": float("nan"), "method": "none",
+                "significant": None, "n": (len(lv), len(rf))}
+    if sorted(lv) == sorted(rf) and len(lv) >= 2:
+        keys = sorted(lv)
+        diff, ci, dof = paired([lv[k] for k in keys], [rf[k] for k in keys])
+        method = "paired"
+    else:
+        diff, ci, dof = welch(list(lv.values()), list(rf.values()))
+        method = "welch"
+    sig = None if not math.isfinite(ci) else bool(abs(diff) > ci)
+    return {"diff": diff, "ci": ci, "dof": dof, "method": method, "significant": sig,
+            "n": (len(lv), len(rf))}
+
+
+def tip_rms(s_a, xy_a, s_b, xy_b, window, points=200):
+    """RMS distance between two tip paths over grown length [0, window], both interpolated at
+    `points` equally spaced s. s_*: grown length of each record; xy_*: (n, 2) tip positions.
+    nan when either path does not reach the window's end."""
+    s_a, s_b = np.asarray(s_a, float), np.asarray(s_b, float)
+    xy_a, xy_b = np.asarray(xy_a, float), np.asarray(xy_b, float)
+    if len(s_a) < 2 or len(s_b) < 2 or s_a[-1] < window or s_b[-1] < window:
+        return float("nan")
+    s = np.linspace(max(s_a[0], s_b[0]), window, points)
+    dx = np.interp(s, s_a, xy_a[:, 0]) - np.interp(s, s_b, xy_b[:, 0])
+    dy = np.interp(s, s_a, xy_a[:, 1]) - np.interp(s, s_b, xy_b[:, 1])
+    return float(np.sqrt(np.mean(dx * dx + dy * dy)))
+
+
+def pdf_error(fit, ref_fit, name):
+    """(diff, CI half-width) of alpha or beta against the reference's fit, from the two bootstrap
+    errors (independent runs: the errors add in quadrature); None when a fit has no error bar."""
+    if not fit or not ref_fit:
+        return None
+    v, e = fit.get(name), fit.get(name + "_err")
+    rv, re = ref_fit.get(name), ref_fit.get(name + "_err")
+    if any(x is None or not math.isfinite(x) for x in (v, e, rv, re)):
+        return None
+    ci = 1.96 * math.sqrt(e * e + re * re)
+    return {"diff": v - rv, "ci": ci, "significant": bool(abs(v - rv) > ci)}
+
+
+def choose(levels, error_key="F"):
+    """The cheapest level whose error is within its CI (not significant); the reference (error 0
+    by definition) always qualifies. levels: list of dicts with 'value', 'cost' (median s/run,
+    None when no run finished), 'reference' (bool) and errors[error_key] (a difference() dict).
+    Returns (level dict or None, why) where why is 'within' or 'reference-only' or 'none'."""
+    ok = []
+    for lv in levels:
+        if lv.get("cost") is None:
+            continue
+        if lv.get("reference"):
+            ok.append(lv)
+            continue
+        e = lv.get("errors", {}).get(error_key)
+        if e and e.get("significant") is False:
+            ok.append(lv)
+    if not ok:
+        return None, "none"
+    best = min(ok, key=lambda lv: lv["cost"])
+    return best, ("reference-only" if len(ok) == 1 and best.get("reference") else "within")
+
+
+def median(values):
+    v = [x for x in values if x is not None and math.isfinite(x)]
+    return float(np.median(v)) if v else None
+
+
+# -- one knob's table ------------------------------------------------------------------------
+MIN_PDF_RECORDS = 2000  # per run, below the surface: a shorter series gives no pdf fit
+
+
+def evaluate(levels, finest, default, data, tip_window_d=None, pdf_boot=200, kind="grow"):
+    """Rows of a knob's table, finest first. data: level -> seed -> record (see
+    accuracy_runs.collect / run_prep). kind 'grow' compares <F>, std, the tip path and the pdf;
+    'prep' compares Φ and Z."""
+    from study import pdf_fit  # scipy's optimizer: only when a table is made
+
+    order = [finest] + [v for v in levels if v != finest]
+    ref = data.get(finest, {})
+    ok = lambda recs: {s: r for s, r in recs.items() if "failed" not in r}
+    ref_ok = ok(ref)
+    ref_fit = None
+    fields = ("mean", "std") if kind == "grow" else ("phi", "z")
+    if kind == "grow":
+        long_enough = ref_ok and all(r["records"] >= MIN_PDF_RECORDS for r in ref_ok.values())
+        if long_enough:
+            ref_fit = pdf_fit.fit_group([r["force"] for r in ref_ok.values()], n_boot=pdf_boot)
+    if kind == "grow" and tip_window_d:
+        # the window, cut to the shortest run's growth when a run grew less (a shallow run)
+        ends = [r["tip_s"][-1] for recs in data.values() for r in ok(recs).values() if len(r["tip_s"])]
+        tip_window_d = min([tip_window_d] + ends) if ends else tip_window_d
+    rows = []
+    for v in order:
+        recs = data.get(v, {})
+        good = ok(recs)
+        row = {"value": v, "reference": v == finest, "default": v == default,
+               "runs": len(recs), "done": len(good),
+               "failed": {s: r["failed"] for s, r in recs.items() if "failed" in r},
+               "cost": median([r.get("wall") for r in good.values()]),
+               "cpu": median([r.get("cpu") for r in good.values()]),
+               "errors": {}, "values": {}}
+        for f in fields:
+            row["values"][f] = mean_ci([r[f] for r in good.values()])
+            row["errors"][f] = difference({s: r[f] for s, r in good.items()},
+                                          {s: r[f] for s, r in ref_ok.items()})
+        if kind == "grow":
+            row["errors"]["F"] = row["errors"]["mean"]
+            for k in ("steps", "dt", "substeps"):
+                row[k] = median([r.get(k) for r in good.values()])
+            tips = {}
+            for s, r in good.items():
+                if s in ref_ok:
+                    q = ref_ok[s]
+                    tips[s] = tip_rms(r["tip_s"], r["tip_xy"], q["tip_s"], q["tip_xy"], tip_window_d)
+            m, ci, n = mean_ci(list(tips.values()))
+            row["errors"]["tip"] = {"diff": m, "ci": ci, "n": n, "per_seed": tips, "window_d": tip_window_d}
+            short = not good or any(r["records"] < MIN_PDF_RECORDS for r in good.values())
+            if short or ref_fit is None:
+                row["pdf"] = "n/a (series too short)"
+            else:
+                fit = pdf_fit.fit_group([r["force"] for r in good.values()], n_boot=pdf_boot)
+                row["pdf"] = {"alpha": fit.get("alpha"), "beta": fit.get("beta"),
+                              "alpha_err": fit.get("alpha_err"), "beta_err": fit.get("beta_err")}
+                row["errors"]["alpha"] = pdf_error(fit, ref_fit, "alpha")
+                row["errors"]["beta"] = pdf_error(fit, ref_fit, "beta")
+        else:
+            row["errors"]["F"] = None
+        rows.append(row)
+    dflt = next((r for r in rows if r["default"]), None)
+    for r in rows:
+        r["cost_ratio"] = (r["cost"] / dflt["cost"]) if dflt and dflt["cost"] and r["cost"] else None
+    return rows
+
+
+def choose_prep(rows):
+    """The prep knob's rule: the cheapest level whose Φ and Z errors are both within their CI."""
+    cand = []
+    for r in rows:
+        if r["cost"] is None:
+            continue
+        if r["reference"] or all(r["errors"][f].get("significant") is False for f in ("phi", "z")):
+            cand.append(r)
+    if not cand:
+        return None, "none"
+    best = min(cand, key=lambda r: r["cost"])
+    return best, ("reference-only" if len(cand) == 1 and best["reference"] else "within")

@@ -1,0 +1,187 @@
+"""The accuracy map's report: a table per knob, a Pareto figure per knob (error against wall
+time per run, log x, the default marked) and the default chosen from the numbers, in one
+sentence per knob."""
+import json
+import math
+import os
+
+from study import accuracy_metrics as am
+from study import spec as spec_mod
+
+
+def num(v, fmt="%.3g"):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "–"
+    return fmt % v
+
+
+def level_text(knob, v):
+    if knob.name == "root.substeps" and v == 0:
+        return "0 (auto)"
+    return spec_mod.fmt(v) if isinstance(v, (int, float)) else str(v)
+
+
+def err_text(e, fmt="%+.3g"):
+    """'+0.12 ± 0.3' with a trailing * when significant; '0 (ref.)' / '–'."""
+    if not e or e.get("diff") is None or not math.isfinite(e["diff"]):
+        return "–"
+    ci = e.get("ci")
+    s = (fmt % e["diff"]) + (" ± %.2g" % ci if ci is not None and math.isfinite(ci) else " ± –")
+    return s + (" *" if e.get("significant") else "")
+
+
+def mean_text(m):
+    v, ci, n = m
+    if n == 0:
+        return "–"
+    return "%.3g ± %s" % (v, "%.2g" % ci if math.isfinite(ci) else "–")
+
+
+def grow_table(knob, rows):
+    lines = ["| %s | runs done | wall s/run (median) | cost / default | CPU s/run | steps | substeps "
+             "| ⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std error | tip path RMS [⟨d⟩] | α error | β error |" % knob.name,
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        tags = [t for t, on in (("finest", r["reference"]), ("default", r["default"])) if on]
+        lv = level_text(knob, r["value"]) + (" (%s)" % ", ".join(tags) if tags else "")
+        if r["reference"]:
+            fe = se = te = ae = be = "0 (reference)"
+        else:
+            fe, se = err_text(r["errors"]["F"]), err_text(r["errors"]["std"])
+            t = r["errors"]["tip"]
+            te = "–" if not t["n"] else ("%.3g ± %s" % (t["diff"], num(t["ci"], "%.2g")))
+            if isinstance(r.get("pdf"), str):
+                ae = be = r["pdf"]
+            else:
+                ae, be = err_text(r["errors"].get("alpha")), err_text(r["errors"].get("beta"))
+        if r["reference"] and isinstance(r.get("pdf"), str):
+            ae = be = r["pdf"]
+        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            lv, r["done"], r["runs"], num(r["cost"]), num(r["cost_ratio"], "%.2f"), num(r["cpu"]),
+            num(r["steps"], "%.3g"), num(r["substeps"], "%d"), mean_text(r["values"]["mean"]),
+            fe, se, te, ae, be))
+    for r in rows:
+        for seed, why in sorted(r["failed"].items()):
+            lines.append("")
+            lines.append("- level %s, seed x = %s did not finish: %s" % (
+                level_text(knob, r["value"]), spec_mod.fmt(seed), why.replace("|", "\\|")))
+    return lines
+
+
+def prep_table(knob, rows):
+    lines = ["| %s | samples | prep wall s (median) | cost / default | Φ | Φ error | Z | Z error |" % knob.name,
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        tags = [t for t, on in (("finest", r["reference"]), ("default", r["default"])) if on]
+        lv = level_text(knob, r["value"]) + (" (%s)" % ", ".join(tags) if tags else "")
+        pe = "0 (reference)" if r["reference"] else err_text(r["errors"]["phi"], "%+.2g")
+        ze = "0 (reference)" if r["reference"] else err_text(r["errors"]["z"], "%+.2g")
+        phi, z = r["values"]["phi"], r["values"]["z"]
+        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s |" % (
+            lv, r["done"], r["runs"], num(r["cost"]), num(r["cost_ratio"], "%.2f"),
+            "%.5f ± %s" % (phi[0], num(phi[1], "%.2g")) if phi[2] else "–", pe,
+            "%.3f ± %s" % (z[0], num(z[1], "%.2g")) if z[2] else "–", ze))
+    for r in rows:
+        for seed, why in sorted(r["failed"].items()):
+            lines += ["", "- level %s, particles.seed %s failed: %s" % (level_text(knob, r["value"]), seed, why)]
+    return lines
+
+
+def sentence(knob, rows, chosen, why, kind="grow"):
+    """The default and the reason, from the numbers."""
+    what = "⟨F⟩ error" if kind == "grow" else "Φ and Z errors"
+    dflt = next((r for r in rows if r["default"]), None)
+    ref = next((r for r in rows if r["reference"]), None)
+    name = knob.name
+    if chosen is None:
+        return "%s: no default follows from these runs: no level finished%s." % (
+            name, "" if ref and ref["cost"] else " (the finest level did not finish)")
+    cv = level_text(knob, chosen["value"])
+    key = "F" if kind == "grow" else "phi"
+    e = chosen["errors"][key]
+    cost = "%s s/run" % num(chosen["cost"])
+    if chosen["reference"]:
+        etxt = "the reference itself"
+    else:
+        etxt = "%s error %s" % ("⟨F⟩" if kind == "grow" else "Φ", err_text(e))
+    if why == "reference-only" and not (dflt and dflt is chosen):
+        bad = [r for r in rows if not r["reference"] and r["cost"] is not None]
+        worst = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
+                          for r in bad) or "none finished"
+        return ("%s: default %s (the finest level): every cheaper level that finished has a "
+                "significant %s (%s)." % (name, cv, what, worst))
+    reason = "the cheapest level whose %s %s within the 95 %% CI of the ensemble difference" % (
+        what, "is" if kind == "grow" else "are")
+    if dflt is chosen:
+        return "%s: default %s kept: it is %s (%s, %s)." % (name, cv, reason, etxt, cost)
+    dtxt = "–"
+    if dflt is not None:
+        de = dflt["errors"][key]
+        dtxt = "%s: %s%s" % (level_text(knob, dflt["value"]),
+                             "%s s/run" % num(dflt["cost"]),
+                             "" if dflt["reference"] else ", error %s" % err_text(de))
+        if dflt.get("cost") and chosen.get("cost"):
+            dtxt += "; %.2f× its cost" % (chosen["cost"] / dflt["cost"])
+    return "%s: default %s (today's default %s): it is %s (%s, %s)." % (name, cv, dtxt, reason, etxt, cost)
+
+
+def pareto_figure(knob, rows, chosen, path, kind="grow"):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    key = "F" if kind == "grow" else "phi"
+    fig, ax = plt.subplots(figsize=(5.2, 3.8))
+    pts = [r for r in rows if r["cost"] is not None]
+    for r in pts:
+        e = r["errors"][key] if not r["reference"] else {"diff": 0.0, "ci": r["errors"][key].get("ci")}
+        y = e.get("diff") if e.get("diff") is not None and math.isfinite(e.get("diff")) else 0.0
+        ci = e.get("ci") if e.get("ci") is not None and math.isfinite(e.get("ci")) else 0.0
+        marker = "s" if r["reference"] else "o"
+        ax.errorbar([r["cost"]], [y], yerr=[ci], fmt=marker, color="C0", capsize=3, ms=6)
+        if r["default"]:
+            ax.plot([r["cost"]], [y], "*", color="C3", ms=16, zorder=5, label="today's default")
+        if chosen is r:
+            ax.plot([r["cost"]], [y], "o", mfc="none", mec="C2", ms=18, mew=2, zorder=6,
+                    label="chosen default")
+        ax.annotate(level_text(knob, r["value"]), (r["cost"], y), textcoords="offset points",
+                    xytext=(6, 6), fontsize=8)
+    ax.axhline(0, color="0.5", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time per run [s] (median over the seeds)")
+    ax.set_ylabel("⟨F⟩ error [⟨m⟩g] (95 % CI)" if kind == "grow" else "Φ error (95 % CI)")
+    ax.set_title("%s (square: finest)" % knob.name, fontsize=10)
+    if pts:
+        lo, hi = min(r["cost"] for r in pts), max(r["cost"] for r in pts)
+        ax.set_xlim(lo / 1.6, hi * 1.6)
+    h, l = ax.get_legend_handles_labels()
+    if h:
+        ax.legend(dict(zip(l, h)).values(), dict(zip(l, h)).keys(), fontsize=8, loc="best")
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plain(o):
+    """rows -> JSON-able (drops numpy types, nan -> None)."""
+    if isinstance(o, dict):
+        return {str(k): plain(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [plain(v) for v in o]
+    if hasattr(o, "item"):
+        o = o.item()
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
+    return o
+
+
+def write_results(path, results):
+    with open(path, "w") as f:
+        json.dump(plain(results), f, indent=1)
+        f.write("\n")
+
+
+def relpath(target, report):
+    return os.path.relpath(target, os.path.dirname(os.path.abspath(report)))

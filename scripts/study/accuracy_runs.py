@@ -1,0 +1,271 @@
+"""Running the accuracy map on the sweep tooling: a probe run (the defaults and the automatic
+sub-step count), a spec per knob (levels x seed positions) run like `sweep.py SPEC -o DIR`
+(plan, samples, engines; runs already `done` are skipped), the preparation-criterion samples,
+and reading the runs back per level and seed.
+
+Layout of OUT: samples/ (the quick mode's small sample), probe/ (the probe grow),
+<knob>/ (a sweep directory: spec.yaml, plan.json, runs/...; a sample knob also scenes/ and
+samples/; the prep knob prep/ with one sample, log and timing per level and seed).
+"""
+import concurrent.futures
+import os
+import re
+import subprocess
+import tempfile
+import time
+
+import numpy as np
+import yaml
+
+import sweep as sweep_mod
+from study import engines, estimate, plan as plan_mod, progress, runs_io, stats
+from study import spec as spec_mod
+from study.accuracy_knobs import same
+
+UNKNOWN = "override of unknown key '"
+WALL_RE = re.compile(r"^# sample .* \(([0-9.]+) s wall, (\d+) steps\)", re.M)
+
+
+def read_yaml(path):
+    try:
+        with open(path) as f:
+            d = yaml.safe_load(f)
+        return d if isinstance(d, dict) else {}
+    except (OSError, yaml.YAMLError):
+        return {}
+
+
+def key_refusal(cli, scene, key, value):
+    """None when `grow` accepts an override of KEY, else the CLI's message (exit 2 naming the
+    key). The scene and overrides are read before the sample, so a missing sample shows that
+    the key was accepted."""
+    with tempfile.TemporaryDirectory(prefix="rhizodem-acc-key-") as tmp:
+        p = subprocess.run([cli, "grow", scene, "--sample", os.path.join(tmp, "none.sample"), "-o",
+                            os.path.join(tmp, "o"), "--quiet", "--set", "%s=%s" % (key, spec_mod.fmt(value))],
+                           capture_output=True, text=True)
+    err = p.stderr.strip()
+    if p.returncode == 2 and (UNKNOWN + key + "'" in err or "section is given but scene is" in err):
+        return err.splitlines()[-1]
+    return None
+
+
+def prepare(cli, scene, out, log):
+    """Prepare a sample (kept when it exists); (seconds of wall time, steps) from its log."""
+    if not (os.path.exists(out) and os.path.exists(log)):
+        os.makedirs(os.path.dirname(out), exist_ok=True)
+        with open(log, "w") as f:
+            rc = subprocess.call([cli, "prepare", scene, "-o", out, "--quiet"], stdout=f,
+                                 stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        if rc != 0:
+            text = open(log, errors="replace").read().strip().splitlines()
+            if os.path.exists(out):
+                os.remove(out)
+            raise RuntimeError("prepare %s failed (exit %d): %s" % (scene, rc, (text or ["?"])[-1]))
+    m = WALL_RE.search(open(log, errors="replace").read())
+    return (float(m.group(1)), int(m.group(2))) if m else (None, None)
+
+
+def probe(cli, scene, sample, out_dir):
+    """A short grow with no override: (effective scene dict, summary dict)."""
+    d = os.path.join(out_dir, "probe")
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, "log.txt"), "w") as log:
+        rc = subprocess.call([cli, "grow", scene, "--sample", sample, "-o", d, "--quiet", "--set",
+                              "root.max_depth=0.0002"], stdout=log, stderr=subprocess.STDOUT)
+    if rc != 0:
+        raise RuntimeError("the probe run failed (exit %d, log %s)" % (rc, os.path.join(d, "log.txt")))
+    return read_yaml(os.path.join(d, "scene.yaml")), read_yaml(os.path.join(d, "summary.yaml"))
+
+
+def scene_value(scene, key):
+    node = scene
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+def sample_scene(base, key, value, path):
+    """The sample scene BASE with KEY set to VALUE, written to PATH."""
+    d = read_yaml(base)
+    sec, name = key.split(".")
+    d.setdefault(sec, {})[name] = value
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    text = "# %s with %s = %s (written by scripts/accuracy.py)\n" % (base, key, spec_mod.fmt(value))
+    plan_mod.atomic_write(path, text + yaml.safe_dump(d, sort_keys=False))
+    return path
+
+
+def level_name(prefix, v):
+    s = ("%g" % v).replace("+", "").replace(".", "p").replace("-", "m")
+    return prefix + s
+
+
+# -- the sweep of one knob ---------------------------------------------------------------
+def write_spec(knob, levels, seeds, cfg, kdir):
+    """The sweep spec of a set or sample knob; returns (spec path, level -> sample name or None)."""
+    spec = {"sweep": "accuracy-" + knob.short, "scene": cfg["scene"],
+            "set": {"root.max_depth": cfg["depth"]}}
+    names = {}
+    if knob.kind == "set":
+        spec["samples"] = {cfg["sample_name"]: cfg["sample"]}
+        spec["axes"] = {knob.name: levels, "root.seed_x": seeds}
+    else:
+        spec["samples"] = {}
+        for v in levels:
+            n = level_name(knob.name.split(".")[-1], v)
+            scene = sample_scene(cfg["sample_scene"], knob.name, v,
+                                 os.path.join(kdir, "scenes", n + ".yaml"))
+            spec["samples"][n] = {"prepare": scene}
+            names[n] = v
+        spec["axes"] = {"root.seed_x": seeds}
+    path = os.path.join(kdir, "spec.yaml")
+    os.makedirs(kdir, exist_ok=True)
+    plan_mod.atomic_write(path, "# written by scripts/accuracy.py\n" + yaml.safe_dump(spec, sort_keys=False))
+    return path, names
+
+
+def make_plan(spec_path, kdir, cli):
+    spec = spec_mod.Spec(spec_path)
+    return spec, plan_mod.make_plan(spec, kdir, cli, False)
+
+
+def run_sweep(spec_path, kdir, cli, engine, jobs):
+    """What `sweep.py SPEC -o KDIR --engine E --jobs N` does; returns the number of runs not done."""
+    spec, plan = make_plan(spec_path, kdir, cli)
+    plan_mod.write_plan(spec, plan, kdir)
+    unprepared = sweep_mod.prepare_samples(plan, kdir, jobs)
+    to_run = [i for i in plan_mod.pending(plan, kdir) if plan["runs"][i]["sample"] not in unprepared]
+    n = len(plan["runs"])
+    print("[accuracy] %s: %d runs, %d done already, %d to run (engine %s, %d jobs)" % (
+        spec.name, n, n - len(plan_mod.pending(plan, kdir)), len(to_run), engine, jobs), flush=True)
+    for i in to_run:
+        stale = os.path.join(plan_mod.run_dir(kdir, plan["runs"][i]), "status")
+        if os.path.exists(stale):
+            os.remove(stale)
+    if to_run:
+        (engines.run_parallel if engine == "parallel" else engines.run_local)(plan, kdir, to_run, jobs)
+    return progress.report(plan, kdir)
+
+
+def estimate_knob(spec_path, kdir, cli, levels_of_run):
+    """Estimated seconds for the knob's runs not done: one short timing run per level (the
+    sweep's estimate.timing_run), steps = (depth + d0) / (u_g dt) over its steps/s."""
+    spec, plan = make_plan(spec_path, kdir, cli)
+    by_level, total, missing = {}, 0.0, []
+    for e in plan["runs"]:
+        lv = levels_of_run(e)
+        if plan_mod.read_status(plan_mod.run_dir(kdir, e)) == "done":
+            continue
+        if lv not in by_level:
+            r, how = estimate.timing_run(plan, e)
+            by_level[lv] = r or how
+        r = by_level[lv]
+        if isinstance(r, str):
+            missing.append("%s: %s" % (e["run_id"], r))
+            continue
+        sps, ug, dt, d0 = r
+        total += (float(e["overrides"]["root.max_depth"]) + d0) / (ug * dt) / sps
+    return total, missing
+
+
+# -- reading the runs back ----------------------------------------------------------------
+def read_tip(path, s_max, ug):
+    """(s, xy) of the records with grown length s = u_g t <= s_max (and one beyond), from
+    cap_force.csv, read only as far as needed."""
+    s, xy = [], []
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+        it, ix, iy = head.index("time"), head.index("tip_x"), head.index("tip_y")
+        for line in f:
+            p = line.split(",")
+            sv = float(p[it]) * ug
+            s.append(sv)
+            xy.append((float(p[ix]), float(p[iy])))
+            if sv > s_max:
+                break
+    return np.array(s), np.array(xy).reshape(-1, 2)
+
+
+def collect(kdir, knob, sample_levels, tip_window_d):
+    """level -> seed -> run record (dict); failed runs have 'failed' with the diagnosis."""
+    runs, problems = runs_io.discover(kdir)
+    out = {}
+    for r in runs:
+        level = sample_levels.get(r.sample) if knob.kind == "sample" else r.overrides.get(knob.name)
+        seed = float(r.overrides.get("root.seed_x"))
+        rec = {"run_id": r.run_id, "seed": seed}
+        status, why = runs_io.read_status(r.dir)
+        if status != "done":
+            rec["failed"] = "%s: %s" % (status, why)
+            out.setdefault(level, {})[seed] = rec
+            continue
+        s = runs_io.summary_values(open(os.path.join(r.dir, "summary.yaml")).read())
+        try:
+            series = runs_io.load_series(r)
+        except runs_io.BadRun as e:
+            rec["failed"] = "unreadable: %s" % e
+            out.setdefault(level, {})[seed] = rec
+            continue
+        st = stats.run_stats(series.force_mg)
+        mean_d = series.mean_d
+        ug = s.get("growth_rate")
+        ts, txy = read_tip(os.path.join(r.dir, "cap_force.csv"), tip_window_d * mean_d, ug)
+        rec.update(mean=st["mean_mg"], std=st["std_mg"], records=st["records"], force=series.force_mg,
+                   wall=s.get("wall_seconds"), cpu=s.get("cpu_seconds"), steps=s.get("steps"),
+                   dt=s.get("dt"), substeps=s.get("substeps"), ug=ug, mean_d=mean_d,
+                   tip_s=ts / mean_d, tip_xy=txy / mean_d,
+                   code_version=str(read_yaml(os.path.join(r.dir, "summary.yaml")).get("code_version", "")))
+        out.setdefault(level, {})[seed] = rec
+    for name, status, why in problems:
+        print("[accuracy] %s: %s" % (name, why))
+    return out
+
+
+def match_level(levels, v):
+    for lv in levels:
+        if same(lv, v):
+            return lv
+    return None
+
+
+# -- the preparation criterion --------------------------------------------------------------
+def run_prep(knob, levels, pseeds, cfg, kdir, jobs):
+    """Prepare one sample per level and particle seed (kept when done); level -> seed -> record."""
+    jobs_list = []
+    for v in levels:
+        for ps in pseeds:
+            name = "%s__seed%d" % (level_name(knob.name.split(".")[-1], v), ps)
+            base = os.path.join(kdir, "scenes", name + ".yaml")
+            d = read_yaml(cfg["sample_scene"])
+            d.setdefault("particles", {})["seed"] = ps
+            d.setdefault(knob.name.split(".")[0], {})[knob.name.split(".")[1]] = v
+            os.makedirs(os.path.dirname(base), exist_ok=True)
+            plan_mod.atomic_write(base, "# %s, particles.seed %d, %s = %s (scripts/accuracy.py)\n"
+                                  % (cfg["sample_scene"], ps, knob.name, spec_mod.fmt(v))
+                                  + yaml.safe_dump(d, sort_keys=False))
+            jobs_list.append((v, ps, base, os.path.join(kdir, "prep", name + ".sample"),
+                              os.path.join(kdir, "prep", name + ".log")))
+
+    def one(job):
+        v, ps, scene, out, log = job
+        rec = {"seed": ps, "run_id": os.path.basename(out)[:-len(".sample")]}
+        t0 = time.monotonic()
+        try:
+            wall, steps = prepare(cfg["cli"], scene, out, log)
+            summ = read_yaml(out + ".summary.yaml")
+            rec.update(phi=float(summ["packing_fraction"]), z=float(summ["coordination"]),
+                       wall=wall if wall is not None else time.monotonic() - t0, steps=steps,
+                       cpu=wall)
+        except (RuntimeError, KeyError, TypeError, ValueError) as e:
+            rec["failed"] = str(e)
+        return v, ps, rec
+
+    print("[accuracy] %s: %d samples to prepare or reuse (%d jobs)" % (knob.name, len(jobs_list), jobs),
+          flush=True)
+    out = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        for v, ps, rec in pool.map(one, jobs_list):
+            out.setdefault(v, {})[ps] = rec
+    return out

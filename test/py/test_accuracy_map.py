@@ -1,0 +1,212 @@
+"""The accuracy map (scripts/accuracy.py, scripts/study/accuracy_*.py): the metrics on synthetic
+inputs with known answers (the CI of a difference of ensemble means, paired and Welch; the
+tip-path RMS; the default rule), the knob table, and one tiny real run of one knob (2 levels x
+2 seeds, 0.8 mm deep) with its report, figure and rerun; an unknown knob is refused."""
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+from study import accuracy_knobs as ak
+from study import accuracy_metrics as am
+from study import accuracy_report as ar
+from study import accuracy_runs as arun
+
+REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
+    os.path.join(os.path.dirname(__file__), "..", ".."))
+TOOL = os.path.join(REPO, "scripts", "accuracy.py")
+CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
+
+
+class DifferenceOfMeans(unittest.TestCase):
+    def test_welch_by_hand(self):
+        # a: mean 2, var 1; b: mean 4, var 4; se^2 = 1/3 + 4/3; dof = (5/3)^2 / ((1/3)^2/2 + (4/3)^2/2)
+        diff, ci, dof = am.welch([1, 2, 3], [2, 4, 6])
+        self.assertAlmostEqual(diff, -2.0, places=12)
+        self.assertAlmostEqual(dof, 50 / 17, places=12)
+        self.assertAlmostEqual(ci, 4.155399503183471, places=9)  # t_0.975(50/17) sqrt(5/3)
+
+    def test_paired_by_hand(self):
+        # d = 1, 2, 3: mean 2, sd 1; t_0.975(2) = 4.302653 -> 4.302653 / sqrt(3)
+        diff, ci, dof = am.paired([2, 4, 6], [1, 2, 3])
+        self.assertAlmostEqual(diff, 2.0, places=12)
+        self.assertEqual(dof, 2)
+        self.assertAlmostEqual(ci, 2.484137711843753, places=9)
+
+    def test_difference_pairs_by_seed_and_judges_significance(self):
+        ref = {0.3: 10.0, 0.5: 20.0, 0.7: 30.0}
+        shifted = {0.3: 11.0, 0.5: 21.1, 0.7: 30.9}  # d = 1, 1.1, 0.9: paired CI small
+        e = am.difference(shifted, ref)
+        self.assertEqual(e["method"], "paired")
+        self.assertAlmostEqual(e["diff"], 1.0, places=12)
+        self.assertAlmostEqual(e["ci"], 4.302652729 * 0.1 / math.sqrt(3), places=6)
+        self.assertTrue(e["significant"])
+        # the same values unpaired (a seed missing): Welch's CI is as wide as the seeds' spread
+        partial = {0.3: 11.0, 0.5: 21.1}
+        w = am.difference(partial, ref)
+        self.assertEqual(w["method"], "welch")
+        self.assertFalse(w["significant"])
+        same = am.difference(dict(ref), ref)
+        self.assertEqual((same["diff"], same["ci"], same["significant"]), (0.0, 0.0, False))
+        none = am.difference({}, ref)
+        self.assertIsNone(none["significant"])
+
+    def test_mean_ci(self):
+        m, ci, n = am.mean_ci([1.0, 2.0, 3.0])
+        self.assertEqual((m, n), (2.0, 3))
+        self.assertAlmostEqual(ci, 2.484137711843753, places=9)
+        self.assertTrue(math.isnan(am.mean_ci([5.0])[1]))
+
+
+class TipPath(unittest.TestCase):
+    def test_constant_offset(self):
+        s = np.linspace(0, 2, 50)
+        a = np.c_[np.zeros_like(s), -s]
+        b = np.c_[np.full_like(s, 0.3), -s]
+        self.assertAlmostEqual(am.tip_rms(s, a, s, b, 1.0), 0.3, places=12)
+
+    def test_growing_offset_on_different_records(self):
+        # offset dx = s over [0, 1]: RMS = sqrt(mean s^2) -> 1/sqrt(3); b recorded at other s
+        sa = np.linspace(0, 1.5, 301)
+        sb = np.linspace(0, 1.5, 77)
+        a = np.c_[np.zeros_like(sa), -sa]
+        b = np.c_[sb, -sb]
+        self.assertAlmostEqual(am.tip_rms(sa, a, sb, b, 1.0, points=20001), 1 / math.sqrt(3), places=3)
+        self.assertEqual(am.tip_rms(sa, a, sa, a, 1.0), 0.0)
+
+    def test_short_path_is_nan(self):
+        s = np.linspace(0, 0.5, 10)
+        a = np.c_[s, s]
+        self.assertTrue(math.isnan(am.tip_rms(s, a, s, a, 1.0)))
+
+
+def level(value, cost, diff=0.0, ci=1.0, reference=False, default=False):
+    sig = abs(diff) > ci
+    return {"value": value, "cost": cost, "reference": reference, "default": default,
+            "errors": {"F": {"diff": diff, "ci": ci, "significant": sig},
+                       "phi": {"diff": diff, "ci": ci, "significant": sig}}}
+
+
+class DefaultRule(unittest.TestCase):
+    def test_cheapest_within_ci(self):
+        rows = [level(0.025, 40.0, reference=True), level(0.1, 10.0, 0.2, 0.5, default=True),
+                level(0.2, 5.0, 0.3, 0.5), level(0.3, 3.0, 2.0, 0.5)]  # 0.3 is cheapest but wrong
+        best, why = am.choose(rows)
+        self.assertEqual((best["value"], why), (0.2, "within"))
+        text = ar.sentence(ak.BY_NAME["time.safety"], rows, best, why)
+        self.assertIn("default 0.2", text)
+        self.assertIn("today's default 0.1", text)
+        self.assertIn("cheapest level whose ⟨F⟩ error is within the 95 % CI", text)
+
+    def test_default_kept(self):
+        rows = [level(200, 40.0, reference=True), level(50, 10.0, 0.2, 0.5, default=True),
+                level(25, 12.0, 0.1, 0.5)]
+        best, why = am.choose(rows)
+        self.assertEqual(best["value"], 50)
+        self.assertIn("default 50 kept", ar.sentence(ak.BY_NAME["root.tau_over_tg"], rows, best, why))
+
+    def test_only_reference_and_unfinished(self):
+        rows = [level(1, 40.0, reference=True), level(10, 10.0, 3.0, 0.5, default=True),
+                level(100, None, 0.0, 0.5)]  # no run of 100 finished: not a candidate
+        best, why = am.choose(rows)
+        self.assertEqual((best["value"], why), (1, "reference-only"))
+        self.assertIn("every cheaper level that finished has a significant",
+                      ar.sentence(ak.BY_NAME["root.mass_scale"], rows, best, why))
+        self.assertEqual(am.choose([level(1, None, reference=True)]), (None, "none"))
+
+    def test_prep_rule_needs_both(self):
+        rows = [level(1e-5, 2.0, reference=True), level(1e-4, 1.0, default=True),
+                level(1e-2, 0.5, 0.0, 1.0)]
+        rows[2]["errors"]["z"] = {"diff": 0.5, "ci": 0.1, "significant": True}
+        for r in rows[:2]:
+            r["errors"]["z"] = {"diff": 0.0, "ci": 0.1, "significant": False}
+        best, _ = am.choose_prep(rows)
+        self.assertEqual(best["value"], 1e-4)
+
+
+class Knobs(unittest.TestCase):
+    def test_unknown_knob_names_it_and_lists_allowed(self):
+        with self.assertRaises(ak.KnobError) as c:
+            ak.select("time.safety,root.nothing")
+        self.assertIn("'root.nothing'", str(c.exception))
+        self.assertIn("time.safety, time.root_respa, root.substeps", str(c.exception))
+        self.assertEqual([k.name for k in ak.select("neighbor.skin,time.safety")],
+                         ["time.safety", "neighbor.skin"])
+
+    def test_substeps_multiples_and_default_added(self):
+        k = ak.BY_NAME["root.substeps"]
+        levels, finest, default = ak.resolve_levels(k, True, 0, auto_substeps=12)
+        self.assertEqual((levels, finest), ([48, 0, 6], 48))
+        with self.assertRaises(ak.KnobError):
+            ak.resolve_levels(k, True, 0, auto_substeps=None)
+        levels, _, _ = ak.resolve_levels(ak.BY_NAME["time.safety"], True, 0.15)
+        self.assertEqual(levels, [0.025, 0.1, 0.3, 0.15])
+
+
+class EndToEnd(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        if not os.access(CLI, os.X_OK):
+            raise AssertionError("rhizodem_cli not built at %s (set RHIZODEM_CLI)" % CLI)
+        cls.tmp = tempfile.mkdtemp(prefix="test_accuracy_map-")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def tool(self, *args):
+        env = dict(os.environ, RHIZODEM_CLI=CLI, RHIZODEM_SOURCE_DIR=REPO)
+        return subprocess.run([sys.executable, TOOL] + list(args), env=env, capture_output=True,
+                              text=True, timeout=240)
+
+    def test_unknown_knob_exit_2(self):
+        p = self.tool("--quick", "--knobs", "time.safety,no.such", "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("unknown knob 'no.such'", p.stderr)
+        self.assertIn("allowed: time.safety", p.stderr)
+
+    def test_key_refusal_detected(self):
+        scene = os.path.join(REPO, "config", "grow_default.yaml")
+        self.assertIsNone(arun.key_refusal(CLI, scene, "time.safety", 0.1))
+        msg = arun.key_refusal(CLI, scene, "time.no_such_key", 1)
+        self.assertIn("time.no_such_key", msg)
+
+    def test_one_knob_two_levels_two_seeds(self):
+        out = os.path.join(self.tmp, "acc")
+        args = ["--quick", "--knobs", "root.record_interval", "--levels", "2", "--seeds", "0.4,0.6",
+                "--depth", "0.0008", "-o", out, "--jobs", "2"]
+        p = self.tool(*args)
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("4 runs, 0 done already, 4 to run", p.stdout)
+        report = open(os.path.join(out, "ACCURACY.md")).read()
+        self.assertIn("| 1 (finest) | 2/2 |", report)
+        self.assertIn("| 10 (default) | 2/2 |", report)
+        self.assertIn("energy balance: not measured", report)
+        self.assertIn("root.seed_x = 0.4, 0.6", report)
+        self.assertTrue(os.path.getsize(os.path.join(out, "figures", "pareto_root-record_interval.png")) > 5000)
+        res = json.load(open(os.path.join(out, "accuracy.json")))
+        knob = res["knobs"][0]
+        self.assertEqual((knob["knob"], knob["finest"], knob["default"]), ("root.record_interval", 1, 10))
+        rows = {r["value"]: r for r in knob["rows"]}
+        # record_interval changes only what is recorded: the dynamics, so the steps, are the same
+        self.assertEqual(rows[1]["steps"], rows[10]["steps"])
+        e = rows[10]["errors"]["F"]
+        self.assertEqual(e["method"], "paired")
+        self.assertLess(abs(e["diff"]), 0.05 * rows[1]["values"]["mean"][0] + 1e-9)
+        self.assertEqual(rows[10]["errors"]["tip"]["n"], 2)
+        self.assertLess(rows[10]["errors"]["tip"]["diff"], 1e-3)  # same dynamics: same tip
+        self.assertIn(knob["chosen"], (1, 10))
+        self.assertTrue(knob["sentence"].startswith("root.record_interval: default "))
+        again = self.tool(*args)  # done runs are reused
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        self.assertIn("4 runs, 4 done already, 0 to run", again.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
