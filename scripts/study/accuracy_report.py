@@ -112,8 +112,14 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                 "significant %s (%s)." % (name, cv, what, worst))
     reason = "the cheapest level whose %s %s within the 95 %% CI of the ensemble difference" % (
         what, "is" if kind == "grow" else "are")
+    res = ""
+    ci = e.get("ci") if e else None
+    rmean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
+    if kind == "grow" and ci is not None and math.isfinite(ci) and rmean and abs(ci) > 0.1 * abs(rmean):
+        res = "; with %d seeds that CI is ±%.2g ⟨m⟩g, %.0f %% of ⟨F⟩, so smaller errors are not resolved" % (
+            (e.get("n") or (0,))[0], ci, 100 * ci / abs(rmean))
     if dflt is chosen:
-        return "%s: default %s kept: it is %s (%s, %s)." % (name, cv, reason, etxt, cost)
+        return "%s: default %s kept: it is %s (%s, %s)%s." % (name, cv, reason, etxt, cost, res)
     dtxt = "–"
     if dflt is not None:
         de = dflt["errors"][key]
@@ -122,7 +128,7 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                              "" if dflt["reference"] else ", error %s" % err_text(de))
         if dflt.get("cost") and chosen.get("cost"):
             dtxt += "; %.2f× its cost" % (chosen["cost"] / dflt["cost"])
-    return "%s: default %s (today's default %s): it is %s (%s, %s)." % (name, cv, dtxt, reason, etxt, cost)
+    return "%s: default %s (today's default %s): it is %s (%s, %s)%s." % (name, cv, dtxt, reason, etxt, cost, res)
 
 
 def pareto_figure(knob, rows, chosen, path, kind="grow"):

@@ -180,7 +180,7 @@ class EndToEnd(unittest.TestCase):
     def test_one_knob_two_levels_two_seeds(self):
         out = os.path.join(self.tmp, "acc")
         args = ["--quick", "--knobs", "root.record_interval", "--levels", "2", "--seeds", "0.4,0.6",
-                "--depth", "0.0008", "-o", out, "--jobs", "2"]
+                "--depth", "0.0008", "-o", out, "--jobs", "1"]
         p = self.tool(*args)
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
         self.assertIn("4 runs, 0 done already, 4 to run", p.stdout)
