@@ -90,6 +90,7 @@ inline Simulation soilContactAt(double fraction, bool damping) {
 inline Scene jointScene() {
   Scene s = rootScene(1.0, 0.1);
   s.root.substeps = 1;
+  s.root.contact_substeps = 1;  // with time.root_respa too, the joint step is δt
   s.time.unsafe = 1;
   return s;
 }
@@ -150,15 +151,15 @@ inline double rootContactBound(bool respa) {
   const Scene s = rootContactScene(respa);
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
   sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
-  return respa ? sim.jointStepBound() : sim.stableStep().bound;
+  return respa ? sim.stepPolicy().root_contact.bound : sim.stableStep().bound;
 }
 
-// With time.root_respa one sub-step per step, so that the sub-step is δt.
+// With time.root_respa one root-contact sub-step per step, so that it is δt.
 inline Simulation rootContactAt(double fraction, bool respa) {
   Scene s = rootContactScene(respa);
   s.time.dt = fraction * rootContactBound(respa);
   s.time.unsafe = 1;
-  if (respa) s.root.substeps = 1;
+  if (respa) s.root.contact_substeps = 1;
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
   sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
   sim.mutableRoot().bodies.back().v.x() = 0.01;  // the kick that starts the oscillation

@@ -156,13 +156,30 @@ TEST(RootTimeStep, WithRespaTheSoilKeepsItsStepAndTheRootContactsAreSubStepped) 
   const StepPolicy& p = sim.stepPolicy();
   EXPECT_TRUE(p.respa);
   EXPECT_EQ(sim.dt(), soil_dt) << "the meristem no longer sets the soil's step";
-  EXPECT_LT(p.root_contact.bound, p.soil.bound) << "the scene this test needs";
-  EXPECT_EQ(sim.jointStepBound(), std::min(p.joint.bound, p.root_contact.bound));
-  EXPECT_LE(sim.dt() / sim.rootSubsteps(), s.time.safety * sim.jointStepBound() * (1 + 1e-12));
-  EXPECT_GT(sim.dt() / (sim.rootSubsteps() - 1), s.time.safety * sim.jointStepBound())
-      << "the fewest sub-steps that do";
-  EXPECT_NE(p.describe().find("root contacts on the sub-step level"), std::string::npos);
+  ASSERT_LT(p.root_contact.bound, p.soil.bound) << "the scene this test needs";
+  const double h = sim.dt() / p.contact_substeps;
+  EXPECT_LE(h, s.time.safety * p.root_contact.bound * (1 + 1e-12));
+  EXPECT_GT(sim.dt() / (p.contact_substeps - 1), s.time.safety * p.root_contact.bound)
+      << "the fewest root-contact sub-steps that do";
+  EXPECT_EQ(sim.jointStepBound(), p.joint.bound);
+  EXPECT_EQ(sim.rootSubsteps(), p.contact_substeps * p.joint_substeps);
+  EXPECT_LE(h / p.joint_substeps, s.time.safety * sim.jointStepBound() * (1 + 1e-12));
+  EXPECT_NE(p.describe().find("root-contact sub-steps"), std::string::npos) << p.describe();
   EXPECT_NE(p.yaml().find("root_respa: 1"), std::string::npos);
+
+  // Too few explicit root-contact sub-steps are refused, naming the bound:
+  // at δt = 0.5 × the soil's bound this scene needs 3.
+  Scene few = s;
+  few.time.safety = 0.5;
+  few.root.contact_substeps = 2;
+  Simulation sim2(few, test::parkedDisk(), 1.0);
+  try {
+    sim2.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    FAIL() << "accepted a root-contact sub-step above the safe fraction";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("root.contact_substeps = 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use root.contact_substeps >= 3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
@@ -192,7 +209,7 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
     FAIL() << "accepted too few sub-steps";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("root.substeps = 1"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("sub-step's stability bound"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint stability bound"), std::string::npos) << e.what();
   }
 }
 

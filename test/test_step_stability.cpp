@@ -74,7 +74,7 @@ TEST_P(RootContactStep, StableAt08AndStopsAt15OfTheBound) {
   const bool respa = GetParam();
   const std::string scheme = respa ? "substepped" : "soil_step";
   const Simulation probe = test::rootContactAt(0.8, respa);
-  const StableStep& limit = respa ? probe.jointStep() : probe.stableStep();
+  const StableStep& limit = respa ? probe.stepPolicy().root_contact : probe.stableStep();
   EXPECT_NE(limit.limited_by.find("root–particle contact"), std::string::npos) << limit.limited_by;
   Simulation stable = test::rootContactAt(0.8, respa);
   const StabilityRun a = test::runSteps(stable, 2000);

@@ -1,11 +1,13 @@
-// The step with the root sub-stepped (time.root_respa = 1, docs/ACCURACY.md):
-// impulse RESPA with two levels. The soil's contacts are slow forces, applied
-// as half kicks of δt to every particle; the root's contacts (particles, walls,
-// itself), its gravity and its joint springs are fast forces, integrated with
-// `substeps` velocity-Verlet sub-steps of δt/substeps that move the root
-// bodies and the particles on the root's pair list. The other particles feel
-// no fast force, so they drift once by δt. The light root bodies then no
-// longer set the δt of every disk.
+// The step with the root sub-stepped (time.root_respa = 1, docs/TIME_POLICY.md):
+// impulse RESPA with three levels. The soil's contacts are slow forces,
+// applied as half kicks of δt to every particle. The root's contacts
+// (particles, walls, itself) and its gravity are integrated in
+// contact_substeps velocity-Verlet sub-steps of h = δt/contact_substeps that
+// move the root bodies and the particles on the root's pair list; inside each,
+// the stiff joint springs take joint_substeps sub-steps of their own
+// (Root::integrateJoints, as in the plain step). The other particles feel no
+// fast force, so they drift once by δt. The light root bodies then no longer
+// set the δt of every disk.
 #include <chrono>
 
 #include "rhizodem/core/simulation.h"
@@ -30,25 +32,17 @@ void Simulation::rootFastForces() {
     fast_t_[i] = 0.0;
   }
   root_stats_ = coupling_.forces(*root_, p_, fast_f_, fast_t_);
-  root_->jointForces();
 }
 
 void Simulation::kickFast(double h) {
-  for (RootBody& b : root_->bodies) {
-    b.v += h * b.inv_mass * (b.f_slow + b.f_joint);
-    b.w += h * b.inv_inertia * (b.t_slow + b.t_joint);
-  }
+  root_->kickSlow(h);
   for (int i : coupling_.particles()) {
     p_.v.col(i) += h * p_.inv_mass[i] * fast_f_.col(i);
     p_.omega[i] += h * p_.inv_inertia[i] * fast_t_[i];
   }
 }
 
-void Simulation::driftFast(double h) {
-  for (RootBody& b : root_->bodies) {
-    b.c += h * b.v;
-    b.alpha += h * b.w;
-  }
+void Simulation::driftListed(double h) {
   for (int i : coupling_.particles()) {
     p_.x.col(i) += h * p_.v.col(i);
     p_.theta[i] += h * p_.omega[i];
@@ -56,7 +50,7 @@ void Simulation::driftFast(double h) {
 }
 
 void Simulation::advanceRespa() {
-  const double h = dt_ / substeps_;
+  const double h = dt_ / policy_.contact_substeps;
   fast_ids_ = coupling_.particles();
   const std::vector<int>& listed = fast_ids_;
   auto t0 = Clock::now();
@@ -81,11 +75,13 @@ void Simulation::advanceRespa() {
   // the positions the fast forces see; an element that matures in them is
   // split off after the last one.
   new_element_ = false;
-  for (int s = 0; s < substeps_; ++s) {
+  const int n = policy_.contact_substeps;
+  for (int s = 0; s < n; ++s) {
     kickFast(0.5 * h);
-    driftFast(h);
+    driftListed(h);
+    if (!root_->rigid()) root_->integrateJoints(h, policy_.joint_substeps);
     new_element_ = root_->elongate(h) || new_element_;
-    if (s + 1 == substeps_) break;  // the last fast forces come after the slow ones
+    if (s + 1 == n) break;  // the last fast forces come after the slow ones
     rootFastForces();
     kickFast(0.5 * h);
   }

@@ -63,7 +63,8 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
   const StableStep contact = rootContactStep(
       rigid ? INFINITY : root_->minMass(), p_.minMass(), coef_.kn, scene_.contact.alpha_n,
       scene_.effects.has(Effect::Damping), scene_.effects.has(Effect::Friction));
-  policy_ = chooseStepPolicy(stable_, contact, root_->jointStep(), o.substeps, scene_.time);
+  policy_ = chooseStepPolicy(stable_, contact, root_->jointStep(), o.substeps,
+                             o.contact_substeps, scene_.time);
   stable_ = policy_.outer;
   joint_ = policy_.inner;
   dt_ = policy_.dt;
@@ -72,7 +73,7 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
   checkGrowthLimits({o, rigid, root_->growthRate(), dt_, r_min_});
   coupling_.configure(coef_, scene_.effects, d_gap / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
-  if (policy_.respa) coupling_.setStep(dt_ / substeps_);
+  if (policy_.respa) coupling_.setStep(dt_ / policy_.contact_substeps);
   coupling_.build(*root_, p_);
   computeForces();
 }

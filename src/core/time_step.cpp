@@ -48,10 +48,10 @@ int chooseSubsteps(double dt, const StableStep& joint, int requested, const Time
   const double largest = kSafeStepFraction * joint.bound;
   if (dt / requested > largest && !t.unsafe) {
     std::ostringstream os;
-    os << "root.substeps = " << requested << " gives a sub-step δt/substeps = "
+    os << "root.substeps = " << requested << " gives a joint step δt/substeps = "
        << dt / requested << " s above " << kSafeStepFraction
-       << " x the sub-step's stability bound " << joint.bound << " s (set by " << joint.limited_by
-       << "); the largest allowed sub-step is " << largest << " s: use root.substeps >= "
+       << " x the joint stability bound " << joint.bound << " s (set by " << joint.limited_by
+       << "); the largest allowed joint step is " << largest << " s: use root.substeps >= "
        << std::ceil(dt / largest)
        << ", 0 (automatic) or raise root.mass_scale (time.unsafe: 1 runs it anyway and records "
           "that it did)";
@@ -82,17 +82,41 @@ const StableStep& tighter(const StableStep& a, const StableStep& b) {
 
 }  // namespace
 
+int chooseContactSubsteps(double dt, const StableStep& contact, int requested,
+                          const TimeOptions& t) {
+  if (!std::isfinite(contact.bound)) return requested > 0 ? requested : 1;
+  if (requested <= 0)
+    return std::max(1, static_cast<int>(std::ceil(dt / (t.safety * contact.bound))));
+  const double largest = kSafeStepFraction * contact.bound;
+  if (dt / requested > largest && !t.unsafe) {
+    std::ostringstream os;
+    os << "root.contact_substeps = " << requested << " gives a root-contact sub-step "
+       << dt / requested << " s above " << kSafeStepFraction << " x its stability bound "
+       << contact.bound << " s (set by the " << contact.limited_by
+       << "); use root.contact_substeps >= " << std::ceil(dt / largest)
+       << ", 0 (automatic) or raise root.mass_scale (time.unsafe: 1 runs it anyway and records "
+          "that it did)";
+    throw ConfigError(os.str());
+  }
+  return requested;
+}
+
 StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_contact,
-                            const StableStep& joint, int requested_substeps, const TimeOptions& t) {
+                            const StableStep& joint, int requested_substeps,
+                            int requested_contact_substeps, const TimeOptions& t) {
   StepPolicy p;
   p.respa = t.root_respa != 0;
   p.soil = soil;
   p.root_contact = root_contact;
   p.joint = joint;
   p.outer = p.respa ? soil : tighter(soil, root_contact);
-  p.inner = p.respa ? tighter(joint, root_contact) : joint;
+  p.inner = joint;
   p.dt = chooseTimeStep(p.outer, t);
-  p.substeps = chooseSubsteps(p.dt, p.inner, requested_substeps, t);
+  p.contact_substeps =
+      p.respa ? chooseContactSubsteps(p.dt, root_contact, requested_contact_substeps, t) : 1;
+  const int joint_steps = chooseSubsteps(p.dt, joint, requested_substeps, t);
+  p.joint_substeps = (joint_steps + p.contact_substeps - 1) / p.contact_substeps;
+  p.substeps = p.contact_substeps * p.joint_substeps;
   return p;
 }
 
@@ -100,9 +124,14 @@ std::string StepPolicy::describe() const {
   std::ostringstream os;
   os << "dt " << dt << " s = " << dt / outer.bound << " x bound " << outer.bound << " s, set by the "
      << outer.limited_by << "\n";
-  os << substeps << " sub-steps of " << dt / substeps << " s = " << dt / substeps / inner.bound
-     << " x bound " << inner.bound << " s, set by " << inner.limited_by << " ("
-     << (respa ? "joint springs and root contacts" : "joint springs") << " on the sub-step level)";
+  if (respa) {
+    const double h = dt / contact_substeps;
+    os << contact_substeps << " root-contact sub-steps of " << h << " s = "
+       << h / root_contact.bound << " x bound " << root_contact.bound << " s, set by the "
+       << root_contact.limited_by << " (root contacts and the disks touching the root)\n";
+  }
+  os << substeps << " joint sub-steps of " << dt / substeps << " s = " << dt / substeps / inner.bound
+     << " x bound " << inner.bound << " s, set by " << inner.limited_by;
   return os.str();
 }
 
@@ -114,11 +143,13 @@ std::string StepPolicy::yaml() const {
   };
   std::ostringstream os;
   os.precision(6);
-  os << "root_respa: " << (respa ? 1 : 0)
-     << "  # 1: root contacts on the sub-step level with the joints\n"
+  os << "root_respa: " << (respa ? 1 : 0) << "  # 1: root contacts on their own sub-step level\n"
      << "dt_bound: " << outer.bound << "  # s\ndt_limited_by: " << quoted(outer.limited_by) << "\n"
-     << "substep_bound: " << inner.bound << "  # s\nsubstep_limited_by: " << quoted(inner.limited_by)
-     << "\n";
+     << "contact_substeps: " << contact_substeps << "  # root-contact sub-steps per step\n"
+     << "contact_substep_bound: " << root_contact.bound
+     << "  # s\ncontact_substep_limited_by: " << quoted(root_contact.limited_by) << "\n"
+     << "substep_bound: " << inner.bound << "  # s (joint sub-steps)\nsubstep_limited_by: "
+     << quoted(inner.limited_by) << "\n";
   return os.str();
 }
 

@@ -97,7 +97,7 @@ const std::vector<Field>& fields() {
       {"time", "unsafe", Type::Int, 0, 1, false, false, 0,
        "- (1: run a given dt or root.substeps beyond the safe fraction)", RHZ_REF(time.unsafe)},
       {"time", "root_respa", Type::Int, 0, 1, false, false, 0,
-       "- (1: root contacts on the joints' sub-step level; 0: the soil steps at their dt)",
+       "- (1: root contacts on their own sub-step level; 0: the soil steps at their dt)",
        RHZ_REF(time.root_respa)},
 
       {"neighbor", "skin", Type::Real, 0, 1, true, false, 0, "m", RHZ_REF(neighbor.skin)},
@@ -154,6 +154,9 @@ const std::vector<Field>& fields() {
        RHZ_REF(root.max_time)},
       {"root", "substeps", Type::Int, 0, 100000, false, false, R, "- (0 = automatic)",
        RHZ_REF(root.substeps)},
+      {"root", "contact_substeps", Type::Int, 0, 100000, false, false, R,
+       "- (root-contact sub-steps per step with time.root_respa; 0 = automatic)",
+       RHZ_REF(root.contact_substeps)},
       {"root", "record_interval", Type::Int, 1, 1e9, false, false, R, "steps",
        RHZ_REF(root.record_interval)},
   };

@@ -41,7 +41,7 @@ struct TimeOptions {
   double dt = 0.0;        // [s]; 0 = safety · stable bound
   double safety = 0.1;    // fraction of the stable bound used when dt = 0
   int unsafe = 0;         // 1: run a given dt or root.substeps beyond kSafeStepFraction of its bound
-  int root_respa = 1;     // 1: root contacts on the joints' sub-step level; 0: the soil steps at their δt
+  int root_respa = 1;     // 1: root contacts on their own sub-step level; 0: the soil steps at their δt
 };
 
 struct NeighborOptions {
@@ -90,6 +90,7 @@ struct RootOptions {
   double floor_margin_d = 3.0;   // ... or within this many ⟨d⟩ of the floor [-]
   double max_time = 0.0;         // give up after this simulated time [s]; 0 = 3 max_depth/u_g
   int substeps = 0;              // joint sub-steps per step; 0 = from the joint stability bound
+  int contact_substeps = 0;      // root-contact sub-steps per step (time.root_respa); 0 = automatic
   int record_interval = 1;       // cap-force record every k steps
 };
 

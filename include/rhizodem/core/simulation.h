@@ -106,12 +106,13 @@ class Simulation {
   const CapForce& capForce() const { return cap_; }
   const RootForceStats& lastRootStats() const { return root_stats_; }
   const RootCoupling& rootCoupling() const { return coupling_; }
+  // Joint sub-steps per step, and the bound δt/rootSubsteps() was chosen
+  // against (the joint springs).
   int rootSubsteps() const { return substeps_; }
-  // The bound the sub-step δt/rootSubsteps() was chosen against: the joint
-  // springs, and with time.root_respa the root contacts too.
   double jointStepBound() const { return joint_.bound; }
   const StableStep& jointStep() const { return joint_; }
-  // δt and the sub-steps of the root run, with the bound and body behind each.
+  // δt and the sub-step levels of the root run (root contacts, joints), with
+  // the bound and body behind each.
   const StepPolicy& stepPolicy() const { return policy_; }
   double surfaceAtPlanting() const { return surface_; }
   void setRootObserver(RootObserver obs) { root_observer_ = std::move(obs); }
@@ -128,7 +129,7 @@ class Simulation {
   void advanceRespa();
   void rootFastForces();
   void kickFast(double h);
-  void driftFast(double h);
+  void driftListed(double h);
   bool updateNeighbors();
   void forceStage();
   void soilForces();

@@ -43,30 +43,43 @@ int chooseSubsteps(double dt, const StableStep& joint, int requested, const Time
 StableStep rootContactStep(double m_root, double m_particle, double kn, double alpha_n,
                            bool damping, bool friction);
 
-// The time-step policy of a root run: one δt for the soil and one sub-step
-// level (δt / substeps) for the joint springs and, with time.root_respa = 1,
-// the root's contacts, each chosen against the bound that limits it.
+// Root-contact sub-steps per step (time.root_respa): `requested` if given
+// (> 0), else ⌈δt / (time.safety · contact bound)⌉; ConfigError, as
+// chooseTimeStep, if a given count is beyond kSafeStepFraction of the bound.
+int chooseContactSubsteps(double dt, const StableStep& contact, int requested,
+                          const TimeOptions& t);
+
+// The time-step policy of a root run, in up to three levels: δt for the
+// soil; with time.root_respa, `contact_substeps` sub-steps of δt for the
+// root's contacts and the disks touching it; inside those, the joint
+// springs' sub-steps (`substeps` per δt in all). Each level is chosen against
+// the bound that limits it.
 struct StepPolicy {
-  bool respa = false;       // root contacts on the sub-step level
+  bool respa = false;       // root contacts on their own sub-step level
   StableStep soil;          // soil contacts on the lightest disk
   StableStep root_contact;  // the lightest root body against the lightest disk
   StableStep joint;         // the joint springs
   StableStep outer;         // what δt was chosen against
-  StableStep inner;         // what the sub-step δt/substeps was chosen against
+  StableStep inner;         // what the joint sub-step was chosen against (the joints)
   double dt = 0;
-  int substeps = 1;
-  // Two lines: δt and the sub-step, each with its bound and what sets it.
+  int contact_substeps = 1;  // root-contact sub-steps per δt (1 without respa)
+  int joint_substeps = 1;    // joint sub-steps per root-contact sub-step
+  int substeps = 1;          // joint sub-steps per δt: contact_substeps · joint_substeps
+  // One line per level: its step, the bound and what sets it.
   std::string describe() const;
   // The same as YAML lines (root_respa, dt_bound, dt_limited_by,
+  // contact_substeps, contact_substep_bound, contact_substep_limited_by,
   // substep_bound, substep_limited_by) for summaries and bags.
   std::string yaml() const;
 };
 
-// Without respa δt follows min(soil, root contact) and the sub-steps the
-// joints; with respa δt follows the soil and the sub-steps min(joint, root
-// contact). A given time.dt or root.substeps is checked as in chooseTimeStep
-// and chooseSubsteps.
+// Without respa δt follows min(soil, root contact); with it δt follows the
+// soil and the root-contact sub-steps the root contacts. The joint sub-steps
+// follow the joints (a given root.substeps, joint sub-steps per δt, is
+// rounded up to a multiple of the contact sub-steps). Given counts are
+// checked as in chooseTimeStep and chooseSubsteps.
 StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_contact,
-                            const StableStep& joint, int requested_substeps, const TimeOptions& t);
+                            const StableStep& joint, int requested_substeps,
+                            int requested_contact_substeps, const TimeOptions& t);
 
 }  // namespace rhizodem
