@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """docs/TIME_POLICY.md: what the sub-stepped root (time.root_respa) gains and costs.
 
-usage: time_policy_doc.py SWEEP_DIR [--doc FILE] [--figure PNG] [--reps R] [--depth M]
-                          [--no-timing]
+usage: time_policy_doc.py SWEEP_DIR [--same-dt DIR] [--doc FILE] [--figure PNG] [--reps R]
+                          [--depth M] [--no-timing]
 
 SWEEP_DIR is the output of `scripts/rhizodem sweep config/study/time_policy.yaml`: the
-default run with time.root_respa 0 and 1 at 5 seed positions each. From it: the ensembles'
-<F> and std (mean over seeds, 95 % confidence interval) and their difference, and each
-run's CPU seconds. Then, unless --no-timing, a side-by-side timing: R alternating pairs of
+default run with time.root_respa 0 (arm A) and 1 (arm C) at 5 seed positions each; --same-dt
+DIR adds arm B, config/study/time_policy_dt.yaml (root_respa 0 at C's δt), which tells the
+soil's δt and the sub-stepping apart. From them: the ensembles' <F> and std (mean over seeds,
+95 % confidence interval), their differences (Welch, and paired by seed), and each run's CPU
+seconds. Then, unless --no-timing, a side-by-side timing: R alternating pairs of
 short runs of the default scene (seed 0.5, --depth deep), one per scheme, on this machine
 now; the speed-up is the median of the pairs' CPU-second ratios. Nothing is typed in: rerun
 the sweep and this script to refresh the page.
@@ -67,31 +69,50 @@ def welch_ci95(a, b):
     return float(b.mean() - a.mean()), float(sps.t.ppf(0.975, dof) * np.sqrt(va + vb))
 
 
-def load(sweep_dir):
-    """scheme -> list of per-run dicts (seed, mean, std, cpu, wall, steps, dt, substeps)."""
+def load_runs(sweep_dir):
+    """Per-run dicts (scheme, dt, seed, mean, std, cpu, wall, steps, substeps) of the done runs."""
     runs, problems = runs_io.discover(sweep_dir)
     for name, status, why in problems:
         print("[time_policy_doc] skipped %s (%s): %s" % (name, status, why), file=sys.stderr)
-    out = {0: [], 1: []}
+    out = []
     for r in runs:
         status, why = runs_io.read_status(r.dir)
         if status != "done":
             print("[time_policy_doc] skipped %s: %s %s" % (r.run_id, status, why), file=sys.stderr)
             continue
-        scheme = int(r.value("time.root_respa"))
         s = summary_of(r.dir)
-        series = runs_io.load_series(r)
-        f = np.asarray(series.force_mg, dtype=float)
-        out[scheme].append({
+        f = np.asarray(runs_io.load_series(r).force_mg, dtype=float)
+        out.append({
+            "scheme": int(s.get("root_respa", r.value("time.root_respa"))),
             "seed": r.value("root.seed_x"), "mean": float(f.mean()), "std": float(f.std(ddof=1)),
             "cpu": s["cpu_seconds"], "wall": s["wall_seconds"], "steps": s["steps"],
-            "dt": s["dt"], "substeps": s["substeps"], "depth": s["depth"]})
-    for k in out:
-        out[k].sort(key=lambda d: d["seed"])
-    if not out[0] or not out[1]:
-        sys.exit("[time_policy_doc] error: %s needs done runs with time.root_respa 0 and 1 "
-                 "(have %d and %d)" % (sweep_dir, len(out[0]), len(out[1])))
-    return out
+            "dt": s["dt"], "substeps": s["substeps"],
+            "contact_substeps": s.get("contact_substeps", 1), "depth": s["depth"]})
+    return sorted(out, key=lambda d: d["seed"])
+
+
+def load(sweep_dir, same_dt_dir):
+    """The arms, in order: A (respa 0, its own δt), C (respa 1) and, with same_dt_dir,
+    B (respa 0 at C's δt)."""
+    main = load_runs(sweep_dir)
+    arms = [("A", NAMES[0], [r for r in main if r["scheme"] == 0]),
+            ("C", NAMES[1], [r for r in main if r["scheme"] == 1])]
+    if same_dt_dir:
+        arms.insert(1, ("B", "root on the soil's step at the sub-stepped run's δt",
+                        [r for r in load_runs(same_dt_dir) if r["scheme"] == 0]))
+    for key, name, runs in arms:
+        if len(runs) < 2:
+            sys.exit("[time_policy_doc] error: arm %s (%s) needs at least 2 done runs, has %d"
+                     % (key, name, len(runs)))
+    return arms
+
+
+def paired_ci95(a, b):
+    """(mean of b − a over the seeds both have, half-width of its 95 % interval, n)."""
+    by_seed = {x["seed"]: x["mean"] for x in a}
+    d = [y["mean"] - by_seed[y["seed"]] for y in b if y["seed"] in by_seed]
+    m, h, n = ci95(d)
+    return m, h, n
 
 
 def timing(reps, depth):
@@ -115,22 +136,26 @@ def timing(reps, depth):
     return pairs
 
 
-def figure(data, path):
+def figure(arms, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
-    for scheme, colour, dx in ((0, "tab:blue", -0.006), (1, "tab:orange", 0.006)):
-        runs = data[scheme]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    colours = ["tab:blue", "tab:green", "tab:orange"]
+    for k, (key, name, runs) in enumerate(arms):
+        dx = 0.008 * (k - (len(arms) - 1) / 2)
         seeds = [r["seed"] + dx for r in runs]
-        a1.plot(seeds, [r["mean"] for r in runs], "o", color=colour, label=NAMES[scheme])
+        c = colours[k % len(colours)]
+        label = "%s: %s" % (key, name)
+        a1.plot(seeds, [r["mean"] for r in runs], "o", color=c, label=label)
         m, h, _ = ci95([r["mean"] for r in runs])
-        a1.axhspan(m - h, m + h, color=colour, alpha=0.15)
-        a1.axhline(m, color=colour, lw=1)
-        a2.plot(seeds, [r["cpu"] for r in runs], "s", color=colour, label=NAMES[scheme])
+        a1.axhspan(m - h, m + h, color=c, alpha=0.12)
+        a1.axhline(m, color=c, lw=1)
+        a2.plot(seeds, [r["cpu"] for r in runs], "s", color=c, label=label)
     a1.set_xlabel("seed position root.seed_x")
-    a1.set_ylabel("<F> per run [<m>g]; bands: ensemble mean ± 95 % CI")
-    a1.legend(fontsize=8)
+    a1.set_ylabel("<F> per run [<m>g]")
+    a1.set_title("<F> per run; lines and bands: ensemble mean ± 95 % CI", fontsize=9)
+    a1.legend(fontsize=7, loc="upper left")
     a2.set_xlabel("seed position root.seed_x")
     a2.set_ylabel("CPU seconds per run")
     a2.set_ylim(bottom=0)
@@ -140,94 +165,99 @@ def figure(data, path):
     plt.close(fig)
 
 
-def write_doc(path, fig_path, sweep_dir, data, pairs, depth):
-    g, r = data[0], data[1]
-    mg, hg, ng = ci95([x["mean"] for x in g])
-    mr, hr, nr = ci95([x["mean"] for x in r])
-    sg, _, _ = ci95([x["std"] for x in g])
-    sr, _, _ = ci95([x["std"] for x in r])
-    d, hd = welch_ci95([x["mean"] for x in g], [x["mean"] for x in r])
-    ds, hds = welch_ci95([x["std"] for x in g], [x["std"] for x in r])
-    cpu_g = float(np.median([x["cpu"] for x in g]))
-    cpu_r = float(np.median([x["cpu"] for x in r]))
+def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth):
     rel = os.path.relpath(fig_path, os.path.dirname(path))
+    by = {key: runs for key, _, runs in arms}
+    first = arms[0][2]
+    src = os.path.relpath(sweep_dir, REPO) + (
+        " --same-dt " + os.path.relpath(same_dt_dir, REPO) if same_dt_dir else "")
     lines = [
         "# The time-step policy: the root's contacts on their own sub-step level",
         "",
-        "Made by `scripts/time_policy_doc.py %s` from the sweep "
-        "`config/study/time_policy.yaml` (%s, %s, `rhizodem_cli` Release build, %s)."
-        % (os.path.relpath(sweep_dir, REPO), cpu_model(), platform.node() and "this machine",
-           datetime.date.today().isoformat()),
+        "Made by `scripts/time_policy_doc.py %s` from the sweeps `config/study/time_policy.yaml`%s "
+        "(%s, `rhizodem_cli` Release build, %s)." % (
+            src, " and `config/study/time_policy_dt.yaml`" if same_dt_dir else "", cpu_model(),
+            datetime.date.today().isoformat()),
         "",
         "## The policy",
         "",
-        "`StepPolicy` (`src/core/time_step.cpp`) chooses δt and the sub-step δt/`root.substeps` "
-        "of a root run and names the stiffness and body behind each; `grow` prints both lines "
-        "at the start, and `summary.yaml` and the bag's `run_scene` and `run_end` carry them "
-        "(`root_respa`, `dt_bound`, `dt_limited_by`, `substep_bound`, `substep_limited_by`).",
+        "`StepPolicy` (`src/core/time_step.cpp`) chooses δt and the sub-steps of a root run and "
+        "names the stiffness and body behind each level; `grow` prints one line per level at "
+        "the start, and `summary.yaml` and the bag's `run_scene` and `run_end` carry them "
+        "(`root_respa`, `dt_bound`, `dt_limited_by`, `contact_substeps`, "
+        "`contact_substep_bound`, `contact_substep_limited_by`, `substep_bound`, "
+        "`substep_limited_by`).",
         "",
         "- `time.root_respa: 0`: the whole soil steps at the δt of the root's contacts. The "
         "lightest root body (a zero-length meristem, 0.785 g per m of thickness, against "
         "disks of 12 g and more) makes that δt 2.7× smaller than the soil's own.",
-        "- `time.root_respa: 1` (the default): impulse RESPA with two levels "
+        "- `time.root_respa: 1` (the default): impulse RESPA in three levels "
         "(`src/core/simulation_respa.cpp`). The soil's contacts are the slow forces, kicked "
-        "with δt into every disk; the root's contacts (disks, walls, itself), its gravity and "
-        "its joint springs are the fast forces, integrated in the sub-steps that move the root "
-        "and the disks on its pair list. δt follows the soil alone; the sub-step follows the "
-        "smaller of the joints' and the root contacts' bounds. The meristem grows with the "
-        "sub-steps, and the soil's friction springs see the listed disks' mean velocity over "
-        "the step (Δx/δt), which keeps the scheme second order (`test/test_respa.cpp`).",
+        "with δt into every disk; the root's contacts (disks, walls, itself) and its gravity "
+        "take `root.contact_substeps` sub-steps (automatic: the root contacts' bound × "
+        "`time.safety`) that move the root and the disks on its pair list; inside each, the "
+        "joint springs take their own sub-steps. δt follows the soil alone. The meristem grows "
+        "with the sub-steps, and the soil's friction springs see the listed disks' mean "
+        "velocity over the step (Δx/δt). Against fine stepping over a short window "
+        "(`test/test_respa.cpp`) the error falls as δt² without damping, and as δt with the "
+        "joints' damping, which relaxes within a root-contact sub-step; in both it is below "
+        "the error of the root on the soil's step at the same δt.",
         "",
         "## On the default run",
         "",
-        "%d + %d runs of the default experiment (reference sample, 1500 disks, K_b = 1 N·m, "
-        "s = 1.54, grown %.0f mm deep), at the seed positions %s. ⟨F⟩ and std are in ⟨m⟩g, "
-        "over the records with the tip below the surface; the ± are 95 %% confidence "
-        "intervals of the ensemble mean over seeds (Student's t)."
-        % (ng, nr, 1e3 * g[0]["depth"], ", ".join("%.1f" % x["seed"] for x in g)),
+        "Runs of the default experiment (reference sample, 1500 disks, K_b = 1 N·m, s = 1.54, "
+        "grown %.0f mm deep) at the seed positions %s, for each arm. ⟨F⟩ and std are in ⟨m⟩g, "
+        "over the records with the tip below the surface; ± are 95 %% confidence intervals of "
+        "the ensemble mean over seeds (Student's t)."
+        % (1e3 * first[0]["depth"], ", ".join("%.1f" % x["seed"] for x in first)),
         "",
-        "| scheme | δt [s] | sub-steps | steps per run | ⟨F⟩ | std | median CPU s per run |",
-        "|---|---|---|---|---|---|---|",
+        "| arm | scheme | δt [s] | root-contact sub-steps | joint sub-steps | steps per run | "
+        "⟨F⟩ | std | median CPU s per run |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
-    for scheme, runs, m, h, s in ((0, g, mg, hg, sg), (1, r, mr, hr, sr)):
-        lines.append("| %s | %.3g | %d | %.3g | %.2f ± %.2f | %.2f | %.0f |" % (
-            NAMES[scheme], runs[0]["dt"], runs[0]["substeps"],
-            np.median([x["steps"] for x in runs]), m, h, s,
+    for key, name, runs in arms:
+        m, h, _ = ci95([x["mean"] for x in runs])
+        sd, _, _ = ci95([x["std"] for x in runs])
+        lines.append("| %s | %s | %.3g | %d | %d | %.3g | %.2f ± %.2f | %.2f | %.0f |" % (
+            key, name, runs[0]["dt"], runs[0]["contact_substeps"], runs[0]["substeps"],
+            np.median([x["steps"] for x in runs]), m, h, sd,
             np.median([x["cpu"] for x in runs])))
-    lines += [
-        "",
-        "Per seed (⟨F⟩ in ⟨m⟩g, CPU seconds):",
-        "",
-        "| seed_x | ⟨F⟩, respa 0 | ⟨F⟩, respa 1 | CPU s, respa 0 | CPU s, respa 1 |",
-        "|---|---|---|---|---|",
-    ]
-    by_seed = {x["seed"]: x for x in r}
-    for x in g:
-        y = by_seed.get(x["seed"])
-        if y:
-            lines.append("| %.1f | %.2f | %.2f | %.0f | %.0f |" % (
-                x["seed"], x["mean"], y["mean"], x["cpu"], y["cpu"]))
-    verdict = ("within" if abs(d) <= hd else "outside")
-    lines += [
-        "",
-        "- **Accuracy cost.** ⟨F⟩(respa 1) − ⟨F⟩(respa 0) = %.2f ± %.2f ⟨m⟩g (Welch, 95 %%): "
-        "zero is %s the interval. The std differs by %.2f ± %.2f ⟨m⟩g. One run is a "
-        "chaotic sample (the same seed gives another ⟨F⟩ under either scheme), so only "
-        "ensembles are compared; the short-window comparison with fine stepping, where "
-        "trajectories have not yet decorrelated, is `test/test_respa.cpp`."
-        % (d, hd, verdict, ds, hds),
-        "- **Speed-up in the sweep.** Median CPU seconds per run %.0f → %.0f: %.2f× "
-        "(the runs of the sweep ran two at a time next to other work)." % (cpu_g, cpu_r,
-                                                                           cpu_g / cpu_r),
-    ]
+    lines += ["", "Per seed (⟨F⟩ in ⟨m⟩g / CPU seconds):", "",
+              "| seed_x | " + " | ".join(key for key, _, _ in arms) + " |",
+              "|---|" + "---|" * len(arms)]
+    for x in first:
+        cells = []
+        for _, _, runs in arms:
+            y = next((r for r in runs if r["seed"] == x["seed"]), None)
+            cells.append("%.2f / %.0f" % (y["mean"], y["cpu"]) if y else "–")
+        lines.append("| %.1f | %s |" % (x["seed"], " | ".join(cells)))
+    lines += ["", "Differences of ⟨F⟩ (95 % intervals; paired: the same seed and sample in "
+              "both arms, which start from the same state and decorrelate later):", ""]
+    comparisons = [("C", "A", "the whole policy change (what the default costs)")]
+    if "B" in by:
+        comparisons += [("B", "A", "the soil's δt alone (2.7× larger)"),
+                        ("C", "B", "sub-stepping the root at the same δt")]
+    for b, a, what in comparisons:
+        d, hd = welch_ci95([x["mean"] for x in by[a]], [x["mean"] for x in by[b]])
+        pd, hp, n = paired_ci95(by[a], by[b])
+        lines.append("- %s − %s, %s: %.2f ± %.2f ⟨m⟩g (Welch), %.2f ± %.2f ⟨m⟩g (paired, %d "
+                     "seeds); relative to ⟨F⟩(%s) = %.2f: %+.0f %%." % (
+                         b, a, what, d, hd, pd, hp, n, a,
+                         np.mean([x["mean"] for x in by[a]]),
+                         100 * d / np.mean([x["mean"] for x in by[a]])))
+    cpu_a = float(np.median([x["cpu"] for x in by["A"]]))
+    cpu_c = float(np.median([x["cpu"] for x in by["C"]]))
+    lines += ["", "- **Speed-up in the sweep.** Median CPU seconds per run %.0f (A) → %.0f (C): "
+              "%.2f× (the runs ran two at a time next to other work; CPU seconds of the growth "
+              "loop's thread)." % (cpu_a, cpu_c, cpu_a / cpu_c)]
     if pairs:
         ratios = [a / b for a, b in pairs]
         lines.append(
             "- **Speed-up side by side.** %d alternating pairs of the default scene at seed "
-            "0.5 grown %.0f mm deep, one process at a time: CPU-second ratio median %.2f× "
+            "0.5 grown %.0f mm deep, one process at a time: CPU-second ratio A/C median %.2f× "
             "(%s)." % (len(pairs), 1e3 * depth, float(np.median(ratios)),
                        ", ".join("%.2f" % q for q in ratios)))
-    lines += ["", "![<F> and CPU time per seed for both schemes](%s)" % rel, ""]
+    lines += ["", "![<F> and CPU time per seed for each arm](%s)" % rel, ""]
     with open(path, "w") as f:
         f.write("\n".join(lines))
     print("[time_policy_doc] wrote %s and %s" % (path, fig_path), file=sys.stderr)
@@ -241,15 +271,16 @@ def main():
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--depth", type=float, default=0.005, help="timing runs' depth [m]")
     ap.add_argument("--no-timing", action="store_true")
+    ap.add_argument("--same-dt", help="sweep of config/study/time_policy_dt.yaml (arm B)")
     a = ap.parse_args()
     if not os.path.isdir(os.path.join(a.sweep_dir, "runs")):
         sys.exit("[time_policy_doc] error: %s has no runs/ (run the sweep first)" % a.sweep_dir)
     if a.reps < 1 or not (0 < a.depth <= 0.03):
         sys.exit("[time_policy_doc] error: --reps must be >= 1 and --depth in (0, 0.03] m")
-    data = load(a.sweep_dir)
+    arms = load(a.sweep_dir, a.same_dt)
     pairs = [] if a.no_timing else timing(a.reps, a.depth)
-    figure(data, a.figure)
-    write_doc(a.doc, a.figure, a.sweep_dir, data, pairs, a.depth)
+    figure(arms, a.figure)
+    write_doc(a.doc, a.figure, a.sweep_dir, a.same_dt, arms, pairs, a.depth)
 
 
 if __name__ == "__main__":
