@@ -228,7 +228,9 @@ def main(argv):
             kind = "grow"
         p.update(rows=rows, chosen=chosen, why=why, kind=kind, data=data)
         p["sentence"] = ar.sentence(k, rows, chosen, why, kind)
-        p["figure"] = ar.pareto_figure(k, rows, chosen, os.path.join(figdir, "pareto_%s.png" % k.short), kind)
+        kept = next((r for r in rows if r["default"]), None) if k.keep else None
+        p["figure"] = ar.pareto_figure(k, rows, kept or chosen,
+                                       os.path.join(figdir, "pareto_%s.png" % k.short), kind)
         print("[accuracy] " + p["sentence"], flush=True)
 
     wall = time.monotonic() - t_start

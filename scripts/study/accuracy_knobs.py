@@ -23,7 +23,7 @@ QUICK_LEVELS = 3  # --quick: the finest level, the default, and the coarsest
 
 class Knob:
     def __init__(self, name, kind, levels, finest, quick, what, default=None, unit="",
-                 note=""):
+                 note="", keep=""):
         self.name = name          # the scene key (a prep/sample knob: its key in the sample scene)
         self.kind = kind          # set | sample | prep
         self.levels = list(levels)
@@ -33,6 +33,7 @@ class Knob:
         self.default = default    # None: from the probe run's effective scene
         self.unit = unit
         self.note = note
+        self.keep = keep          # why the default stays even where the map allows a cheaper level
 
     @property
     def short(self):
@@ -75,7 +76,9 @@ KNOBS = [
          note="each level is its own sample (prepared with that K_n), so its packing differs too"),
     Knob("settle.speed_ratio", "prep", [1e-5, 3e-5, 1e-4, 1e-3, 1e-2], 1e-5, [1e-5, 1e-4, 1e-2],
          "equilibrium criterion of sample preparation: mean speed < ratio √(g⟨d⟩), held "
-         "settle.hold_tg", default=None),
+         "settle.hold_tg", default=None,
+         keep="Φ and Z do not see the motion a looser criterion leaves in the sample, which a "
+              "root planted in it meets (at 1e-2 the disks still move at 1 % of √(g⟨d⟩))"),
 ]
 
 BY_NAME = {k.name: k for k in KNOBS}

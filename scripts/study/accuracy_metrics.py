@@ -107,12 +107,21 @@ def pdf_error(fit, ref_fit, name):
     return {"diff": v - rv, "ci": ci, "significant": bool(abs(v - rv) > ci)}
 
 
-def choose(levels, error_key="F"):
+RESOLVE = 0.10  # a level may replace the default only where the CI resolves 10 % of ⟨F⟩
+
+
+def choose(levels, error_key="F", resolve=RESOLVE):
     """The cheapest level whose error is within its CI (not significant); the reference (error 0
-    by definition) always qualifies. levels: list of dicts with 'value', 'cost' (median s/run,
-    None when no run finished), 'reference' (bool) and errors[error_key] (a difference() dict).
-    Returns (level dict or None, why) where why is 'within' or 'reference-only' or 'none'."""
-    ok = []
+    by definition) always qualifies. A level other than the default qualifies only when that CI
+    is at most `resolve` times the reference's mean (None: no such limit), so that an ensemble
+    too small to tell does not move a default. levels: list of dicts with 'value', 'cost'
+    (median s/run, None when no run finished), 'reference' and 'default' (bools), 'values'
+    ({'mean': (m, ci)}) and errors[error_key] (a difference() dict).
+    Returns (level dict or None, why) where why is 'within', 'reference-only', 'unresolved'
+    (a cheaper level was within a CI too wide to resolve, so the default is kept) or 'none'."""
+    ref = next((lv for lv in levels if lv.get("reference")), None)
+    ref_mean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
+    ok, unresolved = [], []
     for lv in levels:
         if lv.get("cost") is None:
             continue
@@ -120,11 +129,16 @@ def choose(levels, error_key="F"):
             ok.append(lv)
             continue
         e = lv.get("errors", {}).get(error_key)
-        if e and e.get("significant") is False:
-            ok.append(lv)
+        if not (e and e.get("significant") is False):
+            continue
+        wide = (resolve is not None and ref_mean and e.get("ci") is not None
+                and abs(e["ci"]) > resolve * abs(ref_mean))
+        (unresolved if wide and not lv.get("default") else ok).append(lv)
     if not ok:
         return None, "none"
     best = min(ok, key=lambda lv: lv["cost"])
+    if any(lv["cost"] < best["cost"] for lv in unresolved):
+        return best, "unresolved"
     return best, ("reference-only" if len(ok) == 1 and best.get("reference") else "within")
 
 

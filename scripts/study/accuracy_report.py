@@ -87,6 +87,11 @@ def prep_table(knob, rows):
     return lines
 
 
+def am_resolve():
+    from study import accuracy_metrics
+    return accuracy_metrics.RESOLVE
+
+
 def sentence(knob, rows, chosen, why, kind="grow"):
     """The default and the reason, from the numbers."""
     what = "⟨F⟩ error" if kind == "grow" else "Φ and Z errors"
@@ -110,6 +115,15 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                           for r in bad) or "none finished"
         return ("%s: default %s (the finest level): every cheaper level that finished has a "
                 "significant %s (%s)." % (name, cv, what, worst))
+    if why == "unresolved":
+        cheaper = [r for r in rows if r["cost"] is not None and r["cost"] < chosen["cost"]
+                   and not r["reference"]]
+        txt = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
+                        for r in cheaper)
+        return ("%s: default %s kept (%s, %s): the cheaper levels' %s (%s) are within 95 %% CIs "
+                "wider than %.0f %% of the finest level's ⟨F⟩, so these runs cannot tell whether "
+                "they are as accurate; a larger ensemble (the full map) decides." % (
+                    name, cv, etxt, cost, what, txt, 100 * am_resolve()))
     reason = "the cheapest level whose %s %s within the 95 %% CI of the ensemble difference" % (
         what, "is" if kind == "grow" else "are")
     res = ""
@@ -120,6 +134,9 @@ def sentence(knob, rows, chosen, why, kind="grow"):
             (e.get("n") or (0,))[0], ci, 100 * ci / abs(rmean))
     if dflt is chosen:
         return "%s: default %s kept: it is %s (%s, %s)%s." % (name, cv, reason, etxt, cost, res)
+    if knob.keep and dflt is not None:
+        return "%s: default %s kept, although %s is %s (%s, %s): %s." % (
+            name, level_text(knob, dflt["value"]), cv, reason, etxt, cost, knob.keep)
     dtxt = "–"
     if dflt is not None:
         de = dflt["errors"][key]

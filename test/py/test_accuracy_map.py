@@ -111,6 +111,23 @@ class DefaultRule(unittest.TestCase):
         self.assertEqual(best["value"], 50)
         self.assertIn("default 50 kept", ar.sentence(ak.BY_NAME["root.tau_over_tg"], rows, best, why))
 
+    def test_a_ci_too_wide_to_resolve_keeps_the_default(self):
+        # <F> of the finest level 10 <m>g: a CI of 3 <m>g (30 %) cannot move the default,
+        # one of 0.5 <m>g (5 %) can.
+        wide = [level(0.025, 40.0, reference=True), level(0.1, 10.0, 0.2, 0.5, default=True),
+                level(0.3, 3.0, 0.5, 3.0)]
+        narrow = [level(0.025, 40.0, reference=True), level(0.1, 10.0, 0.2, 0.5, default=True),
+                  level(0.3, 3.0, 0.1, 0.5)]
+        for rows in (wide, narrow):
+            rows[0]["values"] = {"mean": (10.0, 1.0)}
+        best, why = am.choose(wide)
+        self.assertEqual((best["value"], why), (0.1, "unresolved"))
+        text = ar.sentence(ak.BY_NAME["time.safety"], wide, best, why)
+        self.assertIn("default 0.1 kept", text)
+        self.assertIn("wider than 10 % of the finest level", text)
+        best, why = am.choose(narrow)
+        self.assertEqual((best["value"], why), (0.3, "within"))
+
     def test_only_reference_and_unfinished(self):
         rows = [level(1, 40.0, reference=True), level(10, 10.0, 3.0, 0.5, default=True),
                 level(100, None, 0.0, 0.5)]  # no run of 100 finished: not a candidate
