@@ -248,9 +248,11 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
     versions = sorted({r.get("code_version") for r in runs if r.get("code_version")})
     today = datetime.date.today().isoformat()
     L = ["# Accuracy against cost: the map of the numerical knobs", "",
-         "Made by `scripts/rhizodem accuracy%s` on %s (%s, %d cores; runs %d at a time, engine %s) in "
-         "%.0f s of wall time. Every number, figure and default below is computed by the script "
-         "(`scripts/accuracy.py`, `scripts/study/accuracy_*.py`) from these runs." % (
+         "Made by `scripts/rhizodem accuracy%s` on %s (%s, %d cores; runs %d at a time, engine %s); "
+         "this invocation took %.0f s of wall time, reusing the runs already done in its output "
+         "directory (the runs' own CPU time is below). Every number, figure and default below is "
+         "computed by the script (`scripts/accuracy.py`, `scripts/study/accuracy_*.py`) from these "
+         "runs." % (
              " --quick" if mode == "quick" else "", today, cpu_model(), os.cpu_count() or 0, a.jobs, engine, wall),
          "",
          "## How big the runs were", "",
