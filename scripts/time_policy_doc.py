@@ -87,7 +87,8 @@ def load_runs(sweep_dir):
             "seed": r.value("root.seed_x"), "mean": float(f.mean()), "std": float(f.std(ddof=1)),
             "cpu": s["cpu_seconds"], "wall": s["wall_seconds"], "steps": s["steps"],
             "dt": s["dt"], "substeps": s["substeps"],
-            "contact_substeps": s.get("contact_substeps", 1), "depth": s["depth"]})
+            "contact_substeps": s.get("contact_substeps", 1), "depth": s["depth"],
+            "contact_bound": s.get("contact_substep_bound")})
     return sorted(out, key=lambda d: d["seed"])
 
 
@@ -245,6 +246,9 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth):
                          b, a, what, d, hd, pd, hp, n, a,
                          np.mean([x["mean"] for x in by[a]]),
                          100 * d / np.mean([x["mean"] for x in by[a]])))
+    lines += ["", "**The default, by the rule** (the sub-stepped scheme C stays the default unless "
+              "its ⟨F⟩ differs from A's with significance, paired by seed; then B, if B does not): "
+              + decision(by)]
     cpu_a = float(np.median([x["cpu"] for x in by["A"]]))
     cpu_c = float(np.median([x["cpu"] for x in by["C"]]))
     lines += ["", "- **Speed-up in the sweep.** Median CPU seconds per run %.0f (A) → %.0f (C): "
@@ -261,6 +265,39 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth):
     with open(path, "w") as f:
         f.write("\n".join(lines))
     print("[time_policy_doc] wrote %s and %s" % (path, fig_path), file=sys.stderr)
+
+
+def contact_fraction(runs):
+    """The root contacts' step as a fraction of their bound: δt/contact_substeps/bound."""
+    r = runs[0]
+    if not r.get("contact_bound"):
+        return float("nan")
+    return r["dt"] / r["contact_substeps"] / r["contact_bound"]
+
+
+def decision(by):
+    """The sentence choosing the default scheme from the paired differences."""
+    dc, hc, _ = paired_ci95(by["A"], by["C"])
+    cpu = {k: float(np.median([x["cpu"] for x in v])) for k, v in by.items()}
+    c_ok = abs(dc) <= hc
+    text = ("C − A = %.2f ± %.2f ⟨m⟩g is %s" % (dc, hc, "not significant" if c_ok else "significant"))
+    if "B" in by:
+        db, hb, _ = paired_ci95(by["A"], by["B"])
+        b_ok = abs(db) <= hb
+        text += ", B − A = %.2f ± %.2f ⟨m⟩g %s" % (db, hb, "is not" if b_ok else "is")
+        if not c_ok and b_ok:
+            return (text + ": the default should be B (the root on the soil's step at the soil's "
+                    "δt, %.0f CPU s per run against A's %.0f)." % (cpu["B"], cpu["A"]))
+        tail = ("; B costs the same (%.0f CPU s per run) but runs the root contacts at %.2f × "
+                "their bound, C at %.2f ×, the fraction every other force has" % (
+                    cpu["B"], contact_fraction(by["B"]), contact_fraction(by["C"])))
+    else:
+        tail = ""
+    if c_ok:
+        return (text + ": C (time.root_respa 1) is the default, at %.2f× less CPU time than A%s."
+                % (cpu["A"] / cpu["C"], tail))
+    return (text + ": neither arm matches A within these ensembles; C stays the default and the "
+            "difference is its accuracy cost%s." % tail)
 
 
 def main():
