@@ -8,8 +8,9 @@ root) — one effect added (cohesion f_c = 2 <m>g, root self-contact, root gravi
 away (damping, friction) — `rhizodem_cli bench-run --sample config/samples/reference.sample
 --root config/grow_default.yaml --effects ...` plants the default root in the reference
 sample's 1500 disks under that effect set, grows it M m deep (untimed), then times S
-steps. The variants alternate within each of R reps; the report gives the median ns per
-particle-step of each, its ratio to the default set's, and the root stage's share.
+steps. The variants alternate within each of R reps; the report gives the median CPU ns per
+particle-step of each (the timed loop's thread CPU time), its ratio to the default set's,
+and the root stage's share.
 The soil kernels and the root's contact kernels are compiled per effect combination
 (src/core/force_kernels.cpp, src/core/root_coupling.cpp), so an effect that is off is not
 in the code that runs: the default set with root self-contact and root gravity off costs
@@ -77,18 +78,18 @@ def main():
         for name, effects in VARIANTS:
             r = run(a.cli, effects, a.steps, a.depth)
             results[name].append(r)
-            print("[root_effects] rep %d/%d %-20s %.1f ns/particle-step (root stage %.0f %%)" % (
-                k + 1, a.reps, name, r["ns_per_particle_step"], 100 * r["root_s"] / r["seconds"]),
-                file=sys.stderr)
-    base = statistics.median(r["ns_per_particle_step"] for r in results["default"])
+            print("[root_effects] rep %d/%d %-20s %.1f CPU ns/particle-step (root stage %.0f %%)" % (
+                k + 1, a.reps, name, r["cpu_ns_per_particle_step"],
+                100 * r["root_s"] / r["seconds"]), file=sys.stderr)
+    base = statistics.median(r["cpu_ns_per_particle_step"] for r in results["default"])
     lines = [
-        "| effect set | ns / particle-step (median of %d) | ratio to default | root stage share | "
+        "| effect set | CPU ns / particle-step (median of %d) | ratio to default | root stage share | "
         "root contacts | sub-steps |" % a.reps,
         "|---|---|---|---|---|---|",
     ]
     for name, effects in VARIANTS:
         rs = results[name]
-        ns = statistics.median(r["ns_per_particle_step"] for r in rs)
+        ns = statistics.median(r["cpu_ns_per_particle_step"] for r in rs)
         share = statistics.median(r["root_s"] / r["seconds"] for r in rs)
         lines.append("| %s (%s) | %.1f | %.3f | %.0f %% | %d | %d |" % (
             name, "+".join(effects), ns, ns / base, 100 * share, rs[-1]["root_contacts"],
@@ -97,7 +98,7 @@ def main():
         "Effect costs on the default root run: `bench/root_effects.py --reps %d --steps %d "
         "--depth %g` on %s, %s. Each run: the reference sample's %d disks, the default root "
         "grown %.0f mm deep under the effect set (untimed), then %d timed steps of δt = %.3g s; "
-        "the variants alternate within each rep." % (
+        "the variants alternate within each rep; the time is the timed loop's thread CPU time, so that other work on the machine does not count; the root stage share is of the wall time of the stages." % (
             a.reps, a.steps, a.depth, cpu_model(), datetime.date.today().isoformat(),
             results["default"][0]["n"], 1e3 * a.depth, a.steps, results["default"][0]["dt"]),
         "",

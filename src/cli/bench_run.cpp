@@ -11,6 +11,7 @@
 #include "progress.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/sedimentation.h"
+#include "rhizodem/io/cpu_time.h"
 #include "rhizodem/io/sample_file.h"
 #include "rhizodem/io/scene_yaml.h"
 
@@ -133,7 +134,9 @@ int benchRun(const Args& args) {
   const StageTimes before = sim->stageTimes();
   const auto builds0 = sim->neighbors().builds;
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   for (long k = 0; k < steps; ++k) sim->step();
+  const double cpu = threadCpuSeconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const StageTimes& st = sim->stageTimes();
   const double n = static_cast<double>(sim->particles().size());
@@ -142,14 +145,16 @@ int benchRun(const Args& args) {
       "\"ns_per_particle_step\": %.3f, \"integrate_s\": %.6f, \"neighbors_s\": %.6f, "
       "\"forces_s\": %.6f, \"contacts\": %lld, \"neighbor_builds\": %lld, "
       "\"effects\": \"%s\", \"root_elements\": %d, \"root_contacts\": %lld, "
-      "\"substeps\": %d, \"root_s\": %.6f}\n",
+      "\"substeps\": %d, \"root_s\": %.6f, \"cpu_seconds\": %.6f, "
+      "\"cpu_ns_per_particle_step\": %.3f}\n",
       n, steps, sim->dt(), wall, wall / (steps * n) * 1e9, st.integrate - before.integrate,
       st.neighbors - before.neighbors, st.forces - before.forces,
       static_cast<long long>(sim->lastForceStats().pair_contacts),
       static_cast<long long>(sim->neighbors().builds - builds0),
       sim->scene().effects.describe().c_str(), sim->hasRoot() ? sim->root().elements() : 0,
       static_cast<long long>(sim->hasRoot() ? sim->lastRootStats().particle_contacts : 0),
-      sim->hasRoot() ? sim->rootSubsteps() : 0, st.root - before.root);
+      sim->hasRoot() ? sim->rootSubsteps() : 0, st.root - before.root, cpu,
+      cpu / (steps * n) * 1e9);
   return 0;
 }
 
