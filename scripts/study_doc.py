@@ -118,14 +118,24 @@ def analyze(name, sweep_dir):
         return json.load(f), os.path.relpath(report, os.path.join(REPO, "docs")), figs
 
 
+def engine_of(sweep_dir):
+    """How the sweep ran, from what its engine left in the directory."""
+    if os.path.isdir(os.path.join(sweep_dir, "slurm")):
+        return "through a Slurm job array (the one-node cluster of `scripts/rhizodem cluster up`)"
+    if os.path.isfile(os.path.join(sweep_dir, "parallel.joblog")):
+        return "through GNU parallel"
+    return "by the local pool"
+
+
 def size_lines(name, sweep_dir, facts):
     spec = os.path.join(sweep_dir, "sweep.yaml")
     with open(spec) as f:
         spec_name = (yaml.safe_load(f) or {}).get("sweep", "?")
     kinds = ", ".join("%d %s" % (n, k) for k, n in sorted(facts["kinds"].items()))
-    return ["- sweep `%s` (`config/study/%s.yaml`), run into `%s`: %d runs (%s); %d done, %d failed, "
-            "%d missing" % (spec_name, spec_name, os.path.relpath(sweep_dir, REPO), sum(facts["kinds"].values()),
-                            kinds, facts["done"], facts["failed"], facts["missing"]),
+    return ["- sweep `%s` (`config/study/%s.yaml`), run into `%s` %s: %d runs (%s); %d done, %d failed, "
+            "%d missing" % (spec_name, spec_name, os.path.relpath(sweep_dir, REPO), engine_of(sweep_dir),
+                            sum(facts["kinds"].values()), kinds, facts["done"], facts["failed"],
+                            facts["missing"]),
             "- samples: %s; depth %s mm; seed positions x/width = %s; K_b = %s N m" % (
                 ", ".join(facts["samples"]), nums({1e3 * d for d in facts["depths"]}), nums(facts["seeds"]),
                 nums(facts["kbs"])),
@@ -168,18 +178,32 @@ def collapse_lines(res):
     return out + ["- left out: " + x for x in col.get("left_out", [])]
 
 
+def step_of(sweep_dir, run_id):
+    """(δt, joint sub-steps, root-contact sub-steps) of a run, from its summary.yaml."""
+    try:
+        with open(os.path.join(sweep_dir, "runs", run_id, "summary.yaml")) as f:
+            v = runs_io.summary_values(f.read())
+    except OSError:
+        return None
+    return (v.get("dt"), v.get("substeps"), v.get("contact_substeps", 1.0))
+
+
 def shared_runs(results):
-    """Runs that two sweeps both made (same kind, sample file and overrides): how many, and
-    whether their statistics agree to the bit (runs are deterministic, whatever the engine)."""
+    """Runs that two sweeps both made (same kind, sample file and overrides): how many, how many
+    of them ran with the same time steps (δt and sub-steps), and how many of those agree to the
+    bit (runs are deterministic, whatever the engine)."""
     seen, pairs = {}, []
     for name, res in results:
         for r in res["runs"]:
             key = (r["kind"], r["sample"], tuple(sorted(r["overrides"].items())))
+            r = dict(r, step=step_of(res["dir"], r["run_id"]))
             if key in seen and seen[key][0] != name:
                 pairs.append((seen[key][1], r))
             seen.setdefault(key, (name, r))
-    same = sum(all(a[k] == b[k] for k in ("records", "mean_mg", "std_mg", "max_mg")) for a, b in pairs)
-    return len(pairs), same
+    comparable = [(a, b) for a, b in pairs if a["step"] is not None and a["step"] == b["step"]]
+    same = sum(all(a[k] == b[k] for k in ("records", "mean_mg", "std_mg", "max_mg"))
+               for a, b in comparable)
+    return len(pairs), len(comparable), same
 
 
 def full_estimate(spec, out_dir):
@@ -233,12 +257,16 @@ def main():
             rel = os.path.relpath(png, os.path.dirname(a.doc))
             out.append("![%s](%s)" % (os.path.basename(png), rel))
         out.append("")
-    n, same = shared_runs(done)
+    n, comparable, same = shared_runs(done)
     if n:
         out += ["## Determinism across sweeps and engines", "",
                 "%d runs were made by two of the sweeps above (the same sample and overrides, run by different "
-                "engines and builds); %d of them gave the same ⟨F⟩, std, max and record count to the last bit."
-                % (n, same), ""]
+                "engines and builds); %d of them ran with the same time steps (δt and sub-steps), and %d of "
+                "those gave the same ⟨F⟩, std, max and record count to the last bit.%s"
+                % (n, comparable, same,
+                   "" if comparable == n else " The other %d were made under another time-step policy "
+                   "(docs/TIME_POLICY.md), so they are other samples of the same chaotic process, not "
+                   "the same run." % (n - comparable)), ""]
     if a.full_spec:
         out += ["## For a cluster", "", "`scripts/rhizodem sweep %s -o %s --dry-run` here (steps/s from a short "
                 "timing run per sample and kind):" % (os.path.relpath(a.full_spec, REPO),

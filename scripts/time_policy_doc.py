@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """docs/TIME_POLICY.md: what the sub-stepped root (time.root_respa) gains and costs.
 
-usage: time_policy_doc.py SWEEP_DIR [--same-dt DIR] [--doc FILE] [--figure PNG] [--reps R]
-                          [--depth M] [--no-timing]
+usage: time_policy_doc.py SWEEP_DIR [--same-dt DIR] [--kb OLD NEW] [--doc FILE] [--figure PNG]
+                          [--reps R] [--depth M] [--no-timing]
 
 SWEEP_DIR is the output of `scripts/rhizodem sweep config/study/time_policy.yaml`: the
 default run with time.root_respa 0 (arm A) and 1 (arm C) at 5 seed positions each; --same-dt
@@ -16,6 +16,7 @@ the sweep and this script to refresh the page.
 """
 import argparse
 import datetime
+import json
 import os
 import platform
 import subprocess
@@ -83,7 +84,8 @@ def load_runs(sweep_dir):
         s = summary_of(r.dir)
         f = np.asarray(runs_io.load_series(r).force_mg, dtype=float)
         out.append({
-            "scheme": int(s.get("root_respa", r.value("time.root_respa"))),
+            # A build before the policy had no key and no sub-stepped root: 0.
+            "scheme": int(s.get("root_respa", r.value("time.root_respa") or 0)),
             "seed": r.value("root.seed_x"), "mean": float(f.mean()), "std": float(f.std(ddof=1)),
             "cpu": s["cpu_seconds"], "wall": s["wall_seconds"], "steps": s["steps"],
             "dt": s["dt"], "substeps": s["substeps"],
@@ -166,7 +168,7 @@ def figure(arms, path):
     plt.close(fig)
 
 
-def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth):
+def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth, kb_dirs=None):
     rel = os.path.relpath(fig_path, os.path.dirname(path))
     by = {key: runs for key, _, runs in arms}
     first = arms[0][2]
@@ -261,10 +263,57 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth):
             "0.5 grown %.0f mm deep, one process at a time: CPU-second ratio A/C median %.2f× "
             "(%s)." % (len(pairs), 1e3 * depth, float(np.median(ratios)),
                        ", ".join("%.2f" % q for q in ratios)))
-    lines += ["", "![<F> and CPU time per seed for each arm](%s)" % rel, ""]
+    lines += ["", "![<F> and CPU time per seed for each arm](%s)" % rel]
+    if kb_dirs:
+        lines += kb_comparison(*kb_dirs)
+    lines.append("")
     with open(path, "w") as f:
         f.write("\n".join(lines))
     print("[time_policy_doc] wrote %s and %s" % (path, fig_path), file=sys.stderr)
+
+
+def kb_comparison(old_dir, new_dir):
+    """Lines comparing the <F>(K_b) points and fits of two analysed sweeps of the same spec
+    (results.json of `scripts/rhizodem analyze`), one per time-step scheme."""
+    res = []
+    for d in (old_dir, new_dir):
+        path = os.path.join(d, "results.json")
+        try:
+            with open(path) as f:
+                res.append(json.load(f)["kb"][0])
+        except (OSError, ValueError, KeyError, IndexError) as e:
+            sys.exit("[time_policy_doc] error: %s: no <F>(K_b) curve (%s); run "
+                     "`scripts/rhizodem analyze %s` first" % (path, e, d))
+    old, new = res
+    schemes = []
+    for d in (old_dir, new_dir):
+        runs = load_runs(d)
+        schemes.append("time.root_respa %d, δt %.3g s" % (runs[0]["scheme"], runs[0]["dt"]))
+    lines = [
+        "", "## On the study's ⟨F⟩(K_b) curve", "",
+        "Experiment 2 of docs/STUDY.md (`config/study/kb_s086.yaml`: s = 0.86, 6 K_b × 5 seeds "
+        "and 5 penetrometer runs, 15 mm deep) run under each scheme: `%s` (%s) and `%s` (%s), "
+        "both analysed by `scripts/rhizodem analyze`. ± is the std over seeds / √n for the points "
+        "and the fit's 1σ for the parameters." % (
+            os.path.relpath(old_dir, REPO), schemes[0], os.path.relpath(new_dir, REPO), schemes[1]),
+        "", "| K_b [N m] | ⟨F⟩, root on the soil's step | ⟨F⟩, sub-stepped | difference |",
+        "|---|---|---|---|"]
+    by_kb = {p["kb"]: p for p in old["points"]}
+    for q in new["points"]:
+        p = by_kb.get(q["kb"])
+        if not p:
+            continue
+        e1, e2 = p["std_mg"] / np.sqrt(p["n"]), q["std_mg"] / np.sqrt(q["n"])
+        lines.append("| %g | %.2f ± %.2f | %.2f ± %.2f | %+.2f ± %.2f |" % (
+            q["kb"], p["mean_mg"], e1, q["mean_mg"], e2, q["mean_mg"] - p["mean_mg"],
+            np.hypot(e1, e2)))
+    lines += ["", "| | F0 | H (fit) | a′ [1/(N m)] | H (penetrometer) |", "|---|---|---|---|---|"]
+    for name, c in (("root on the soil's step", old), ("sub-stepped", new)):
+        f, h = c["fit"], c["H_measured"]
+        lines.append("| %s | %.2f ± %.2f | %.2f ± %.2f | %.2f ± %.2f | %.2f ± %.2f |" % (
+            name, f["F0"], f["F0_err"], f["H"], f["H_err"], f["a_prime"], f["a_prime_err"],
+            h["H_mg"], h["H_std_mg"] / np.sqrt(h["n"])))
+    return lines
 
 
 def contact_fraction(runs):
@@ -309,6 +358,9 @@ def main():
     ap.add_argument("--depth", type=float, default=0.005, help="timing runs' depth [m]")
     ap.add_argument("--no-timing", action="store_true")
     ap.add_argument("--same-dt", help="sweep of config/study/time_policy_dt.yaml (arm B)")
+    ap.add_argument("--kb", nargs=2, metavar=("OLD", "NEW"),
+                    help="two analysed sweeps of config/study/kb_s086.yaml, with time.root_respa "
+                         "0 and 1: their <F>(K_b) points and fits side by side")
     a = ap.parse_args()
     if not os.path.isdir(os.path.join(a.sweep_dir, "runs")):
         sys.exit("[time_policy_doc] error: %s has no runs/ (run the sweep first)" % a.sweep_dir)
@@ -317,7 +369,7 @@ def main():
     arms = load(a.sweep_dir, a.same_dt)
     pairs = [] if a.no_timing else timing(a.reps, a.depth)
     figure(arms, a.figure)
-    write_doc(a.doc, a.figure, a.sweep_dir, a.same_dt, arms, pairs, a.depth)
+    write_doc(a.doc, a.figure, a.sweep_dir, a.same_dt, arms, pairs, a.depth, a.kb)
 
 
 if __name__ == "__main__":
