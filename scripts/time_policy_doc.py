@@ -212,7 +212,7 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth, kb_dir
         "grown %.0f mm deep) at the seed positions %s, for each arm. ⟨F⟩ and std are in ⟨m⟩g, "
         "over the records with the tip below the surface; ± are 95 %% confidence intervals of "
         "the ensemble mean over seeds (Student's t)."
-        % (1e3 * first[0]["depth"], ", ".join("%.1f" % x["seed"] for x in first)),
+        % (1e3 * first[0]["depth"], ", ".join("%g" % x["seed"] for x in first)),
         "",
         "| arm | scheme | δt [s] | root-contact sub-steps | joint sub-steps | steps per run | "
         "⟨F⟩ | std | median CPU s per run |",
@@ -233,7 +233,7 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth, kb_dir
         for _, _, runs in arms:
             y = next((r for r in runs if r["seed"] == x["seed"]), None)
             cells.append("%.2f / %.0f" % (y["mean"], y["cpu"]) if y else "–")
-        lines.append("| %.1f | %s |" % (x["seed"], " | ".join(cells)))
+        lines.append("| %g | %s |" % (x["seed"], " | ".join(cells)))
     lines += ["", "Differences of ⟨F⟩ (95 % intervals; paired: the same seed and sample in "
               "both arms, which start from the same state and decorrelate later):", ""]
     comparisons = [("C", "A", "the whole policy change (what the default costs)")]
