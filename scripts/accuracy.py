@@ -27,6 +27,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import accuracy_knobs as ak  # noqa: E402
+from study import machine  # noqa: E402
 from study import accuracy_metrics as am  # noqa: E402
 from study import accuracy_report as ar  # noqa: E402
 from study import accuracy_runs as arun  # noqa: E402
@@ -75,17 +76,6 @@ def parse_args(argv):
 def usage_error(msg):
     print("accuracy: error: %s" % msg, file=sys.stderr)
     return 2
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return "unknown"
 
 
 def absrepo(p):
@@ -253,7 +243,7 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "directory (the runs' own CPU time is below). Every number, figure and default below is "
          "computed by the script (`scripts/accuracy.py`, `scripts/study/accuracy_*.py`) from these "
          "runs." % (
-             " --quick" if mode == "quick" else "", today, cpu_model(), os.cpu_count() or 0, a.jobs, engine, wall),
+             " --quick" if mode == "quick" else "", today, machine.cpu_model(), os.cpu_count() or 0, a.jobs, engine, wall),
          "",
          "## How big the runs were", "",
          "- mode: %s; sample `%s` (%s disks); grown %.3g mm deep (`root.max_depth`) with the scene "
@@ -315,7 +305,7 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
         L += ["", "![Pareto %s](%s)" % (k.name, ar.relpath(p["figure"], report)), "", p["sentence"]]
     with open(report, "w") as f:
         f.write("\n".join(L) + "\n")
-    res = {"mode": mode, "date": today, "cpu": cpu_model(), "wall_seconds": wall, "config": {
+    res = {"mode": mode, "date": today, "cpu": machine.cpu_model(), "wall_seconds": wall, "config": {
         k: v for k, v in cfg.items() if k != "cli"}, "knobs": []}
     for p in plans:
         item = {"knob": p["knob"].name, "kind": p["knob"].kind}

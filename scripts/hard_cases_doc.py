@@ -15,13 +15,15 @@ failed (the page is written anyway and says so).
 import argparse
 import datetime
 import os
-import platform
 import re
 import subprocess
 import sys
 import tempfile
 import time
 import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study import machine  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
@@ -130,17 +132,6 @@ def run_binary(path):
     return cases, results, seconds
 
 
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
-
-
 def build_type(bin_dir):
     cache = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(bin_dir))), "build",
                          "CMakeCache.txt")
@@ -189,7 +180,7 @@ def main():
                "the run's own δt (`sim.dt()`, `sim.stableStep()`), so they hold under a new time-step "
                "policy.\n")
     out.append("Measured %s on %s, build type %s, one core per test binary.\n"
-               % (now, cpu_model(), build_type(args.bin)))
+               % (now, machine.cpu_model(), build_type(args.bin)))
     out.append("| case | what it is | expected | outcome | margin | size | checked by |")
     out.append("|---|---|---|---|---|---|---|")
     for r in rows:

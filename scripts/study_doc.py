@@ -16,7 +16,6 @@ import datetime
 import glob
 import json
 import os
-import platform
 import re
 import subprocess
 import sys
@@ -24,7 +23,7 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import runs_io  # noqa: E402
+from study import machine, runs_io  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TITLES = {
@@ -36,17 +35,6 @@ TITLES = {
 
 def fail(msg):
     sys.exit("study_doc: error: " + msg)
-
-
-def cpu_name():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def read_summary(run_dir):
@@ -237,7 +225,7 @@ def main():
            "x = F/⟨F⟩ is fitted by k x^−α below the mean and k e^{β(1−x)} above it (continuity of slope "
            "at the mean predicts β² = (1−α)(2−α)); ⟨F⟩(K_b) by F0 + (H − F0)(1 − e^{−a′K_b}), H being "
            "the hardness a rigid penetrometer measures; the collapse by ⟨F⟩/H = 1 − (1 − F0/H) "
-           "e^{−a K_b/(H⟨d⟩)}." % (" ".join(a.sweeps), datetime.date.today().isoformat(), cpu_name(),
+           "e^{−a K_b/(H⟨d⟩)}." % (" ".join(a.sweeps), datetime.date.today().isoformat(), machine.cpu_model(),
                                     os.cpu_count()), ""]
     done = []
     for name, d in parts:

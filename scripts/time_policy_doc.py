@@ -18,7 +18,6 @@ import argparse
 import datetime
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
@@ -27,24 +26,13 @@ import numpy as np
 from scipy import stats as sps
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import runs_io  # noqa: E402
+from study import machine, runs_io  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CLI = os.path.join(REPO, ".ws", "devel", "lib", "rhizodem", "rhizodem_cli")
 SCENE = os.path.join(REPO, "config", "grow_default.yaml")
 SAMPLE = os.path.join(REPO, "config", "samples", "reference.sample")
 NAMES = {0: "root on the soil's step (time.root_respa 0)", 1: "root sub-stepped (time.root_respa 1)"}
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def summary_of(run_dir):
@@ -179,7 +167,7 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth, kb_dir
         "",
         "Made by `scripts/time_policy_doc.py %s` from the sweeps `config/study/time_policy.yaml`%s "
         "(%s, `rhizodem_cli` Release build, %s)." % (
-            src, " and `config/study/time_policy_dt.yaml`" if same_dt_dir else "", cpu_model(),
+            src, " and `config/study/time_policy_dt.yaml`" if same_dt_dir else "", machine.cpu_model(),
             datetime.date.today().isoformat()),
         "",
         "## The policy",
