@@ -2,7 +2,7 @@
 """docs/TIME_POLICY.md: what the sub-stepped root (time.root_respa) gains and costs.
 
 usage: time_policy_doc.py SWEEP_DIR [--same-dt DIR] [--kb OLD NEW] [--doc FILE] [--figure PNG]
-                          [--reps R] [--depth M] [--no-timing]
+                          [--reps R] [--depth M] [--no-timing | --reuse-timing]
 
 SWEEP_DIR is the output of `scripts/rhizodem sweep config/study/time_policy.yaml`: the
 default run with time.root_respa 0 (arm A) and 1 (arm C) at 5 seed positions each; --same-dt
@@ -18,6 +18,7 @@ import argparse
 import datetime
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -39,6 +40,23 @@ def summary_of(run_dir):
     path = os.path.join(run_dir, "summary.yaml")
     with open(path) as f:
         return runs_io.summary_values(f.read())
+
+
+def text_value(run_dir, key):
+    """A quoted text value of summary.yaml (e.g. what limits a bound), or '?'."""
+    import yaml
+    try:
+        with open(os.path.join(run_dir, "summary.yaml")) as f:
+            v = (yaml.safe_load(f) or {}).get(key)
+    except (OSError, yaml.YAMLError):
+        v = None
+    return str(v) if v is not None else "?"
+
+
+def meristem_mass(limited_by):
+    """'… (mass 0.000785398 kg)' -> '0.785 g'."""
+    m = re.search(r"mass ([0-9.eE+-]+) kg", limited_by)
+    return "%.3g g" % (1e3 * float(m.group(1))) if m else "?"
 
 
 def ci95(values):
@@ -78,7 +96,9 @@ def load_runs(sweep_dir):
             "cpu": s["cpu_seconds"], "wall": s["wall_seconds"], "steps": s["steps"],
             "dt": s["dt"], "substeps": s["substeps"],
             "contact_substeps": s.get("contact_substeps", 1), "depth": s["depth"],
-            "contact_bound": s.get("contact_substep_bound")})
+            "contact_bound": s.get("contact_substep_bound"), "dt_bound": s.get("dt_bound"),
+            "contact_limit": text_value(r.dir, "contact_substep_limited_by"),
+            "dt_limit": text_value(r.dir, "dt_limited_by")})
     return sorted(out, key=lambda d: d["seed"])
 
 
@@ -180,8 +200,10 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth, kb_dir
         "`substep_limited_by`).",
         "",
         "- `time.root_respa: 0`: the whole soil steps at the δt of the root's contacts. The "
-        "lightest root body (a zero-length meristem, 0.785 g per m of thickness, against "
-        "disks of 12 g and more) makes that δt 2.7× smaller than the soil's own.",
+        "lightest root body (a zero-length meristem, %s per m of thickness) makes that bound "
+        "%.2f× smaller than the soil's own, set by the %s." % (
+            meristem_mass(by["C"][0]["contact_limit"]),
+            by["C"][0]["dt_bound"] / by["C"][0]["contact_bound"], by["C"][0]["dt_limit"]),
         "- `time.root_respa: 1` (the default): impulse RESPA in three levels "
         "(`src/core/simulation_respa.cpp`). The soil's contacts are the slow forces, kicked "
         "with δt into every disk; the root's contacts (disks, walls, itself) and its gravity "
@@ -345,6 +367,8 @@ def main():
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--depth", type=float, default=0.005, help="timing runs' depth [m]")
     ap.add_argument("--no-timing", action="store_true")
+    ap.add_argument("--reuse-timing", action="store_true",
+                    help="the timing pairs of the last run, saved in SWEEP_DIR/timing_pairs.json")
     ap.add_argument("--same-dt", help="sweep of config/study/time_policy_dt.yaml (arm B)")
     ap.add_argument("--kb", nargs=2, metavar=("OLD", "NEW"),
                     help="two analysed sweeps of config/study/kb_s086.yaml, with time.root_respa "
@@ -355,7 +379,20 @@ def main():
     if a.reps < 1 or not (0 < a.depth <= 0.03):
         sys.exit("[time_policy_doc] error: --reps must be >= 1 and --depth in (0, 0.03] m")
     arms = load(a.sweep_dir, a.same_dt)
-    pairs = [] if a.no_timing else timing(a.reps, a.depth)
+    cache = os.path.join(a.sweep_dir, "timing_pairs.json")
+    if a.reuse_timing:
+        try:
+            with open(cache) as f:
+                saved = json.load(f)
+            pairs, a.depth = [tuple(p) for p in saved["pairs"]], saved["depth"]
+        except (OSError, ValueError, KeyError) as e:
+            sys.exit("[time_policy_doc] error: --reuse-timing: cannot read %s (%s)" % (cache, e))
+    elif a.no_timing:
+        pairs = []
+    else:
+        pairs = timing(a.reps, a.depth)
+        with open(cache, "w") as f:
+            json.dump({"pairs": pairs, "depth": a.depth}, f)
     figure(arms, a.figure)
     write_doc(a.doc, a.figure, a.sweep_dir, a.same_dt, arms, pairs, a.depth, a.kb)
 
