@@ -28,6 +28,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import accuracy_knobs as ak  # noqa: E402
 from study import machine  # noqa: E402
+from study.cli_args import positive_int  # noqa: E402
 from study import accuracy_metrics as am  # noqa: E402
 from study import accuracy_report as ar  # noqa: E402
 from study import accuracy_runs as arun  # noqa: E402
@@ -43,16 +44,6 @@ MODES = {
              "tip_window_d": 1.0},
 }
 DEFAULTS_SCENE = "config/reference_sample.yaml"  # every sample-scene key at its default
-
-
-def positive_int(text):
-    try:
-        v = int(text)
-    except ValueError:
-        v = 0
-    if v < 1:
-        raise argparse.ArgumentTypeError("'%s' is not allowed: a whole number >= 1" % text)
-    return v
 
 
 def parse_args(argv):

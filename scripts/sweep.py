@@ -26,17 +26,8 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import engines, estimate, plan as plan_mod, progress, run_one  # noqa: E402
+from study.cli_args import positive_int  # noqa: E402
 from study.spec import Spec, SpecError  # noqa: E402
-
-
-def positive_int(text):
-    try:
-        v = int(text)
-    except ValueError:
-        v = 0
-    if v < 1:
-        raise argparse.ArgumentTypeError("'%s' is not allowed: a whole number >= 1" % text)
-    return v
 
 
 def parse_args(argv):
