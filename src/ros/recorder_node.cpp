@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
 
 #include "rhizodem/ContactForces.h"
 #include "rhizodem/ParticleStates.h"
@@ -23,6 +24,12 @@ namespace fs = std::filesystem;
 
 // The recorded topics, in the order of RunEnd's counts (then the others).
 enum : std::size_t { kCap, kRootState, kParticles, kContacts, kDiagnostics, kRequest, kCommand, kScene };
+
+// Growth requests and commands may be repeated (soil_sim's ~request_retry):
+// the bag keeps the first of each step.
+template <class M>
+constexpr bool kOnePerStep =
+    std::is_same_v<M, RootGrowthRequest> || std::is_same_v<M, RootGrowthCommand>;
 
 template <class M>
 ros::Time stampOf(const M& m, ros::Time fallback) {
@@ -84,6 +91,10 @@ void RecorderNode::record(const std::string& topic, std::size_t index) {
         {
           std::lock_guard<std::mutex> lock(mutex_);
           if (!open_) return;
+          if constexpr (kOnePerStep<M>) {
+            if (m->step == topics_[index].last_step) return;
+            topics_[index].last_step = m->step;
+          }
           const ros::Time t = stampOf(*m, last_stamp_);
           last_stamp_ = std::max(last_stamp_, t);
           bag_.write(topics_[index].name, t, *m);

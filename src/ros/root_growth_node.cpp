@@ -20,13 +20,18 @@ RootOptions readOptions(ros::NodeHandle& pnh) {
 
 RootGrowthNode::RootGrowthNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), options_(readOptions(pnh)), rules_(options_) {
-  command_ = nh_.advertise<RootGrowthCommand>("growth_command", 100);
+  // Latched: a subscriber whose link comes up late still gets the last answer.
+  command_ = nh_.advertise<RootGrowthCommand>("growth_command", 100, true);
   request_sub_ = nh_.subscribe("growth_request", 100, &RootGrowthNode::onRequest, this);
   ROS_INFO("root_growth: K_b %.4g N m/rad, K'_b/K_b %.4g, l_g %.4g m; waiting for soil_sim",
            options_.kb, options_.kb_ratio, options_.element_length);
 }
 
 void RootGrowthNode::onRequest(const RootGrowthRequest::ConstPtr& m) {
+  if (last_ && m->step == last_->step) {  // soil_sim did not get the answer: the same again
+    command_.publish(last_);
+    return;
+  }
   GrowthCommand c;
   try {
     c = rules_.decide(fromMsg(*m));
@@ -35,7 +40,8 @@ void RootGrowthNode::onRequest(const RootGrowthRequest::ConstPtr& m) {
               e.what());
     return;
   }
-  command_.publish(boost::make_shared<RootGrowthCommand>(toMsg(c, m->header.stamp)));
+  last_ = boost::make_shared<RootGrowthCommand>(toMsg(c, m->header.stamp));
+  command_.publish(last_);
   ++answered_;
   if (m->kind == RootGrowthRequest::START)
     ROS_INFO("root_growth: start at step %ld, u_g = %.4g m/s", static_cast<long>(m->step),

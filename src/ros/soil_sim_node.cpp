@@ -54,6 +54,7 @@ SoilSimOptions readOptions(ParamReader& r) {
   o.root_state_interval = interval(r, "root_state_interval", 1000, rec);
   o.clock_interval = interval(r, "clock_interval", 1000, rec);
   o.command_timeout = r.number("command_timeout", 60.0, 0.1, 86400.0, "s (wall clock)");
+  o.request_retry = r.number("request_retry", 1.0, 0.01, 3600.0, "s (wall clock)");
   o.progress_period = r.number("progress_period", 10.0, 0.1, 1e6, "s (wall clock)");
   o.linger = r.number("linger", 30.0, 0.0, 86400.0, "s (wall clock)");
   o.wait_for_recorder = r.flag("wait_for_recorder", true);
@@ -168,11 +169,22 @@ GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
     awaiting_ = r.step;
     command_.reset();
   }
-  request_.publish(boost::make_shared<RootGrowthRequest>(toMsg(r, simTime(r.step, sim_->dt()))));
+  // A subscriber count above zero does not prove that root_growth's own link
+  // is up (the recorder subscribes too), so the request is sent again every
+  // ~request_retry until answered; root_growth answers a repeat from its cache.
+  const auto request = boost::make_shared<RootGrowthRequest>(toMsg(r, simTime(r.step, sim_->dt())));
+  request_.publish(request);
   std::unique_lock<std::mutex> lock(mutex_);
   const double deadline = wallNow() + opt_.command_timeout;
+  double next_retry = wallNow() + opt_.request_retry;
   while (!command_) {
     if (stop_ || !ros::ok()) throw Interrupted{};
+    if (wallNow() > next_retry) {
+      ROS_WARN("soil_sim: no growth command yet for step %ld; sending the request again",
+               static_cast<long>(r.step));
+      request_.publish(request);
+      next_retry = wallNow() + opt_.request_retry;
+    }
     if (wallNow() > deadline) {
       std::ostringstream os;
       os << "no growth command from root_growth on " << command_sub_.getTopic() << " for step "
@@ -183,6 +195,7 @@ GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
     answered_.wait_for(lock, std::chrono::milliseconds(100));
   }
   GrowthCommand c = *command_;
+  answered_step_ = r.step;
   awaiting_ = -1;
   graph_seconds_ += wallNow() - t0;
   return c;
@@ -190,6 +203,7 @@ GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
 
 void SoilSimNode::onCommand(const RootGrowthCommand::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (m->step == answered_step_) return;  // the answer to a repeated request
   if (m->step != awaiting_) {
     ROS_WARN("soil_sim: ignoring a growth command for step %ld (waiting for %ld)",
              static_cast<long>(m->step), static_cast<long>(awaiting_));

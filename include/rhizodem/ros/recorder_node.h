@@ -31,6 +31,7 @@ class RecorderNode {
   struct Topic {
     std::string name;
     std::int64_t received = 0;
+    std::int64_t last_step = -1;  // growth requests and commands: the last step written
   };
   template <class M>
   void record(const std::string& topic, std::size_t index);

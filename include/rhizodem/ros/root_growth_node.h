@@ -8,6 +8,7 @@
 #include <ros/ros.h>
 
 #include "rhizodem/RootCapForce.h"
+#include "rhizodem/RootGrowthCommand.h"
 #include "rhizodem/RootGrowthRequest.h"
 #include "rhizodem/core/growth_rules.h"
 
@@ -27,6 +28,7 @@ class RootGrowthNode {
   ros::Publisher command_;
   ros::Subscriber request_sub_;
   std::int64_t answered_ = 0;
+  RootGrowthCommand::Ptr last_;  // the last answer, re-sent for a repeated request
 };
 
 }  // namespace rhizodem

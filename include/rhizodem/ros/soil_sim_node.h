@@ -29,7 +29,7 @@ struct SoilSimOptions {
   ExperimentScene experiment;
   int particles_interval = 0, contacts_interval = 0, root_state_interval = 0;
   int clock_interval = 0, diagnostics_interval = 0;
-  double command_timeout = 0, progress_period = 0, linger = 0;
+  double command_timeout = 0, request_retry = 0, progress_period = 0, linger = 0;
   bool wait_for_recorder = true, exit_when_done = true;
 };
 
@@ -75,6 +75,7 @@ class SoilSimNode {
   std::mutex mutex_;
   std::condition_variable answered_;
   std::int64_t awaiting_ = -1;
+  std::int64_t answered_step_ = -1;
   std::optional<GrowthCommand> command_;
 
   std::mutex cap_mutex_;
