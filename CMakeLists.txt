@@ -42,6 +42,7 @@ add_library(rhizodem_core
   src/core/simulation_root.cpp
   src/core/simulation_respa.cpp
   src/core/time_step.cpp
+  src/core/energy_ledger.cpp
 )
 target_include_directories(rhizodem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rhizodem_core PUBLIC Eigen3::Eigen)

@@ -48,7 +48,14 @@ Parsed parse(const std::vector<std::string>& args, const std::vector<std::string
     } else if (std::find(valued.begin(), valued.end(), key) != valued.end()) {
       if (k + 1 >= args.size())
         throw ConfigError(std::string(cmd) + ": option " + a + " needs a value");
-      p.opt[key] = args[++k];
+      const std::string& value = args[++k];
+      if (!p.has(key))
+        p.opt[key] = value;
+      else if (key == "set")  // --set a=1 --set b=2 is --set a=1,b=2
+        p.opt[key] += "," + value;
+      else
+        throw ConfigError(std::string(cmd) + ": option " + a + " given twice ('" + p.opt[key] +
+                          "' and '" + value + "')");
     } else {
       throw ConfigError(std::string(cmd) + ": unknown option '" + a + "'\n" + usage());
     }

@@ -19,7 +19,8 @@ struct Parsed {
   }
   // A number option; ConfigError naming the option and the value if it is not one.
   double num(const std::string& k, double def) const;
-  // --set section.key=value[,section.key=value…] as scene overrides.
+  // --set section.key=value[,section.key=value…] as scene overrides (--set
+  // may be repeated; the items add up, the last of a key wins).
   SceneOverrides overrides() const;
 };
 

@@ -63,6 +63,14 @@ GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
   s.elements = root.elements();
   s.mean_f = mean;
   s.std_f = s.samples > 1 ? std::sqrt(m2 / (s.samples - 1)) : 0.0;
+  if (const EnergyLedger* e = sim.energyLedger(); e && e->started()) {
+    s.energy = true;
+    s.energy_root_work = e->rootWork();
+    s.energy_stored_change = e->now().stored() - e->initial();
+    s.energy_damping = e->damping();
+    s.energy_tangential = e->tangential();
+    s.energy_residual = e->residual();
+  }
   return s;
 }
 
@@ -87,6 +95,21 @@ std::string formatGrowthSummary(const GrowthSummary& s) {
        << "max_force_mg: " << s.max_f / s.mg << "\n";
   os << "mean_force: " << s.mean_f << "  # N per unit thickness\n"
      << "mg: " << std::setprecision(17) << s.mg << "  # <m>g, N (every digit: forces are divided by it)\n";
+  if (s.energy) {
+    os << std::setprecision(6)
+       << "# the soil's energy budget over the run, J/m (diagnostics.energy):\n"
+       << "energy_root_work: " << s.energy_root_work << "  # done on the disks by the root\n"
+       << "energy_stored_change: " << s.energy_stored_change
+       << "  # kinetic + gravitational + contact springs and bonds, end - start\n"
+       << "energy_damping: " << s.energy_damping << "  # dissipated by normal damping\n"
+       << "energy_tangential: " << s.energy_tangential
+       << "  # dissipated by sliding and tangential damping\n"
+       << "energy_residual: " << s.energy_residual
+       << "  # stored change + dissipated - root work: the integration's error\n";
+    if (s.energy_root_work > 0)
+      os << "energy_residual_ratio: " << s.energy_residual / s.energy_root_work
+         << "  # residual / root work\n";
+  }
   return os.str();
 }
 

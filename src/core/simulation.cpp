@@ -102,10 +102,18 @@ void Simulation::computeForces() {
 void Simulation::forceStage() {
   soilForces();
   if (root_) {
-    if (policy_.respa)
+    if (policy_.respa) {
       rootFastForces();
-    else
+    } else if (scene_.diagnostics.energy) {
+      // The root's share of the disks' forces, kept apart for the budget.
+      f_before_root_ = p_.f;
+      t_before_root_ = p_.torque;
       root_stats_ = coupling_.forces(*root_, p_);
+      fast_f_ = p_.f - f_before_root_;
+      fast_t_ = p_.torque - t_before_root_;
+    } else {
+      root_stats_ = coupling_.forces(*root_, p_);
+    }
     updateCapForce();
   }
 }
@@ -167,12 +175,14 @@ bool Simulation::updateNeighbors() {
 }
 
 void Simulation::step() {
+  if (scene_.diagnostics.energy && !ledger_.started()) ledger_.start(energyNow());
   if (root_ && policy_.respa)
     advanceRespa();
   else
     advance();
   ++step_;
   checkStability();
+  if (scene_.diagnostics.energy) ledger_.add(energyNow(), dt_);
   if (root_) {
     // The forces were computed at the new positions: they belong to the new step.
     cap_.step = step_;
@@ -259,6 +269,16 @@ void Simulation::run(std::int64_t steps) {
       if (observer_) observer_(d);
     }
   }
+}
+
+EnergySnapshot Simulation::energyNow() const {
+  RootLoad load;
+  if (root_) {
+    load.force = &fast_f_;
+    load.torque = &fast_t_;
+    if (policy_.respa) load.ids = &coupling_.particles();
+  }
+  return energySnapshot(p_, nl_, coef_, scene_.effects, gravity_, load);
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -18,6 +18,7 @@ void Simulation::adoptRunScene(const Scene& run_scene) {
   nl_.setSkin(scene_.neighbor.skin);
   nl_.build(p_);
   step_ = 0;  // a new run, with its own δt: its clock starts at zero
+  ledger_ = EnergyLedger();  // and its own energy budget, from its first step
 }
 
 namespace {

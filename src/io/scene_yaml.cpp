@@ -110,6 +110,9 @@ const std::vector<Field>& fields() {
        RHZ_REF(diagnostics.window_margin_d)},
       {"diagnostics", "layers", Type::Int, 1, 1000, false, false, 0, "-",
        RHZ_REF(diagnostics.layers)},
+      {"diagnostics", "energy", Type::Int, 0, 1, false, false, 0,
+       "- (1: keep the soil's energy budget, reported in summary.yaml)",
+       RHZ_REF(diagnostics.energy)},
 
       {"settle", "speed_ratio", Type::Real, 0, 1, true, false, 0, "sqrt(g<d>)",
        RHZ_REF(settle.speed_ratio)},

@@ -21,6 +21,11 @@ struct GrowthSummary {
   std::int64_t samples = 0;  // cap-force records with the tip below the surface
   double mean_f = 0, std_f = 0, max_f = 0;  // axial cap force over those records [N]
   double mean_d = 0;         // ⟨d⟩ [m]
+  // diagnostics.energy = 1: the soil's energy budget over the run [J/m]
+  // (energy_ledger.h); `energy` is false otherwise.
+  bool energy = false;
+  double energy_root_work = 0, energy_stored_change = 0, energy_damping = 0,
+         energy_tangential = 0, energy_residual = 0;
 };
 
 struct GrowthProgress {

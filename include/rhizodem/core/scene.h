@@ -53,6 +53,7 @@ struct DiagnosticOptions {
   double max_overlap = 0.5;     // stop when an overlap exceeds this · R_min (a stability guard)
   double window_margin_d = 3.0; // Φ window: margin from walls/floor/surface, in ⟨d⟩
   int layers = 8;               // horizontal layers for the homogeneity check
+  int energy = 0;               // 1: keep the soil's energy budget (energy_ledger.h)
 };
 
 // Equilibrium criterion (MODEL.md §3).

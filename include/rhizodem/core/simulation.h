@@ -11,6 +11,7 @@
 
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/diagnostics.h"
+#include "rhizodem/core/energy_ledger.h"
 #include "rhizodem/core/neighbor_list.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
@@ -71,6 +72,9 @@ class Simulation {
   const ForceStats& lastForceStats() const { return last_; }
   const StageTimes& stageTimes() const { return times_; }
   const EffectCounters& effectCounters() const { return counters_; }
+  // The soil's energy budget since the first step of this scene (null unless
+  // diagnostics.energy = 1).
+  const EnergyLedger* energyLedger() const { return scene_.diagnostics.energy ? &ledger_ : nullptr; }
 
   // Gravity vector [m/s²]; (0, −g) from the scene, or (0, 0) without the effect.
   void setGravity(const Eigen::Vector2d& g) { gravity_ = g; }
@@ -140,6 +144,7 @@ class Simulation {
   void checkJoints() const;
   GrowthCommand askGrowthRules(GrowthRequest::Kind kind) const;
   [[noreturn]] void failNonFinite() const;
+  EnergySnapshot energyNow() const;
 
   Scene scene_;
   Particles p_;
@@ -172,6 +177,9 @@ class Simulation {
   std::vector<double> fast_save_;   // their x, y, θ there
   double surface_ = 0;
   bool new_element_ = false;
+  EnergyLedger ledger_;
+  Eigen::Matrix2Xd f_before_root_;  // diagnostics.energy, plain step: the soil's share
+  Eigen::VectorXd t_before_root_;
 };
 
 }  // namespace rhizodem
