@@ -1,6 +1,6 @@
 # Cohesive sedimentation sample: the reference sample (reference_sample.yaml) with a
 # constant particle–particle adhesion f_c = 25 ⟨m⟩g (the study's strongest cohesion,
-# MODEL.md §2). Everything else is at its default; keys: README.md, "Scene files".
+# docs/MODEL.md §3.5). Everything else is at its default; keys: README.md, "Scene files".
 scene: sediment
 effects: [elastic, damping, friction, cohesion, gravity]
 gravity: 9.81                # acceleration of gravity g [m/s²]

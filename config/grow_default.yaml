@@ -1,4 +1,4 @@
-# The default root experiment (MODEL.md §4, §7): a root of diameter 1 mm grows
+# The default root experiment (docs/MODEL.md §6, §7, §12): a root of diameter 1 mm grows
 # down from the top of a prepared sample at u_g = <d>/(50 t_g) until its tip is
 # 30 mm deep. The soil (particles, contact law, box) comes from the sample.
 scene: grow

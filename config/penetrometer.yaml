@@ -1,6 +1,6 @@
 # A rigid penetrometer: a straight bar of the default root's diameter pushed
 # down at the default growth rate through a prepared sample; its mean axial
-# force is the hardness H (MODEL.md §6). Soil from the sample.
+# force is the hardness H (docs/MODEL.md §10). Soil from the sample.
 scene: penetrometer
 effects: [elastic, damping, friction, gravity, root]
 

@@ -1,4 +1,4 @@
-# Reference sedimentation sample (MODEL.md §1–3, §7): 1500 disks, R in [1, 2] mm
+# Reference sedimentation sample (docs/MODEL.md §2, §3, §9, §12): 1500 disks, R in [1, 2] mm
 # (R² uniform), dropped from a 29-column triangular lattice into a box (floor + two
 # side walls, no lid) and settled under gravity to equilibrium.
 # Every key is at its default and written out; the keys are listed in README.md, "Scene files".

@@ -1,4 +1,4 @@
-# Removal–relaxation (packing-fraction control, MODEL.md §3): 2000 disks of the
+# Removal–relaxation (packing-fraction control, docs/MODEL.md §9.3): 2000 disks of the
 # reference material are poured with friction removal.pour_mu = 0 (densest state),
 # then friction is set to contact.mu and `removals` randomly chosen bulk disks are
 # removed one at a time, relaxing to equilibrium after each; Φ is recorded against

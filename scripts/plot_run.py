@@ -65,7 +65,7 @@ def plot_sample(run, out_png, summary):
     circles = [Circle((float(p["x"]), float(p["y"])), float(p["r"])) for p in parts]
     mg = float(summary.get("mg", 1.0)) if summary else 1.0
     if "mean_fn" in parts[0]:
-        # Particles coloured by the mean normal force they carry (MODEL.md §6).
+        # Particles coloured by the mean normal force they carry (docs/MODEL.md §8.3).
         coll = PatchCollection(circles, cmap="YlOrBr", edgecolor="#8a7550", linewidths=0.2)
         coll.set_array([float(p["mean_fn"]) / mg for p in parts])
         ax.add_collection(coll)

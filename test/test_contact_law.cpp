@@ -1,4 +1,4 @@
-// The contact law against analytic answers (MODEL.md §2).
+// The contact law against analytic answers (docs/MODEL.md §3).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-# Experiment 2 of docs/STUDY.md (MODEL.md §6): <F>(K_b) at s = 0.86 from a very soft
+# Experiment 2 of docs/STUDY.md (docs/MODEL.md §11.2): <F>(K_b) at s = 0.86 from a very soft
 # root to a rigid one, 5 seed positions per K_b, and the penetrometer's hardness H in
 # the same sample (5 seed positions): 35 runs. Grown 15 mm deep (half the default run's 30 mm,
 # so that the sweep fits a 2-core machine).

@@ -1,4 +1,4 @@
-# Experiment 1 of docs/STUDY.md (MODEL.md §6): the cap-force signal and its pdf for
+# Experiment 1 of docs/STUDY.md (docs/MODEL.md §11.1): the cap-force signal and its pdf for
 # K_b from 0.55 to 6 N m at s = 0.86 and s = 1.54, 5 seed positions each (20 runs),
 # grown 15 mm deep (half the default depth, to fit a 2-core machine).
 sweep: pdf_kb_s

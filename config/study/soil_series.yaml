@@ -1,4 +1,4 @@
-# Experiment 3 of docs/STUDY.md (MODEL.md §3, §6): <F>(K_b) and the hardness H in a series
+# Experiment 3 of docs/STUDY.md (docs/MODEL.md §9, §10, §11.2): <F>(K_b) and the hardness H in a series
 # of soils, then the collapse <F>/H against K_b/(H<d>) across all of them. As run on a
 # 2-core machine: 4 K_b x 3 seed positions + 3 penetrometer runs per sample, grown 10 mm
 # deep, s = 0.86, 5 soils plus the reference soil at s = 1.54 and at l_g = 0.5 and 2 mm

@@ -3,7 +3,7 @@
 # default depth), then the collapse across all samples. `--dry-run` prints its core-hours
 # (docs/STUDY.md quotes them); run it with
 #   scripts/rhizodem sweep config/study/soil_series_full.yaml -o runs/soil_full --engine slurm
-# Samples (MODEL.md §1, §3): three packing fractions (removal-relaxation N* = 0 and 120, and
+# Samples (docs/MODEL.md §2, §9): three packing fractions (removal-relaxation N* = 0 and 120, and
 # the sedimentation sample), three mean diameters at the same total disk area (1.6 mm:
 # 5574 disks; 3.1 mm: the reference; 4.2 mm: 776 disks), cohesion f_c = 0, 2, 25 <m>g,
 # s = 0.86 and 1.54, l_g = 0.5, 1, 2 mm. The 1 mm root fits the 1.6 mm sample's smallest

@@ -1,5 +1,5 @@
 // The root stages of the step: RESPA sub-stepping of the stiff joints inside
-// the soil step, growth, and the cap force (MODEL.md §4–6).
+// the soil step, growth, and the cap force (docs/MODEL.md §6.6, §7, §8.1).
 #include <cmath>
 #include <sstream>
 

@@ -1,4 +1,4 @@
-# Cohesive sample, f_c = 25 <m>g (the study's strong cohesion, MODEL.md §2).
+# Cohesive sample, f_c = 25 <m>g (the study's strong cohesion, docs/MODEL.md §3.5).
 # Made from config/reference_sample.yaml (every other key at the reference value); used by
 # the soil series of docs/STUDY.md (config/study/soil_series.yaml).
 scene: sediment

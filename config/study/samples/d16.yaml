@@ -1,4 +1,4 @@
-# Fine sample: <d> = 1.6 mm, R_max/R_min = 2.5, N = 5574 disks so that the total disk area equals the reference's (MODEL.md §1); 54 lattice columns keep the box width (0.124 m).
+# Fine sample: <d> = 1.6 mm, R_max/R_min = 2.5, N = 5574 disks so that the total disk area equals the reference's (docs/MODEL.md §2); 54 lattice columns keep the box width (0.124 m).
 # Made from config/reference_sample.yaml (every other key at the reference value); used by
 # the soil series of docs/STUDY.md (config/study/soil_series.yaml).
 scene: sediment

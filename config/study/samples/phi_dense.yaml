@@ -1,4 +1,4 @@
-# Packing-fraction series, densest: poured with mu = 0 and not thinned (N* = 0): removal-relaxation (MODEL.md §3) of
+# Packing-fraction series, densest: poured with mu = 0 and not thinned (N* = 0): removal-relaxation (docs/MODEL.md §9.3) of
 # config/removal.yaml with removal.removals = 0; used by the soil series of docs/STUDY.md.
 scene: removal
 effects: [elastic, damping, friction, gravity]   # removal needs friction

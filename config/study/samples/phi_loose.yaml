@@ -1,4 +1,4 @@
-# Packing-fraction series, loose: thinned by N* = 120 removals, where Phi has fallen to its steady value (docs/REMOVAL.md): removal-relaxation (MODEL.md §3) of
+# Packing-fraction series, loose: thinned by N* = 120 removals, where Phi has fallen to its steady value (docs/REMOVAL.md): removal-relaxation (docs/MODEL.md §9.3) of
 # config/removal.yaml with removal.removals = 120; used by the soil series of docs/STUDY.md.
 scene: removal
 effects: [elastic, damping, friction, gravity]   # removal needs friction

@@ -1,4 +1,4 @@
-// The contact law of MODEL.md §2 as a compile-time composition of effects.
+// The contact law of docs/MODEL.md §3 as a compile-time composition of effects.
 // `forceKernelFor(effects)` returns a kernel specialized for the scene's
 // effect set, chosen once per run: a disabled effect has no code in the loop.
 #pragma once

@@ -1,6 +1,6 @@
 // The physical effects a scene names. What a scene does not name is not
 // simulated: the force stage picks a kernel specialized for the chosen set
-// once per run, so a disabled effect has no per-contact cost (STYLE.md).
+// once per run, so a disabled effect has no per-contact cost (docs/MODEL.md §3.7).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // A root-growth (or penetrometer) run to its end, with running statistics of
-// the cap force (MODEL.md §6).
+// the cap force (docs/MODEL.md §7.6, §8.2).
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-// The meristem's growth rules (MODEL.md §4), apart from the mechanics: how
+// The meristem's growth rules (docs/MODEL.md §7.4), apart from the mechanics: how
 // fast it elongates, the stiffness of every joint, and the remodeling of the
 // rest angles when an element matures. The mechanics (Root, Simulation) ask
 // at the start and whenever the meristem reaches ℓ_g, and apply the answer.

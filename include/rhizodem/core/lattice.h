@@ -28,7 +28,7 @@ struct Lattice {
   double spacing = 0;    // a = 2 R_max (1 + gap)
 };
 
-// N disks on the lattice of MODEL.md §3 (same layout as shared/anchors/gen_lattice.py).
+// N disks on the lattice of docs/MODEL.md §9.1 (same layout as shared/anchors/gen_lattice.py).
 Lattice triangularLattice(const ParticleOptions& opt);
 
 }  // namespace rhizodem

@@ -1,4 +1,4 @@
-// The root (MODEL.md §4): body 0 is the immobile seed (a disk of radius R_r),
+// The root (docs/MODEL.md §6): body 0 is the immobile seed (a disk of radius R_r),
 // bodies 1…n are spheroline elements, body n is the meristem (cap) that
 // elongates at its free end. Joint k joins the end of body k−1 to the start
 // of body k with an elongational spring K_e and a torsional spring
@@ -34,7 +34,7 @@ struct RootBody {
   Eigen::Vector2d pointVelocity(const Eigen::Vector2d& p) const;
 };
 
-// Per-step measurement of the cap (MODEL.md §6).
+// Per-step measurement of the cap (docs/MODEL.md §8.1).
 struct CapForce {
   std::int64_t step = 0;
   double time = 0;

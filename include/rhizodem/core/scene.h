@@ -1,5 +1,5 @@
 // Scene options: every physical and numerical parameter of a run, with the
-// documented defaults of MODEL.md §7. Filled from YAML by rhizodem/io/scene_yaml.h;
+// documented defaults of docs/MODEL.md §12. Filled from YAML by rhizodem/io/scene_yaml.h;
 // this header is plain data (Box2D's b2WorldDef pattern).
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace rhizodem {
 
-// The granular material and its contact law (MODEL.md §2).
+// The granular material and its contact law (docs/MODEL.md §3).
 struct ContactOptions {
   double kn = 1e6;             // normal stiffness K_n [N/m]
   double kt_over_kn = 1.0;     // K_t / K_n [-]
@@ -22,7 +22,7 @@ struct ContactOptions {
   double debond_distance = 0.0;  // δ_c: adhesion range after separation [m]
 };
 
-// Soil particles: size distribution and material (MODEL.md §1).
+// Soil particles: size distribution and material (docs/MODEL.md §2).
 struct ParticleOptions {
   int count = 1500;           // N
   double r_min = 1e-3;        // [m]
@@ -55,7 +55,7 @@ struct DiagnosticOptions {
   int layers = 8;               // horizontal layers for the homogeneity check
 };
 
-// Equilibrium criterion (MODEL.md §3).
+// Equilibrium criterion (docs/MODEL.md §9.1).
 struct SettleOptions {
   double speed_ratio = 1e-4;  // mean speed < ratio · √(g⟨d⟩)
   double hold_tg = 3.0;       // ... over this many t_g = √(⟨d⟩/g)
@@ -63,13 +63,13 @@ struct SettleOptions {
   double check_tg = 0.05;     // criterion checked every check_tg · t_g
 };
 
-// Removal–relaxation protocol (MODEL.md §3).
+// Removal–relaxation protocol (docs/MODEL.md §9.3).
 struct RemovalOptions {
   int removals = 300;        // N*: disks removed one at a time
   double pour_mu = 0.0;      // friction while pouring the dense packing
 };
 
-// The root (MODEL.md §4): a chain of spherolines growing at its tip.
+// The root (docs/MODEL.md §6): a chain of spherolines growing at its tip.
 struct RootOptions {
   double diameter = 1e-3;        // d_root = 2 R_r [m]
   double density = 1000.0;       // ρ_r [kg/m³]

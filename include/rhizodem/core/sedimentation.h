@@ -1,4 +1,4 @@
-// Sample preparation (MODEL.md §3): settling to the equilibrium criterion and
+// Sample preparation (docs/MODEL.md §9): settling to the equilibrium criterion and
 // the removal–relaxation protocol for packing-fraction control.
 #pragma once
 
