@@ -2,6 +2,7 @@
 set(RHIZODEM_TESTS
   test_contact_law
   test_effects
+  test_energy
   test_growth_limits
   test_growth_rules
   test_hard_cases
