@@ -258,11 +258,14 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "- tip path: the RMS distance between the tips of the same seed at equal grown length s = u_g t "
          "over s ≤ %.2g ⟨d⟩ (the start of growth, before the trajectories decorrelate), in ⟨d⟩, "
          "mean over the seeds ± 95 %% CI." % cfg["tip_window_d"],
-         "- cost: the median over the ensemble of the run's wall time (`summary.yaml` wall_seconds), the "
-         "levels of a knob run side by side in this invocation on the same machine; CPU s: the growth "
-         "loop's thread CPU time.",
-         "- energy balance: not measured: the batch outputs (cap_force.csv, summary.yaml) hold no work, "
-         "kinetic or dissipated energy terms.",
+         "- cost: the median over the ensemble of the run's wall time (`summary.yaml` wall_seconds) less "
+         "the energy budget's own time (energy_seconds), the levels of a knob run side by side in this "
+         "invocation on the same machine; CPU s: the growth loop's thread CPU time, less the same.",
+         "- energy balance: every run keeps the soil's energy budget (`diagnostics.energy: 1`, "
+         "docs/MODEL.md §4.5): the root's work on the disks against what they store (kinetic, "
+         "gravitational, contact springs and bonds) and dissipate (damping, sliding); the residual "
+         "over the root's work is the integration's error of the budget (0 for exact dynamics). "
+         "The table gives it per level (mean ± 95 % CI) and its difference to the finest level's.",
          "- the default rule: the cheapest level whose ⟨F⟩ error is within the 95 % CI (not significant); "
          "the finest level always qualifies. With a few seeds the CI is wide, so the rule only excludes "
          "errors larger than the ensemble's spread resolves.", "",

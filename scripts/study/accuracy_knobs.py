@@ -55,7 +55,7 @@ KNOBS = [
          "δt as a fraction of the stable bound (it also sets the automatic joint sub-steps)"),
     Knob("time.root_respa", "set", [0, 1], 0, [0, 1],
          "root-contact time-step scheme (0: the whole soil steps at the root's δt; "
-         "1: root contacts on the joint sub-step level)"),
+         "1: root contacts on their own sub-step level, docs/TIME_POLICY.md)"),
     Knob("root.substeps", "set", ["x4", "x2", 0, "x0.5", "x0.25"], "x4", ["x4", 0, "x0.5"],
          "joint sub-steps per step (0: automatic; xK: K times the automatic count)"),
     Knob("neighbor.skin", "set", [1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4], 1.6e-3, [1.6e-3, 4e-4, 1e-4],

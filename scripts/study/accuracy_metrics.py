@@ -187,6 +187,10 @@ def evaluate(levels, finest, default, data, tip_window_d=None, pdf_boot=200, kin
                                           {s: r[f] for s, r in ref_ok.items()})
         if kind == "grow":
             row["errors"]["F"] = row["errors"]["mean"]
+            # the energy balance: residual / root work of each run, and its difference to the finest
+            row["values"]["energy"] = mean_ci([r.get("energy") for r in good.values()])
+            row["errors"]["energy"] = difference({s: r.get("energy") for s, r in good.items()},
+                                                 {s: r.get("energy") for s, r in ref_ok.items()})
             for k in ("steps", "dt", "substeps"):
                 row[k] = median([r.get(k) for r in good.values()])
             tips = {}

@@ -39,15 +39,19 @@ def mean_text(m):
 
 def grow_table(knob, rows):
     lines = ["| %s | runs done | wall s/run (median) | cost / default | CPU s/run | steps | substeps "
-             "| ⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std error | tip path RMS [⟨d⟩] | α error | β error |" % knob.name,
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| ⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std error | tip path RMS [⟨d⟩] | α error | β error "
+             "| energy residual / root work | its error |" % knob.name,
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         tags = [t for t, on in (("finest", r["reference"]), ("default", r["default"])) if on]
         lv = level_text(knob, r["value"]) + (" (%s)" % ", ".join(tags) if tags else "")
+        ev = r["values"].get("energy", (0, 0, 0))
+        etext = "–" if not ev[2] else "%.2g ± %s" % (ev[0], num(ev[1], "%.2g"))
         if r["reference"]:
-            fe = se = te = ae = be = "0 (reference)"
+            fe = se = te = ae = be = ee = "0 (reference)"
         else:
             fe, se = err_text(r["errors"]["F"]), err_text(r["errors"]["std"])
+            ee = err_text(r["errors"].get("energy"), "%+.2g")
             t = r["errors"]["tip"]
             te = "–" if not t["n"] else ("%.3g ± %s" % (t["diff"], num(t["ci"], "%.2g")))
             if isinstance(r.get("pdf"), str):
@@ -56,10 +60,10 @@ def grow_table(knob, rows):
                 ae, be = err_text(r["errors"].get("alpha")), err_text(r["errors"].get("beta"))
         if r["reference"] and isinstance(r.get("pdf"), str):
             ae = be = r["pdf"]
-        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             lv, r["done"], r["runs"], num(r["cost"]), num(r["cost_ratio"], "%.2f"), num(r["cpu"]),
             num(r["steps"], "%.3g"), num(r["substeps"], "%d"), mean_text(r["values"]["mean"]),
-            fe, se, te, ae, be))
+            fe, se, te, ae, be, etext, ee))
     for r in rows:
         for seed, why in sorted(r["failed"].items()):
             lines.append("")

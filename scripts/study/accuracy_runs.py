@@ -106,7 +106,7 @@ def level_name(prefix, v):
 def write_spec(knob, levels, seeds, cfg, kdir):
     """The sweep spec of a set or sample knob; returns (spec path, level -> sample name or None)."""
     spec = {"sweep": "accuracy-" + knob.short, "scene": cfg["scene"],
-            "set": {"root.max_depth": cfg["depth"]}}
+            "set": {"root.max_depth": cfg["depth"], "diagnostics.energy": 1}}
     names = {}
     if knob.kind == "set":
         spec["samples"] = {cfg["sample_name"]: cfg["sample"]}
@@ -212,8 +212,12 @@ def collect(kdir, knob, sample_levels, tip_window_d):
         mean_d = series.mean_d
         ug = s.get("growth_rate")
         ts, txy = read_tip(os.path.join(r.dir, "cap_force.csv"), tip_window_d * mean_d, ug)
+        # the energy budget's own time is not the level's cost
+        budget = s.get("energy_seconds") or 0.0
+        less = lambda t: None if t is None else max(t - budget, 0.0)
         rec.update(mean=st["mean_mg"], std=st["std_mg"], records=st["records"], force=series.force_mg,
-                   wall=s.get("wall_seconds"), cpu=s.get("cpu_seconds"), steps=s.get("steps"),
+                   wall=less(s.get("wall_seconds")), cpu=less(s.get("cpu_seconds")),
+                   energy=s.get("energy_residual_ratio"), steps=s.get("steps"),
                    dt=s.get("dt"), substeps=s.get("substeps"), ug=ug, mean_d=mean_d,
                    tip_s=ts / mean_d, tip_xy=txy / mean_d,
                    code_version=str(read_yaml(os.path.join(r.dir, "summary.yaml")).get("code_version", "")))

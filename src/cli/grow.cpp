@@ -147,6 +147,12 @@ int grow(const Args& args) {
                 sim.dt(), sim.rootSubsteps(), sim.scene().time.unsafe, sim.particles().size(),
                 sim.boxWidth(), wall, cpu, summary.steps / wall, codeVersion());
   text += extra;
+  if (sim.energyLedger()) {
+    std::snprintf(extra, sizeof extra,
+                  "energy_seconds: %.2f  # wall seconds of the energy budget (in wall_seconds)\n",
+                  sim.stageTimes().energy);
+    text += extra;
+  }
   text += sim.stepPolicy().yaml();
   std::ofstream(out + "/summary.yaml") << text;
   std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",

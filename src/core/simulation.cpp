@@ -182,7 +182,11 @@ void Simulation::step() {
     advance();
   ++step_;
   checkStability();
-  if (scene_.diagnostics.energy) ledger_.add(energyNow(), dt_);
+  if (scene_.diagnostics.energy) {
+    const auto t0 = Clock::now();
+    ledger_.add(energyNow(), dt_);
+    times_.energy += since(t0);
+  }
   if (root_) {
     // The forces were computed at the new positions: they belong to the new step.
     cap_.step = step_;

@@ -204,7 +204,8 @@ class EndToEnd(unittest.TestCase):
         report = open(os.path.join(out, "ACCURACY.md")).read()
         self.assertIn("| 1 (finest) | 2/2 |", report)
         self.assertIn("| 10 (default) | 2/2 |", report)
-        self.assertIn("energy balance: not measured", report)
+        self.assertIn("energy balance: every run keeps the soil's energy budget", report)
+        self.assertIn("energy residual / root work", report)
         self.assertIn("root.seed_x = 0.4, 0.6", report)
         self.assertTrue(os.path.getsize(os.path.join(out, "figures", "pareto_root-record_interval.png")) > 5000)
         res = json.load(open(os.path.join(out, "accuracy.json")))
@@ -218,6 +219,10 @@ class EndToEnd(unittest.TestCase):
         self.assertLess(abs(e["diff"]), 0.05 * rows[1]["values"]["mean"][0] + 1e-9)
         self.assertEqual(rows[10]["errors"]["tip"]["n"], 2)
         self.assertLess(rows[10]["errors"]["tip"]["diff"], 1e-3)  # same dynamics: same tip
+        # and the same energy budget, kept every step whatever is recorded
+        self.assertGreaterEqual(rows[1]["values"]["energy"][2], 1)  # runs where the root did work
+        self.assertLess(abs(rows[1]["values"]["energy"][0]), 0.05)
+        self.assertEqual(rows[10]["errors"]["energy"]["diff"], 0.0)
         self.assertIn(knob["chosen"], (1, 10))
         self.assertTrue(knob["sentence"].startswith("root.record_interval: default "))
         again = self.tool(*args)  # done runs are reused

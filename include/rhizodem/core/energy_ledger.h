@@ -1,4 +1,4 @@
-// The soil's energy budget over a run (diagnostics.energy = 1), with the root
+// The soil's energy budget over a run (diagnostics.energy = 1, docs/MODEL.md §4.5), with the root
 // as an outside driver: what the root's contacts did on the disks goes in,
 // the disks' kinetic, gravitational and contact (spring and cohesive) energy
 // holds it, damping and sliding take it out. The residual is what the time
