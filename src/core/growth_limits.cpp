@@ -11,12 +11,12 @@ namespace rhizodem {
 // 100 steps per element: the meristem's length (and by default its mass)
 // changes by at most 1 % of ℓ_g per step, and a new element, which resets the
 // meristem and remodels the joints, stays a rare event. The default root
-// takes about 1.5e5 steps per element. Below one step per element a new
+// takes about 5.2e4 steps per element (u_g δt = 1.9e-8 m at δt 5.49e-6 s). Below one step per element a new
 // element starts every step and the carried excess length grows forever.
 const double kMinStepsPerElement = 100;
 // 1 %: pushing into a grain that does not give way, the tip needs 50 steps to
 // reach the overlap guard (diagnostics.max_overlap, 0.5 by default), so the
-// contact force is resolved; the default root advances 1.4e-5 R_r per step.
+// contact force is resolved; the default root advances 3.8e-5 R_r per step.
 const double kMaxTipAdvance = 0.01;
 
 double growthTimeLimit(const RootOptions& o, double u_g) {
