@@ -11,8 +11,9 @@ namespace rhizodem {
 // 100 steps per element: the meristem's length (and by default its mass)
 // changes by at most 1 % of ℓ_g per step, and a new element, which resets the
 // meristem and remodels the joints, stays a rare event. The default root
-// takes about 5.2e4 steps per element (u_g δt = 1.9e-8 m at δt 5.49e-6 s). Below one step per element a new
-// element starts every step and the carried excess length grows forever.
+// takes about 5.2e4 steps per element (u_g δt = 1.9e-8 m at δt 5.49e-6 s).
+// Below one step per element a new element starts every step and the
+// carried excess length grows forever.
 const double kMinStepsPerElement = 100;
 // 1 %: pushing into a grain that does not give way, the tip needs 50 steps to
 // reach the overlap guard (diagnostics.max_overlap, 0.5 by default), so the
