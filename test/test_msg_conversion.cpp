@@ -1,6 +1,8 @@
 // Core ↔ message conversion round trips, bit for bit.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/ros/msg_conversion.h"
@@ -35,19 +37,54 @@ TEST(MsgConversion, ParticleStatesRoundTrip) {
 }
 
 TEST(MsgConversion, ContactForcesRoundTrip) {
-  const Simulation sim = test::smallSample();
-  const auto net = contactNetwork(sim);
-  ASSERT_GT(net.size(), 100u);
-  const auto back = fromMsg(toMsg(net, sim.stepCount(), simTime(sim.stepCount(), sim.dt())));
-  ASSERT_EQ(back.size(), net.size());
-  for (std::size_t k = 0; k < net.size(); ++k) {
-    EXPECT_EQ(back[k].i, net[k].i);
-    EXPECT_EQ(back[k].j, net[k].j);
-    EXPECT_EQ(back[k].fn, net[k].fn);
-    EXPECT_EQ(back[k].ft, net[k].ft);
-    EXPECT_EQ(back[k].cx, net[k].cx);
-    EXPECT_EQ(back[k].cy, net[k].cy);
+  // A recorded pass of a planted root: pairs, walls and root contacts, every part.
+  RootOptions o;
+  o.tau_over_tg = 5;
+  o.max_depth = 4e-3;
+  Simulation sim = test::plantedIn(test::smallSample(), o, SceneKind::Grow);
+  sim.setContactRecordInterval(7);
+  while (sim.stepCount() < 700 || sim.capForce().contacts == 0) sim.step();
+  while (sim.stepCount() % 7 != 0) sim.step();
+  const ContactNetwork net = contactNetwork(sim);
+  ASSERT_TRUE(net.exact);
+  ASSERT_GT(net.contacts.size(), 100u);
+  std::set<ContactKind> kinds;
+  for (const ContactRecord& r : net.contacts) kinds.insert(r.kind);
+  EXPECT_TRUE(kinds.count(ContactKind::Pair) && kinds.count(ContactKind::Wall) &&
+              kinds.count(ContactKind::Root));
+  const ContactForces m = toMsg(net, sim.stepCount(), simTime(sim.stepCount(), sim.dt()));
+  EXPECT_TRUE(m.exact);
+  const ContactNetwork back = fromMsg(m);
+  EXPECT_TRUE(back.exact);
+  ASSERT_EQ(back.contacts.size(), net.contacts.size());
+  for (std::size_t k = 0; k < net.contacts.size(); ++k) {
+    const ContactRecord &a = back.contacts[k], &b = net.contacts[k];
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.i, b.i);
+    EXPECT_EQ(a.j, b.j);
+    EXPECT_EQ(a.fn, b.fn);
+    EXPECT_EQ(a.fd, b.fd);
+    EXPECT_EQ(a.fc, b.fc);
+    EXPECT_EQ(a.ft, b.ft);
+    EXPECT_EQ(a.sliding, b.sliding);
+    EXPECT_EQ(a.cx, b.cx);
+    EXPECT_EQ(a.cy, b.cy);
+    EXPECT_EQ(a.nx, b.nx);
+    EXPECT_EQ(a.ny, b.ny);
+    EXPECT_EQ(a.ax, b.ax);
+    EXPECT_EQ(a.ay, b.ay);
+    EXPECT_EQ(a.bx, b.bx);
+    EXPECT_EQ(a.by, b.by);
   }
+  ContactForces bad = m;
+  bad.damping_force.pop_back();
+  EXPECT_THROW(fromMsg(bad), ConfigError);
+  bad = m;
+  bad.kind[0] = 9;
+  EXPECT_THROW(fromMsg(bad), ConfigError);
+  // Not recorded at this step: read off the state, and said so.
+  sim.step();
+  EXPECT_FALSE(toMsg(contactNetwork(sim), sim.stepCount(), simTime(sim.stepCount(), sim.dt())).exact);
 }
 
 TEST(MsgConversion, CapForceRoundTripAndRootState) {

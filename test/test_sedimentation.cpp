@@ -44,11 +44,18 @@ TEST(Sedimentation, APileComesToRestInTheBox) {
 
 TEST(Sedimentation, ContactNetworkCarriesMoreForceDeeperInThePile) {
   const Simulation sim = sediment(smallPile(), nullptr);
-  const auto contacts = contactNetwork(sim);
-  EXPECT_EQ(static_cast<std::int64_t>(contacts.size()), sim.lastForceStats().pair_contacts);
-  for (const ContactRecord& c : contacts) ASSERT_GT(c.fn, 0.0);
+  const ContactNetwork net = contactNetwork(sim);
+  std::int64_t pairs = 0, walls = 0;
+  for (const ContactRecord& c : net.contacts) {
+    ASSERT_GT(c.fn, 0.0);
+    pairs += c.kind == ContactKind::Pair;
+    walls += c.kind == ContactKind::Wall;
+  }
+  EXPECT_EQ(pairs, sim.lastForceStats().pair_contacts);
+  EXPECT_EQ(walls, sim.lastForceStats().wall_contacts);
+  EXPECT_EQ(pairs + walls, static_cast<std::int64_t>(net.contacts.size()));
   // The weight above grows with depth: the bottom third carries more.
-  const auto mean = meanNormalForce(sim, contacts);
+  const auto mean = meanNormalForce(sim, net);
   const double top = surfaceHeight(sim.particles());
   double low = 0, high = 0;
   int nl = 0, nh = 0;

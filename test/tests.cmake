@@ -1,6 +1,7 @@
 # Unit tests of the ROS-free core (gtest). Included from CMakeLists.txt.
 set(RHIZODEM_TESTS
   test_contact_law
+  test_contact_report
   test_effects
   test_growth_limits
   test_growth_rules

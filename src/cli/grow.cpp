@@ -31,15 +31,18 @@ std::ofstream openCsv(const std::string& path, const std::string& header, int di
 }
 
 void writeFinalState(const Simulation& sim, const std::string& dir) {
-  const auto contacts = contactNetwork(sim);
-  const auto mean_fn = meanNormalForce(sim, contacts);
+  // Read off the state whether or not the last pass was recorded: the
+  // touching pairs, elastic force and tangential spring (README.md).
+  const ContactNetwork net = stateContactNetwork(sim);
+  const auto mean_fn = meanNormalForce(sim, net);
   std::ofstream pf = openCsv(dir + "/particles.csv", "x,y,r,mean_fn");
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
     pf << p.x(0, i) << "," << p.x(1, i) << "," << p.radius[i] << "," << mean_fn[i] << "\n";
   std::ofstream cf = openCsv(dir + "/contacts.csv", "i,j,fn,ft,cx,cy");
-  for (const ContactRecord& c : contacts)
-    cf << c.i << "," << c.j << "," << c.fn << "," << c.ft << "," << c.cx << "," << c.cy << "\n";
+  for (const ContactRecord& c : net.contacts)
+    if (c.kind == ContactKind::Pair && c.fn > 0.0)
+      cf << c.i << "," << c.j << "," << c.fn << "," << c.ft << "," << c.cx << "," << c.cy << "\n";
   std::ofstream rf = openCsv(dir + "/root_final.csv", "body,ax,ay,bx,by,radius");
   const Root& r = sim.root();
   for (std::size_t b = 0; b < r.bodies.size(); ++b) {

@@ -49,5 +49,41 @@ inline void contactForce(double gap, double nx, double ny, double dvx, double dv
   }
 }
 
+// The same law, for the contact reports: the parts of the force apart and
+// nothing changed. With `pass` the inputs are those of a force pass that is
+// about to run (half-step velocities, the springs before its increment), and
+// the parts are that pass's; without it the law is read off the state after
+// a pass: the elastic force and the spring's −K_t·δ_t (the dashpots depend on
+// the velocities the pass saw and are left out). sqrt_meff: √m_eff of the
+// contact (the kernels' own: the pair list's, or 1/√(Σ 1/m)). Cohesion is
+// the caller's (pairs only).
+struct ContactParts {
+  double elastic = 0, damping = 0, tangential = 0;
+  bool sliding = false;
+};
+
+inline ContactParts contactParts(bool damp, bool fric, bool pass, double gap, double nx, double ny,
+                                 double dvx, double dvy, double ri, double rj, double wi,
+                                 double wj, double sqrt_meff, double mu,
+                                 const ContactCoefficients& c, double hist) {
+  ContactParts out;
+  if (gap < 0.0) out.elastic = -c.kn * gap;
+  const double vn = dvx * nx + dvy * ny;
+  if (pass && damp && gap < 0.0 && vn < 0.0) out.damping = -c.damp_n * sqrt_meff * vn;
+  if (!fric) return out;
+  if (!pass) {
+    out.tangential = -c.kt * hist;
+    return out;
+  }
+  const double vt = -dvx * ny + dvy * nx - (ri * wi + rj * wj);
+  const double h = hist + vt * c.dt;
+  double trial = -c.kt * h;
+  if (damp) trial -= c.damp_t * sqrt_meff * vt;
+  const double lim = mu * (out.elastic + out.damping);
+  out.sliding = std::fabs(trial) >= lim;
+  out.tangential = out.sliding ? std::copysign(lim, trial) : trial;
+  return out;
+}
+
 }  // namespace detail
 }  // namespace rhizodem

@@ -2,31 +2,120 @@
 
 #include <cmath>
 
+#include "contact_force.h"
+
 namespace rhizodem {
 
-std::vector<ContactRecord> contactNetwork(const Simulation& sim) {
-  const Particles& p = sim.particles();
-  const NeighborList& nl = sim.neighbors();
-  const ContactCoefficients& c = sim.coefficients();
-  std::vector<ContactRecord> out;
-  for (std::size_t k = 0; k < nl.nb.size(); ++k) {
-    const int i = nl.pair_i[k], j = nl.nb[k];
-    const Eigen::Vector2d d = p.x.col(i) - p.x.col(j);
-    const double dist = d.norm(), gap = dist - p.radius[i] - p.radius[j];
-    if (gap >= 0.0) continue;
-    const Eigen::Vector2d n = d / dist;
-    const Eigen::Vector2d point = p.x.col(j) + (p.radius[j] + 0.5 * gap) * n;
-    out.push_back({i, j, -c.kn * gap, -c.kt * nl.hist[k], point.x(), point.y()});
+const char* contactKindName(ContactKind k) {
+  switch (k) {
+    case ContactKind::Pair: return "pair";
+    case ContactKind::Wall: return "wall";
+    case ContactKind::Root: return "root";
+    case ContactKind::RootWall: return "root_wall";
+    case ContactKind::RootSelf: return "root_self";
   }
-  return out;
+  return "?";
 }
 
-std::vector<double> meanNormalForce(const Simulation& sim,
-                                    const std::vector<ContactRecord>& contacts) {
+// The geometry and law of force_kernels.cpp once more, reading only.
+void reportSoilContacts(const Particles& p, const NeighborList& nl, const ContactCoefficients& c,
+                        EffectSet effects, bool pass, std::vector<ContactRecord>& out) {
+  const bool damp = effects.has(Effect::Damping), fric = effects.has(Effect::Friction);
+  const bool coh = effects.has(Effect::Cohesion);
+  const double reach_extra = coh ? c.debond : 0.0;
+  for (std::size_t k = 0; k < nl.nb.size(); ++k) {
+    const int i = nl.pair_i[k], j = nl.nb[k];
+    const double dx = p.x(0, i) - p.x(0, j), dy = p.x(1, i) - p.x(1, j);
+    const double sum_r = p.radius[i] + p.radius[j], reach = sum_r + reach_extra;
+    const double d2 = dx * dx + dy * dy;
+    if (!(d2 < reach * reach)) continue;
+    const double dist = std::sqrt(d2), inv_d = 1.0 / dist, gap = dist - sum_r;
+    const Eigen::Vector2d n(dx * inv_d, dy * inv_d);
+    const Eigen::Vector2d dv = p.v.col(i) - p.v.col(j);
+    const detail::ContactParts f =
+        detail::contactParts(damp, fric, pass, gap, n.x(), n.y(), dv.x(), dv.y(), p.radius[i],
+                             p.radius[j], p.omega[i], p.omega[j], nl.sqrt_meff[k], c.mu, c, nl.hist[k]);
+    ContactRecord r;
+    r.kind = ContactKind::Pair;
+    r.i = i;
+    r.j = j;
+    r.fn = f.elastic;
+    r.fd = f.damping;
+    r.fc = coh ? -c.fc : 0.0;
+    r.ft = f.tangential;
+    r.sliding = f.sliding;
+    r.nx = n.x();
+    r.ny = n.y();
+    const Eigen::Vector2d point = p.x.col(j) + (p.radius[j] + 0.5 * gap) * n;
+    r.cx = point.x();
+    r.cy = point.y();
+    r.ax = p.x(0, i);
+    r.ay = p.x(1, i);
+    r.bx = p.x(0, j);
+    r.by = p.x(1, j);
+    out.push_back(r);
+  }
+  for (const WallCandidate& wc : nl.walls) {
+    const int i = wc.i;
+    Eigen::Vector2d n;
+    double gap;
+    switch (wc.wall) {
+      case kFloor: n = {0, 1}; gap = p.x(1, i) - p.radius[i]; break;
+      case kLeftWall: n = {1, 0}; gap = p.x(0, i) - p.radius[i]; break;
+      default: n = {-1, 0}; gap = c.box_width - p.x(0, i) - p.radius[i]; break;
+    }
+    if (gap >= 0.0) continue;
+    const double sqrt_meff = damp ? 1.0 / std::sqrt(p.inv_mass[i]) : 0.0;
+    const detail::ContactParts f = detail::contactParts(
+        damp, fric, pass, gap, n.x(), n.y(), p.v(0, i), p.v(1, i), p.radius[i], 0.0, p.omega[i],
+        0.0, sqrt_meff, c.mu_wall, c, nl.wall_hist[3 * i + wc.wall]);
+    ContactRecord r;
+    r.kind = ContactKind::Wall;
+    r.i = i;
+    r.j = wc.wall;
+    r.fn = f.elastic;
+    r.fd = f.damping;
+    r.ft = f.tangential;
+    r.sliding = f.sliding;
+    r.nx = n.x();
+    r.ny = n.y();
+    const Eigen::Vector2d x = p.x.col(i);
+    const Eigen::Vector2d point = x - (p.radius[i] + 0.5 * gap) * n;
+    const Eigen::Vector2d foot = x - (p.radius[i] + gap) * n;
+    r.cx = point.x();
+    r.cy = point.y();
+    r.ax = x.x();
+    r.ay = x.y();
+    r.bx = foot.x();
+    r.by = foot.y();
+    out.push_back(r);
+  }
+}
+
+ContactNetwork contactNetwork(const Simulation& sim) {
+  const RecordedContacts& rec = sim.recordedContacts();
+  if (rec.step != sim.stepCount()) return stateContactNetwork(sim);
+  ContactNetwork net;
+  net.exact = true;
+  net.contacts = rec.soil;
+  net.contacts.insert(net.contacts.end(), rec.root.begin(), rec.root.end());
+  return net;
+}
+
+ContactNetwork stateContactNetwork(const Simulation& sim) {
+  ContactNetwork net;
+  reportSoilContacts(sim.particles(), sim.neighbors(), sim.coefficients(), sim.scene().effects,
+                     false, net.contacts);
+  if (sim.hasRoot()) sim.rootCoupling().report(sim.root(), sim.particles(), false, net.contacts);
+  return net;
+}
+
+std::vector<double> meanNormalForce(const Simulation& sim, const ContactNetwork& net) {
   const std::size_t n = sim.particles().size();
   std::vector<double> sum(n, 0.0);
   std::vector<int> count(n, 0);
-  for (const ContactRecord& r : contacts) {
+  for (const ContactRecord& r : net.contacts) {
+    if (r.kind != ContactKind::Pair || !(r.fn > 0.0)) continue;  // touching pairs
     sum[r.i] += r.fn;
     sum[r.j] += r.fn;
     ++count[r.i];

@@ -33,6 +33,8 @@ void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, do
   gravity_ = effects.has(Effect::RootGravity) ? gravity : Eigen::Vector2d::Zero();
   self_contact_ = effects.has(Effect::RootSelfContact);
   const bool d = effects.has(Effect::Damping), f = effects.has(Effect::Friction);
+  damping_ = d;
+  friction_ = f;
   particle_kernel_ = d ? (f ? &RootCoupling::particleContacts<true, true>
                             : &RootCoupling::particleContacts<true, false>)
                        : (f ? &RootCoupling::particleContacts<false, true>
@@ -114,6 +116,99 @@ RootForceStats RootCoupling::forces(Root& root, const Particles& p, Eigen::Matri
   (this->*particle_kernel_)(root, p, f, torque, s);
   (this->*wall_kernel_)(root, s);
   return s;
+}
+
+// The kernels' geometry and law once more, reading only (report()).
+void RootCoupling::report(const Root& root, const Particles& p, bool pass,
+                          std::vector<ContactRecord>& out) const {
+  const double rr = root.radius(), w = coef_.box_width;
+  const std::size_t cap = root.meristemIndex();
+  const auto record = [&](ContactKind kind, int i, int j, const detail::ContactParts& f,
+                          const Eigen::Vector2d& n, const Eigen::Vector2d& a,
+                          const Eigen::Vector2d& b, const Eigen::Vector2d& point) {
+    ContactRecord r;
+    r.kind = kind;
+    r.i = i;
+    r.j = j;
+    r.fn = f.elastic;
+    r.fd = f.damping;
+    r.ft = f.tangential;
+    r.sliding = f.sliding;
+    r.nx = n.x();
+    r.ny = n.y();
+    r.ax = a.x();
+    r.ay = a.y();
+    r.bx = b.x();
+    r.by = b.y();
+    r.cx = point.x();
+    r.cy = point.y();
+    out.push_back(r);
+  };
+  for (std::size_t k = 0; k < part_.size(); ++k) {
+    const int i = part_[k];
+    const std::size_t b = static_cast<std::size_t>(body_[k]);
+    const RootBody& body = root.bodies[b];
+    const Eigen::Vector2d a = body.start(), e = body.end();
+    const Eigen::Vector2d x = p.x.col(i);
+    const double t = closestOnSegment(a, e, x);
+    const Eigen::Vector2d q = a + t * (e - a);
+    const Eigen::Vector2d d = x - q;
+    const double rp = p.radius[i] - shrink_;
+    const double dist = d.norm();
+    const double gap = dist - rp - rr;
+    if (gap >= 0.0) continue;
+    const Eigen::Vector2d n = d / dist;
+    const Eigen::Vector2d c = q + rr * n;
+    const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t);
+    const double mu = b == cap ? mu_cap_ : mu_mature_;
+    const double sqrt_meff = damping_ ? 1.0 / std::sqrt(p.inv_mass[i] + body.inv_mass) : 0.0;
+    const detail::ContactParts f =
+        detail::contactParts(damping_, friction_, pass, gap, n.x(), n.y(), dv.x(), dv.y(), rp,
+                             0.0, p.omega[i], 0.0, sqrt_meff, mu, coef_, hist_[k]);
+    record(ContactKind::Root, i, static_cast<int>(b), f, n, x, q, q + (rr + 0.5 * gap) * n);
+  }
+  for (std::size_t b = 1; b < root.bodies.size(); ++b) {
+    const RootBody& body = root.bodies[b];
+    if (body.inv_mass == 0.0) continue;
+    for (const Eigen::Vector2d& pt : {body.start(), body.end()}) {
+      const double gaps[3] = {pt.y() - rr, pt.x() - rr, w - pt.x() - rr};
+      const Eigen::Vector2d normals[3] = {{0, 1}, {1, 0}, {-1, 0}};
+      for (int wall = 0; wall < 3; ++wall) {
+        if (!(gaps[wall] < 0.0)) continue;
+        const Eigen::Vector2d& n = normals[wall];
+        const Eigen::Vector2d dv = body.pointVelocity(pt - rr * n);
+        const double sqrt_meff = damping_ ? 1.0 / std::sqrt(body.inv_mass) : 0.0;
+        const detail::ContactParts f =
+            detail::contactParts(damping_, false, pass, gaps[wall], n.x(), n.y(), dv.x(), dv.y(),
+                                 0.0, 0.0, 0.0, 0.0, sqrt_meff, 0.0, coef_, 0.0);
+        record(ContactKind::RootWall, static_cast<int>(b), wall, f, n, pt,
+               pt - (rr + gaps[wall]) * n, pt - (rr + 0.5 * gaps[wall]) * n);
+      }
+    }
+  }
+  if (!self_contact_) return;
+  for (std::size_t i = 0; i < root.bodies.size(); ++i)
+    for (std::size_t j = i + 2; j < root.bodies.size(); ++j) {
+      const RootBody& bi = root.bodies[i];
+      const RootBody& bj = root.bodies[j];
+      const double reach = 2 * rr + 0.5 * (bi.length + bj.length);
+      if ((bi.c - bj.c).squaredNorm() >= reach * reach) continue;
+      double si, tj;
+      const Eigen::Vector2d ai = bi.start(), ei = bi.end(), aj = bj.start(), ej = bj.end();
+      closestSegmentSegment(ai, ei, aj, ej, si, tj);
+      const Eigen::Vector2d pi = ai + si * (ei - ai), pj = aj + tj * (ej - aj);
+      const double dist = (pi - pj).norm();
+      const double gap = dist - 2 * rr;
+      if (gap >= 0.0 || dist == 0.0) continue;
+      const Eigen::Vector2d n = (pi - pj) / dist;
+      const Eigen::Vector2d dv = bi.pointVelocity(pi - rr * n) - bj.pointVelocity(pj + rr * n);
+      const double sqrt_meff = damping_ ? 1.0 / std::sqrt(bi.inv_mass + bj.inv_mass) : 0.0;
+      const detail::ContactParts f =
+          detail::contactParts(damping_, false, pass, gap, n.x(), n.y(), dv.x(), dv.y(), 0.0, 0.0,
+                               0.0, 0.0, sqrt_meff, 0.0, coef_, 0.0);
+      record(ContactKind::RootSelf, static_cast<int>(i), static_cast<int>(j), f, n, pi, pj,
+             0.5 * (pi + pj));
+    }
 }
 
 template <bool Damp, bool Fric>

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/packing.h"
 
@@ -93,7 +94,11 @@ void Simulation::computeForces() {
   // must not, so the springs are put back as they were.
   const std::vector<double> hist = nl_.hist, wall_hist = nl_.wall_hist;
   const std::vector<double> root_hist = root_ ? coupling_.histories() : std::vector<double>();
+  recording_ = record_every_ > 0;
+  if (recording_) recorded_ = RecordedContacts();
   forceStage();
+  if (recording_) recorded_.step = step_;
+  recording_ = false;
   nl_.hist = hist;
   nl_.wall_hist = wall_hist;
   if (root_) coupling_.histories() = root_hist;
@@ -104,8 +109,10 @@ void Simulation::forceStage() {
   if (root_) {
     if (policy_.respa)
       rootFastForces();
-    else
+    else {
+      if (recording_) recordRootContacts();
       root_stats_ = coupling_.forces(*root_, p_);
+    }
     updateCapForce();
   }
 }
@@ -114,12 +121,21 @@ void Simulation::soilForces() {
   p_.f.row(0) = gravity_.x() * p_.mass.transpose();
   p_.f.row(1) = gravity_.y() * p_.mass.transpose();
   p_.torque.setZero();
+  if (recording_) {
+    recorded_.soil.clear();
+    reportSoilContacts(p_, nl_, coef_, scene_.effects, true, recorded_.soil);
+  }
   ForceStats s;
   kernel_(p_, nl_, coef_, s);
   last_ = s;
   counters_.friction_evals += s.friction_evals;
   counters_.cohesion_evals += s.cohesion_evals;
   counters_.contact_evals += s.pair_contacts + s.wall_contacts;
+}
+
+void Simulation::recordRootContacts() {
+  recorded_.root.clear();
+  coupling_.report(*root_, p_, true, recorded_.root);
 }
 
 void Simulation::integrateFirstHalf() {
@@ -167,11 +183,15 @@ bool Simulation::updateNeighbors() {
 }
 
 void Simulation::step() {
+  recording_ = record_every_ > 0 && (step_ + 1) % record_every_ == 0;
+  if (recording_) recorded_ = RecordedContacts();
   if (root_ && policy_.respa)
     advanceRespa();
   else
     advance();
   ++step_;
+  if (recording_) recorded_.step = step_;
+  recording_ = false;
   checkStability();
   if (root_) {
     // The forces were computed at the new positions: they belong to the new step.

@@ -31,6 +31,9 @@ void Simulation::rootFastForces() {
     fast_f_.col(i).setZero();
     fast_t_[i] = 0.0;
   }
+  // Recording, each sub-step's pass overwrites the last: the one after the
+  // soil's pass is the step's (the cap force's).
+  if (recording_) recordRootContacts();
   root_stats_ = coupling_.forces(*root_, p_, fast_f_, fast_t_);
 }
 

@@ -103,14 +103,30 @@ void checkContacts(const ContactForces& c) {
     throw ConfigError("ContactForces: i, j and normal_force of different lengths (" +
                       std::to_string(c.i.size()) + ", " + std::to_string(c.j.size()) + ", " +
                       std::to_string(c.normal_force.size()) + ")");
+  if (!c.kind.empty() && c.kind.size() != c.i.size())
+    throw ConfigError("ContactForces: kind and i of different lengths (" +
+                      std::to_string(c.kind.size()) + ", " + std::to_string(c.i.size()) + ")");
+}
+
+// A touching particle pair: the chains and the disks' colours are made of
+// those (no kind: a message with pairs only; a cohesive pair not touching
+// has no elastic force).
+bool touchingPair(const ContactForces& c, std::size_t k) {
+  return c.kind.empty() || (c.kind[k] == ContactForces::PAIR && c.normal_force[k] != 0.0);
 }
 
 bool inRange(int k, std::size_t n) { return k >= 0 && static_cast<std::size_t>(k) < n; }
 
-double meanAbs(const std::vector<double>& v) {
+// Mean |elastic normal force| over the touching pairs.
+double meanPairForce(const ContactForces& c) {
   double s = 0;
-  for (double f : v) s += std::abs(f);
-  return v.empty() ? 0 : s / static_cast<double>(v.size());
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < c.i.size(); ++k)
+    if (touchingPair(c, k)) {
+      s += std::abs(c.normal_force[k]);
+      ++n;
+    }
+  return n ? s / static_cast<double>(n) : 0;
 }
 
 }  // namespace
@@ -128,7 +144,7 @@ std::vector<double> meanNormalForces(std::size_t n, const ContactForces& c) {
   std::vector<double> sum(n, 0.0);
   std::vector<int> count(n, 0);
   for (std::size_t k = 0; k < c.i.size(); ++k) {
-    if (!inRange(c.i[k], n) || !inRange(c.j[k], n)) continue;
+    if (!touchingPair(c, k) || !inRange(c.i[k], n) || !inRange(c.j[k], n)) continue;
     for (int p : {c.i[k], c.j[k]}) {
       sum[p] += std::abs(c.normal_force[k]);
       ++count[p];
@@ -183,7 +199,7 @@ std::vector<Marker> chainMarkers(const ParticleStates& p, const ContactForces& c
                                  const MarkerOptions& o) {
   checkParticles(p);
   checkContacts(c);
-  const double mean = meanAbs(c.normal_force);
+  const double mean = meanPairForce(c);
   std::vector<Marker> out;
   for (int k = 0; k < kChainClasses; ++k) {
     Marker m = makeMarker(c.header, o, marker_ns::kChains, k, Marker::LINE_LIST);
@@ -194,6 +210,7 @@ std::vector<Marker> chainMarkers(const ParticleStates& p, const ContactForces& c
   }
   const std::size_t n = p.x.size();
   for (std::size_t e = 0; e < c.i.size(); ++e) {
+    if (!touchingPair(c, e)) continue;
     const int k = chainClass(c.normal_force[e], mean);
     if (k < 0 || !inRange(c.i[e], n) || !inRange(c.j[e], n)) continue;
     out[k].points.push_back(point(p.x[c.i[e]], p.y[c.i[e]], 0));

@@ -63,30 +63,75 @@ Particles fromMsg(const ParticleStates& m, double density) {
   return p;
 }
 
-ContactForces toMsg(const std::vector<ContactRecord>& c, std::int64_t step,
-                    const ros::Time& stamp) {
+ContactForces toMsg(const ContactNetwork& net, std::int64_t step, const ros::Time& stamp) {
   ContactForces m = stamped<ContactForces>(stamp);
   m.step = step;
-  for (const ContactRecord& r : c) {
+  m.exact = net.exact;
+  const std::size_t n = net.contacts.size();
+  for (auto* v : {&m.i, &m.j}) v->reserve(n);
+  m.kind.reserve(n);
+  m.sliding.reserve(n);
+  for (auto* v : {&m.normal_force, &m.tangential_force, &m.damping_force, &m.cohesive_force,
+                  &m.point_x, &m.point_y, &m.normal_x, &m.normal_y, &m.branch_ax, &m.branch_ay,
+                  &m.branch_bx, &m.branch_by})
+    v->reserve(n);
+  for (const ContactRecord& r : net.contacts) {
     m.i.push_back(r.i);
     m.j.push_back(r.j);
+    m.kind.push_back(static_cast<std::uint8_t>(r.kind));
     m.normal_force.push_back(r.fn);
     m.tangential_force.push_back(r.ft);
+    m.damping_force.push_back(r.fd);
+    m.cohesive_force.push_back(r.fc);
+    m.sliding.push_back(r.sliding);
     m.point_x.push_back(r.cx);
     m.point_y.push_back(r.cy);
+    m.normal_x.push_back(r.nx);
+    m.normal_y.push_back(r.ny);
+    m.branch_ax.push_back(r.ax);
+    m.branch_ay.push_back(r.ay);
+    m.branch_bx.push_back(r.bx);
+    m.branch_by.push_back(r.by);
   }
   return m;
 }
 
-std::vector<ContactRecord> fromMsg(const ContactForces& m) {
+ContactNetwork fromMsg(const ContactForces& m) {
   const std::size_t n = m.i.size();
-  if (m.j.size() != n || m.normal_force.size() != n || m.tangential_force.size() != n ||
-      m.point_x.size() != n || m.point_y.size() != n)
-    throw ConfigError("ContactForces: arrays of different lengths");
-  std::vector<ContactRecord> out(n);
-  for (std::size_t k = 0; k < n; ++k)
-    out[k] = {m.i[k], m.j[k], m.normal_force[k], m.tangential_force[k], m.point_x[k], m.point_y[k]};
-  return out;
+  for (std::size_t size : {m.j.size(), m.kind.size(), m.normal_force.size(),
+                           m.tangential_force.size(), m.damping_force.size(),
+                           m.cohesive_force.size(), m.sliding.size(), m.point_x.size(), m.point_y.size(),
+                           m.normal_x.size(), m.normal_y.size(), m.branch_ax.size(),
+                           m.branch_ay.size(), m.branch_bx.size(), m.branch_by.size()})
+    if (size != n)
+      throw ConfigError("ContactForces: arrays of different lengths (i has " + std::to_string(n) +
+                        ", another has " + std::to_string(size) + ")");
+  ContactNetwork net;
+  net.exact = m.exact;
+  net.contacts.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (m.kind[k] > static_cast<std::uint8_t>(ContactKind::RootSelf))
+      throw ConfigError("ContactForces: unknown kind " + std::to_string(m.kind[k]) +
+                        " of contact " + std::to_string(k));
+    ContactRecord& r = net.contacts[k];
+    r.i = m.i[k];
+    r.j = m.j[k];
+    r.kind = static_cast<ContactKind>(m.kind[k]);
+    r.fn = m.normal_force[k];
+    r.ft = m.tangential_force[k];
+    r.fd = m.damping_force[k];
+    r.fc = m.cohesive_force[k];
+    r.sliding = m.sliding[k] != 0;
+    r.cx = m.point_x[k];
+    r.cy = m.point_y[k];
+    r.nx = m.normal_x[k];
+    r.ny = m.normal_y[k];
+    r.ax = m.branch_ax[k];
+    r.ay = m.branch_ay[k];
+    r.bx = m.branch_bx[k];
+    r.by = m.branch_by[k];
+  }
+  return net;
 }
 
 RootCapForce toMsg(const CapForce& c, const ros::Time& stamp) {

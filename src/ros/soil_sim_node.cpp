@@ -262,6 +262,9 @@ void SoilSimNode::run() {
     if (!waitForPeers()) throw Interrupted{};
     Simulation& sim = *sim_;
     sim.setGrowthController([this](const GrowthRequest& r) { return askRootGrowth(r); });
+    // The published contacts carry the parts of their step's force pass
+    // (recording only reads: the run is the batch run's bit for bit).
+    sim.setContactRecordInterval(opt_.contacts_interval);
     sim.addRoot(opt_.experiment.scene.kind == SceneKind::Penetrometer);
     std::ostringstream info;
     info << "# the run as soil_sim planted it\nsample: '" << opt_.sample << "'\nscene_file: '"

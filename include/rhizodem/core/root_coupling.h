@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rhizodem/core/contact_law.h"
+#include "rhizodem/core/contact_record.h"
 #include "rhizodem/core/effects.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
@@ -47,6 +48,14 @@ class RootCoupling {
   RootForceStats forces(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
                         Eigen::VectorXd& torque);
 
+  // The root's contacts (particles, walls, itself) with the parts of their
+  // forces, appended to `out`, changing nothing (contact_force.h
+  // contactParts): with `pass`, called just before forces() with the same
+  // state, they are that pass's; without, they are read off the state after
+  // one (elastic forces and tangential springs, no dashpots).
+  void report(const Root& root, const Particles& p, bool pass,
+              std::vector<ContactRecord>& out) const;
+
   std::vector<double>& histories() { return hist_; }
   // The particles on the pair list (sorted, each once): all that can touch
   // the root before the list is rebuilt.
@@ -74,6 +83,7 @@ class RootCoupling {
   double shrink_ = 0, mu_cap_ = 0, mu_mature_ = 0, skin_ = 0;
   Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();
   bool self_contact_ = false;
+  bool damping_ = false, friction_ = false;  // the effects, for report()
   std::vector<int> body_, part_, listed_;
   std::vector<double> hist_;
   std::vector<Eigen::Vector2d> ref_a_, ref_b_;

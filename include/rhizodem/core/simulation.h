@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "rhizodem/core/contact_law.h"
+#include "rhizodem/core/contact_record.h"
 #include "rhizodem/core/diagnostics.h"
 #include "rhizodem/core/neighbor_list.h"
 #include "rhizodem/core/particles.h"
@@ -84,6 +85,16 @@ class Simulation {
   // contact springs (friction histories) unchanged.
   void computeForces();
 
+  // Contact records (contact_report.h): the force pass of every step that is
+  // a multiple of `every`, and every pass outside a step (computeForces, as
+  // in addRoot), also writes each contact with the parts of its force as
+  // that pass had them; 0 (the default) records none. Recording only reads:
+  // the run is the same bit for bit.
+  void setContactRecordInterval(std::int64_t every) { record_every_ = every; }
+  std::int64_t contactRecordInterval() const { return record_every_; }
+  // The last recorded pass (step −1 before the first).
+  const RecordedContacts& recordedContacts() const { return recorded_; }
+
   // √(⟨d⟩/g): relaxation time of a dislodged grain.
   double relaxationTime() const;
 
@@ -128,6 +139,7 @@ class Simulation {
   // (simulation_respa.cpp).
   void advanceRespa();
   void rootFastForces();
+  void recordRootContacts();  // before the root's force pass, when recording_
   void kickFast(double h);
   void driftListed(double h);
   bool updateNeighbors();
@@ -172,6 +184,9 @@ class Simulation {
   std::vector<double> fast_save_;   // their x, y, θ there
   double surface_ = 0;
   bool new_element_ = false;
+  std::int64_t record_every_ = 0;
+  bool recording_ = false;  // this pass records its contacts
+  RecordedContacts recorded_;
 };
 
 }  // namespace rhizodem

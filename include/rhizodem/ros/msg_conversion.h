@@ -29,9 +29,9 @@ ParticleStates toMsg(const Particles& p, std::int64_t step, const ros::Time& sta
 // Positions, rotations, velocities, spins and radii; masses from `density`.
 Particles fromMsg(const ParticleStates& m, double density);
 
-ContactForces toMsg(const std::vector<ContactRecord>& c, std::int64_t step,
-                    const ros::Time& stamp);
-std::vector<ContactRecord> fromMsg(const ContactForces& m);
+// Every contact with its parts, and whether they are the force pass's.
+ContactForces toMsg(const ContactNetwork& net, std::int64_t step, const ros::Time& stamp);
+ContactNetwork fromMsg(const ContactForces& m);
 
 RootCapForce toMsg(const CapForce& c, const ros::Time& stamp);
 CapForce fromMsg(const RootCapForce& m, double time);
