@@ -144,6 +144,7 @@ add_executable(rhizodem_cli
   src/cli/commands.cpp
   src/cli/bench_run.cpp
   src/cli/grow.cpp
+  src/cli/snapshots.cpp
 )
 target_link_libraries(rhizodem_cli rhizodem_io)
 set_target_properties(rhizodem_cli PROPERTIES

@@ -4,13 +4,16 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "args.h"
 #include "commands.h"
+#include "snapshots.h"
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth.h"
@@ -55,19 +58,37 @@ void writeFinalState(const Simulation& sim, const std::string& dir) {
 }  // namespace
 
 int grow(const Args& args) {
-  const Parsed a = parse(args, {"sample", "out", "set"}, {"quiet"}, 1, "grow");
+  const Parsed a = parse(args, {"sample", "out", "set", "snapshots"}, {"quiet"}, 1, "grow");
   if (!a.has("sample") || !a.has("out"))
-    throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,…]\n" + usage());
+    throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,…] [--snapshots N]\n" + usage());
   const std::string scene_path = a.pos[0], sample = a.get("sample"), out = a.get("out");
   const bool quiet = a.has("quiet");
   const Scene run = loadScene(scene_path, a.overrides());
   if (run.kind != SceneKind::Grow && run.kind != SceneKind::Penetrometer)
     throw ConfigError(scene_path + ": scene = " + sceneKindName(run.kind) +
                       ", the grow command needs scene: grow or scene: penetrometer");
+  std::int64_t snapshot_every = 0;
+  if (a.has("snapshots")) {
+    const double n = a.num("snapshots", 0);
+    const int rec = run.root.record_interval;
+    if (!(n >= 1) || n != std::floor(n) || n > 1e15 || static_cast<std::int64_t>(n) % rec != 0)
+      throw ConfigError("grow: --snapshots = '" + a.get("snapshots") +
+                        "': must be a whole number of steps >= 1 and a multiple of the scene's "
+                        "root.record_interval = " + std::to_string(rec));
+    snapshot_every = static_cast<std::int64_t>(n);
+  }
   Simulation sim = loadSample(sample);
   sim.adoptRunScene(run);
+  // The snapshots' contacts carry the parts of their step's force pass
+  // (recording only reads: the run is the same bit for bit).
+  sim.setContactRecordInterval(snapshot_every);
   sim.addRoot(run.kind == SceneKind::Penetrometer);
   std::filesystem::create_directories(out);
+  std::optional<SnapshotWriter> snapshots;
+  if (snapshot_every > 0) {
+    snapshots.emplace(out);
+    snapshots->write(sim);  // step 0: the root planted
+  }
   // The effective scene (file, overrides and defaults together), every key.
   std::ofstream(out + "/scene.yaml") << "# effective scene of " << scene_path << " with its overrides\n"
                                       << sceneToYaml(run);
@@ -101,6 +122,7 @@ int grow(const Args& args) {
     cap << c.step << "," << c.time << "," << c.time / tg << "," << c.axial / mg << "," << c.axial
         << "," << c.force.x() << "," << c.force.y() << "," << c.contacts << "," << c.tip.x() << ","
         << c.tip.y() << "," << c.depth << "," << c.elements << "\n";
+    if (snapshots && c.step % snapshot_every == 0) snapshots->write(sim);
   };
   obs.on_new_element = [&](std::int64_t step, const Root& r) {
     const auto pts = r.shape();
@@ -130,6 +152,7 @@ int grow(const Args& args) {
     if (open_line) std::fprintf(stderr, "\n");
     cap.flush();
     shape.flush();
+    if (snapshots) snapshots->flush();
     writeFinalState(sim, out);
     std::fprintf(stderr, "[grow] what was recorded so far is in %s/\n", out.c_str());
     throw;
@@ -137,6 +160,7 @@ int grow(const Args& args) {
   const double cpu = threadCpuSeconds() - cpu0;
   if (open_line) std::fprintf(stderr, "\n");
   obs.on_new_element(sim.stepCount(), sim.root());
+  if (snapshots) snapshots->write(sim);  // the end (exact only on a multiple of N)
   writeFinalState(sim, out);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string text = "# " + sceneKindName(run.kind) + " run of " + scene_path + " in " + sample +
@@ -151,9 +175,12 @@ int grow(const Args& args) {
                 sim.boxWidth(), wall, cpu, summary.steps / wall, codeVersion());
   text += extra;
   text += sim.stepPolicy().yaml();
+  if (snapshots)
+    text += "snapshots: " + std::to_string(snapshot_every) + "  # steps between snapshots/\n" +
+            "snapshot_count: " + std::to_string(snapshots->count()) + "\n";
   std::ofstream(out + "/summary.yaml") << text;
-  std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",
-              text.c_str(), out.c_str());
+  std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml%s\n",
+              text.c_str(), out.c_str(), snapshots ? ", snapshots/" : "");
   return 0;
 }
 
