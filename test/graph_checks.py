@@ -7,7 +7,8 @@ records BAG. These checks, in order: the bag is written and readable by
 cap-force series equals the ROS-free batch run's, number for number; bad
 parameters end a node non-zero with a message naming them; SIGINT leaves a
 valid closed bag; a SIGKILLed recorder's .active bag is recovered by
-`rosbag reindex`.
+`rosbag reindex`; `rhizodem export` turns the bag into ParaView series that
+VTK's reader loads, with contact parts that add up to the bag's cap force.
 """
 import csv
 import os
@@ -215,6 +216,45 @@ class GraphChecks(unittest.TestCase):
         series = cap_series_from_bag(active, "/sigkill/cap_force")
         self.assertGreater(len(series), 100)
         self.assertEqual(series, self.run_batch()[:len(series)])
+
+    def test_7_export_of_the_bag_loads_in_vtk_and_adds_up_to_the_cap_force(self):
+        wait_for(lambda: os.path.exists(self.bag), 600, "the bag " + self.bag)
+        pkg = subprocess.check_output(["rospack", "find", PKG], text=True).strip()
+        sys.path.insert(0, os.path.join(pkg, "test", "py"))
+        from vtk_readback import contact_force_on_i, read_pvd, read_vtp
+        out = os.path.join(self.tmp, "vtk")
+        r = subprocess.run([sys.executable, os.path.join(pkg, "scripts", "vtk_export.py"), self.bag,
+                            "-o", out], capture_output=True, text=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        with rosbag.Bag(self.bag) as bag:
+            parts = {m.step: len(m.x) for _, m, _ in bag.read_messages(topics=["/particles"])}
+            caps = {m.step: m for _, m, _ in bag.read_messages(topics=["/cap_force"])}
+            roots = [m.step for _, m, _ in bag.read_messages(topics=["/root_state"])]
+        frames = read_pvd(os.path.join(out, "particles.pvd"))
+        self.assertEqual(len(frames), len(parts))
+        for (t, path), (step, n) in zip(frames, sorted(parts.items())):
+            v = read_vtp(path)
+            self.assertEqual((int(v["field"]["step"][0]), len(v["points"])), (step, n))
+        self.assertEqual(len(read_pvd(os.path.join(out, "root.pvd"))), len(set(roots)))
+        checked = 0
+        contacts = read_pvd(os.path.join(out, "contacts.pvd"))
+        times = [t for t, _ in contacts]
+        self.assertTrue(all(a < b for a, b in zip(times, times[1:])))
+        for _, path in contacts:
+            v = read_vtp(path)
+            step = int(v["field"]["step"][0])
+            if not v["field"]["exact"][0] or step not in caps or not caps[step].contacts:
+                continue
+            bodies = caps[step].elements + 1  # the seed and the elements
+            on_cap = (v["cell"]["kind"] == 2) & (v["cell"]["j"] == bodies - 1)
+            self.assertEqual(int(on_cap.sum()), caps[step].contacts)
+            f = -contact_force_on_i(v)[on_cap].sum(axis=0)
+            want = (caps[step].force_x, caps[step].force_y)
+            scale = max(abs(want[0]), abs(want[1]))
+            self.assertAlmostEqual(f[0], want[0], delta=1e-9 * scale)
+            self.assertAlmostEqual(f[1], want[1], delta=1e-9 * scale)
+            checked += 1
+        self.assertGreater(checked, 0, "no exported contacts frame with the meristem in contact")
 
 
 if __name__ == "__main__":
