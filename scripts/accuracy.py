@@ -8,7 +8,7 @@ For every knob (scripts/study/accuracy_knobs.py) a sweep of its levels x seed po
 planned and run on the sweep tooling (scripts/study: spec, plan, engines, run_one; runs already
 `done` are skipped, so a rerun only makes the report again); each level's ensemble is compared
 with the finest level's: ⟨F⟩ and std (difference of ensemble means with its 95 % CI), the pdf's
-α and β, the tip path over a short early window, and the wall time per run, measured side by
+α and β, the tip path over a short early window, and the CPU time per run, measured side by
 side in this invocation. The equilibrium criterion of sample preparation is compared by the Φ,
 Z and preparation time of samples prepared per level and particle seed. Writes the report
 (default OUT/ACCURACY.md), one Pareto figure per knob and OUT/accuracy.json.
@@ -258,9 +258,11 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "- tip path: the RMS distance between the tips of the same seed at equal grown length s = u_g t "
          "over s ≤ %.2g ⟨d⟩ (the start of growth, before the trajectories decorrelate), in ⟨d⟩, "
          "mean over the seeds ± 95 %% CI." % cfg["tip_window_d"],
-         "- cost: the median over the ensemble of the run's wall time (`summary.yaml` wall_seconds) less "
-         "the energy budget's own time (energy_seconds), the levels of a knob run side by side in this "
-         "invocation on the same machine; CPU s: the growth loop's thread CPU time, less the same.",
+         "- cost: the median over the ensemble of the growth loop's thread CPU time (`summary.yaml` "
+         "cpu_seconds) less the energy budget's own CPU time (energy_seconds), the levels of a knob run "
+         "side by side in this invocation on the same machine. CPU time, not wall time: the machine is "
+         "shared (other runs and builds beside these), and its wall clock charges a run for its "
+         "neighbours; the wall time is shown beside it. The preparations' cost is their wall time.",
          "- energy balance: every run keeps the soil's energy budget (`diagnostics.energy: 1`, "
          "docs/MODEL.md §4.5): the root's work on the disks against what they store (kinetic, "
          "gravitational, contact springs and bonds) and dissipate (damping, sliding); the residual "

@@ -178,7 +178,11 @@ def evaluate(levels, finest, default, data, tip_window_d=None, pdf_boot=200, kin
         row = {"value": v, "reference": v == finest, "default": v == default,
                "runs": len(recs), "done": len(good),
                "failed": {s: r["failed"] for s, r in recs.items() if "failed" in r},
-               "cost": median([r.get("wall") for r in good.values()]),
+               # the cost: CPU time where the runs measured it (a shared machine's wall clock
+               # charges a run for its neighbours), else wall time (the preparations)
+               "cost": median([r.get("cpu") if r.get("cpu") is not None else r.get("wall")
+                               for r in good.values()]),
+               "wall": median([r.get("wall") for r in good.values()]),
                "cpu": median([r.get("cpu") for r in good.values()]),
                "errors": {}, "values": {}}
         for f in fields:

@@ -38,7 +38,7 @@ def mean_text(m):
 
 
 def grow_table(knob, rows):
-    lines = ["| %s | runs done | wall s/run (median) | cost / default | CPU s/run | steps | substeps "
+    lines = ["| %s | runs done | CPU s/run (median: the cost) | cost / default | wall s/run | steps | substeps "
              "| ⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std error | tip path RMS [⟨d⟩] | α error | β error "
              "| energy residual / root work | its error |" % knob.name,
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -61,7 +61,7 @@ def grow_table(knob, rows):
         if r["reference"] and isinstance(r.get("pdf"), str):
             ae = be = r["pdf"]
         lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            lv, r["done"], r["runs"], num(r["cost"]), num(r["cost_ratio"], "%.2f"), num(r["cpu"]),
+            lv, r["done"], r["runs"], num(r["cost"]), num(r["cost_ratio"], "%.2f"), num(r.get("wall")),
             num(r["steps"], "%.3g"), num(r["substeps"], "%d"), mean_text(r["values"]["mean"]),
             fe, se, te, ae, be, etext, ee))
     for r in rows:
@@ -108,7 +108,8 @@ def sentence(knob, rows, chosen, why, kind="grow"):
     cv = level_text(knob, chosen["value"])
     key = "F" if kind == "grow" else "phi"
     e = chosen["errors"][key]
-    cost = "%s s/run" % num(chosen["cost"])
+    unit = "CPU s/run" if kind == "grow" else "s/sample"
+    cost = "%s %s" % (num(chosen["cost"]), unit)
     if chosen["reference"]:
         etxt = "the reference itself"
     else:
@@ -124,10 +125,14 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                    and not r["reference"]]
         txt = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
                         for r in cheaper)
-        return ("%s: default %s kept (%s, %s): the cheaper levels' %s (%s) are within 95 %% CIs "
-                "wider than %.0f %% of the finest level's ⟨F⟩, so these runs cannot tell whether "
-                "they are as accurate; a larger ensemble (the full map) decides." % (
-                    name, cv, etxt, cost, what, txt, 100 * am_resolve()))
+        wide = ("the cheaper levels' %s (%s) are within 95 %% CIs wider than %.0f %% of the finest "
+                "level's ⟨F⟩, so these runs cannot tell whether they are as accurate; a larger "
+                "ensemble (the full map) decides" % (what, txt, 100 * am_resolve()))
+        if dflt is chosen:
+            return "%s: default %s kept (%s, %s): %s." % (name, cv, etxt, cost, wide)
+        return ("%s: %s (today's default %s): it is the cheapest level whose %s is resolved and "
+                "within its 95 %% CI (%s, %s); %s." % (
+                    name, cv, level_text(knob, dflt["value"]) if dflt else "–", what, etxt, cost, wide))
     reason = "the cheapest level whose %s %s within the 95 %% CI of the ensemble difference" % (
         what, "is" if kind == "grow" else "are")
     res = ""
@@ -145,7 +150,7 @@ def sentence(knob, rows, chosen, why, kind="grow"):
     if dflt is not None:
         de = dflt["errors"][key]
         dtxt = "%s: %s%s" % (level_text(knob, dflt["value"]),
-                             "%s s/run" % num(dflt["cost"]),
+                             "%s %s" % (num(dflt["cost"]), unit),
                              "" if dflt["reference"] else ", error %s" % err_text(de))
         if dflt.get("cost") and chosen.get("cost"):
             dtxt += "; %.2f× its cost" % (chosen["cost"] / dflt["cost"])
@@ -175,7 +180,8 @@ def pareto_figure(knob, rows, chosen, path, kind="grow"):
                     xytext=(6, 6), fontsize=8)
     ax.axhline(0, color="0.5", lw=0.8)
     ax.set_xscale("log")
-    ax.set_xlabel("wall time per run [s] (median over the seeds)")
+    ax.set_xlabel("CPU time per run [s] (median over the seeds)" if kind == "grow"
+                  else "wall time per sample [s] (median over the seeds)")
     ax.set_ylabel("⟨F⟩ error [⟨m⟩g] (95 % CI)" if kind == "grow" else "Φ error (95 % CI)")
     ax.set_title("%s (square: finest)" % knob.name, fontsize=10)
     if pts:

@@ -212,11 +212,11 @@ def collect(kdir, knob, sample_levels, tip_window_d):
         mean_d = series.mean_d
         ug = s.get("growth_rate")
         ts, txy = read_tip(os.path.join(r.dir, "cap_force.csv"), tip_window_d * mean_d, ug)
-        # the energy budget's own time is not the level's cost
+        # the energy budget's own CPU time is not the level's cost
         budget = s.get("energy_seconds") or 0.0
-        less = lambda t: None if t is None else max(t - budget, 0.0)
+        cpu = s.get("cpu_seconds")
         rec.update(mean=st["mean_mg"], std=st["std_mg"], records=st["records"], force=series.force_mg,
-                   wall=less(s.get("wall_seconds")), cpu=less(s.get("cpu_seconds")),
+                   wall=s.get("wall_seconds"), cpu=None if cpu is None else max(cpu - budget, 0.0),
                    energy=s.get("energy_residual_ratio"), steps=s.get("steps"),
                    dt=s.get("dt"), substeps=s.get("substeps"), ug=ug, mean_d=mean_d,
                    tip_s=ts / mean_d, tip_xy=txy / mean_d,

@@ -176,7 +176,7 @@ int grow(const Args& args) {
   text += extra;
   if (sim.energyLedger()) {
     std::snprintf(extra, sizeof extra,
-                  "energy_seconds: %.2f  # wall seconds of the energy budget (in wall_seconds)\n",
+                  "energy_seconds: %.2f  # CPU seconds of the energy budget (in cpu_seconds)\n",
                   sim.stageTimes().energy);
     text += extra;
   }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <sstream>
 
 #include "rhizodem/core/contact_report.h"
@@ -14,6 +15,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// CPU seconds of the calling thread (a shared machine's wall clock would
+// charge the budget for other processes' time).
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace
@@ -203,9 +212,9 @@ void Simulation::step() {
   recording_ = false;
   checkStability();
   if (scene_.diagnostics.energy) {
-    const auto t0 = Clock::now();
+    const double c0 = threadCpu();
     ledger_.add(energyNow(), dt_);
-    times_.energy += since(t0);
+    times_.energy += threadCpu() - c0;
   }
   if (root_) {
     // The forces were computed at the new positions: they belong to the new step.

@@ -24,7 +24,7 @@ namespace rhizodem {
 
 struct StageTimes {
   double integrate = 0, neighbors = 0, forces = 0, root = 0;  // accumulated wall-clock [s]
-  double energy = 0;  // the energy budget (diagnostics.energy), not in total()
+  double energy = 0;  // thread CPU [s] of the energy budget (diagnostics.energy), not in total()
   double total() const { return integrate + neighbors + forces + root; }
 };
 
