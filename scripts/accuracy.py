@@ -268,10 +268,16 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "gravitational, contact springs and bonds) and dissipate (damping, sliding); the residual "
          "over the root's work is the integration's error of the budget (0 for exact dynamics). "
          "The table gives it per level (mean ± 95 % CI) and its difference to the finest level's.",
-         "- the default rule: the cheapest level whose ⟨F⟩ error is within the 95 % CI (not significant); "
-         "the finest level always qualifies. With a few seeds the CI is wide, so the rule only excludes "
-         "errors larger than the ensemble's spread resolves.", "",
-         "## Defaults chosen from the map", ""]
+         "- the default rule: the cheapest level whose ⟨F⟩ error is within the 95 %% CI (not significant); "
+         "the finest level always qualifies. A level other than today's default qualifies only when "
+         "that CI is at most %.0f %% of the finest level's ⟨F⟩ (else these runs cannot tell) and it "
+         "saves at least %.0f %% of the default's cost (else the saving is within the cost's noise)."
+         % (100 * am.RESOLVE, 100 * am.GAIN), ""]
+    if mode == "quick":
+        L += ["The quick map's scene (200 disks, 2.5 mm) is not the default run's (1500 disks, 30 mm): "
+              "where it chooses a level other than today's default, the code's default stays until "
+              "the full map (`scripts/rhizodem accuracy`, the reference sample, 10 mm) confirms it.", ""]
+    L += ["## Defaults chosen from the map", ""]
     for p in plans:
         if "unavailable" in p:
             L.append("- %s: not available in this build (%s)." % (p["knob"].name, p["unavailable"]))

@@ -108,13 +108,16 @@ def pdf_error(fit, ref_fit, name):
 
 
 RESOLVE = 0.10  # a level may replace the default only where the CI resolves 10 % of ⟨F⟩
+GAIN = 0.10     # and only when it saves at least 10 % of the default's cost (the cost's noise
+                # between levels run side by side on a shared machine is a few per cent)
 
 
-def choose(levels, error_key="F", resolve=RESOLVE):
+def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN):
     """The cheapest level whose error is within its CI (not significant); the reference (error 0
     by definition) always qualifies. A level other than the default qualifies only when that CI
     is at most `resolve` times the reference's mean (None: no such limit), so that an ensemble
-    too small to tell does not move a default. levels: list of dicts with 'value', 'cost'
+    too small to tell does not move a default, and only when it costs at most (1 - gain) times
+    the default (a saving within the cost's noise does not move it either). levels: list of dicts with 'value', 'cost'
     (median s/run, None when no run finished), 'reference' and 'default' (bools), 'values'
     ({'mean': (m, ci)}) and errors[error_key] (a difference() dict).
     Returns (level dict or None, why) where why is 'within', 'reference-only', 'unresolved'
@@ -136,6 +139,10 @@ def choose(levels, error_key="F", resolve=RESOLVE):
         (unresolved if wide and not lv.get("default") else ok).append(lv)
     if not ok:
         return None, "none"
+    dflt = next((lv for lv in ok if lv.get("default")), None)
+    if dflt is not None and dflt.get("cost"):
+        ok = [lv for lv in ok if lv is dflt or lv["cost"] <= (1 - gain) * dflt["cost"]]
+        unresolved = [lv for lv in unresolved if lv["cost"] <= (1 - gain) * dflt["cost"]]
     best = min(ok, key=lambda lv: lv["cost"])
     if any(lv["cost"] < best["cost"] for lv in unresolved):
         return best, "unresolved"

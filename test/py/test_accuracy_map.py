@@ -111,6 +111,14 @@ class DefaultRule(unittest.TestCase):
         self.assertEqual(best["value"], 50)
         self.assertIn("default 50 kept", ar.sentence(ak.BY_NAME["root.tau_over_tg"], rows, best, why))
 
+    def test_a_saving_within_the_costs_noise_keeps_the_default(self):
+        rows = [level(0.025, 40.0, reference=True), level(0.1, 10.0, 0.2, 0.5, default=True),
+                level(0.2, 9.5, 0.1, 0.5)]  # within its CI, but only 5 % cheaper
+        best, why = am.choose(rows)
+        self.assertEqual(best["value"], 0.1)
+        rows[2]["cost"] = 8.9  # 11 % cheaper
+        self.assertEqual(am.choose(rows)[0]["value"], 0.2)
+
     def test_a_ci_too_wide_to_resolve_keeps_the_default(self):
         # <F> of the finest level 10 <m>g: a CI of 3 <m>g (30 %) cannot move the default,
         # one of 0.5 <m>g (5 %) can.
