@@ -12,7 +12,8 @@
 namespace rhizodem {
 
 GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
-                        const std::function<void(const GrowthProgress&)>& progress) {
+                        const std::function<void(const GrowthProgress&)>& progress,
+                        const GrowthControl& control) {
   if (!sim.hasRoot()) throw ConfigError("runGrowth: the simulation has no root (call addRoot)");
   const RootOptions& o = sim.scene().root;
   const Root& root = sim.root();
@@ -23,19 +24,28 @@ GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
   s.growth_rate = root.growthRate();
   const double max_time = growthTimeLimit(o, s.growth_rate);
   const double floor_y = o.floor_margin_d * s.mean_d;
-  const std::int64_t start = sim.stepCount();
+  GrowthStats st;
+  st.start_step = sim.stepCount();
+  if (control.resume) {
+    st = *control.resume;
+    if (st.start_step < 0 || st.start_step > sim.stepCount() || st.samples < 0)
+      throw ConfigError("runGrowth: the statistics to resume from (start step " +
+                        std::to_string(st.start_step) + ", " + std::to_string(st.samples) +
+                        " records) do not fit a run at step " + std::to_string(sim.stepCount()));
+  }
+  const std::int64_t start = st.start_step;
   const int interval = std::max(1, sim.scene().diagnostics.interval);
-  double mean = 0, m2 = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t step0 = sim.stepCount();
   RootObserver obs = user;
   obs.on_cap = [&](const CapForce& c) {
     if (user.on_cap) user.on_cap(c);
     if (c.depth <= 0) return;
-    ++s.samples;
-    const double d = c.axial - mean;
-    mean += d / s.samples;
-    m2 += d * (c.axial - mean);
-    s.max_f = s.samples == 1 ? c.axial : std::max(s.max_f, c.axial);
+    ++st.samples;
+    const double d = c.axial - st.mean;
+    st.mean += d / st.samples;
+    st.m2 += d * (c.axial - st.mean);
+    st.max = st.samples == 1 ? c.axial : std::max(st.max, c.axial);
   };
   sim.setRootObserver(obs);
   for (;;) {
@@ -48,21 +58,27 @@ GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
     if (progress && (sim.stepCount() % interval == 0 || !s.stop_reason.empty())) {
       GrowthProgress p;
       p.cap = c;
-      p.mean_f = mean;
+      p.mean_f = st.mean;
       p.fraction = std::clamp(c.depth / o.max_depth, 0.0, 1.0);
       p.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      p.steps_per_second = (sim.stepCount() - start) / std::max(p.wall_seconds, 1e-9);
+      p.steps_per_second = (sim.stepCount() - step0) / std::max(p.wall_seconds, 1e-9);
       progress(p);
     }
     if (!s.stop_reason.empty()) break;
+    if (control.between_steps && !control.between_steps(st)) {
+      s.stop_reason = "interrupted";
+      break;
+    }
   }
   sim.setRootObserver({});
   s.steps = sim.stepCount() - start;
   s.time = s.steps * sim.dt();
   s.depth = sim.capForce().depth;
   s.elements = root.elements();
-  s.mean_f = mean;
-  s.std_f = s.samples > 1 ? std::sqrt(m2 / (s.samples - 1)) : 0.0;
+  s.samples = st.samples;
+  s.max_f = st.max;
+  s.mean_f = st.mean;
+  s.std_f = s.samples > 1 ? std::sqrt(st.m2 / (s.samples - 1)) : 0.0;
   if (const EnergyLedger* e = sim.energyLedger(); e && e->started()) {
     s.energy = true;
     s.energy_root_work = e->rootWork();

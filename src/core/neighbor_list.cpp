@@ -187,6 +187,45 @@ bool NeighborList::restoreHistories(const std::vector<PairHistory>& pairs,
   return all;
 }
 
+NeighborList::State NeighborList::state() const {
+  return {row_start, nb, pair_i, sqrt_meff, hist, walls, wall_hist, builds, dangerous_builds, x_ref_};
+}
+
+void NeighborList::setState(State s, std::size_t n, const std::string& what) {
+  const std::size_t m = s.nb.size();
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(what + ": the neighbor list does not fit " + std::to_string(n) +
+                      " particles: " + why);
+  };
+  if (s.row_start.size() != n + 1 || s.row_start.front() != 0 ||
+      s.row_start.back() != static_cast<int>(m))
+    fail("row_start has " + std::to_string(s.row_start.size()) + " entries");
+  if (s.pair_i.size() != m || s.sqrt_meff.size() != m || s.hist.size() != m)
+    fail("its per-entry arrays differ in length");
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.row_start[i] > s.row_start[i + 1]) fail("row_start is not sorted");
+  for (std::size_t k = 0; k < m; ++k)
+    if (s.nb[k] < 0 || s.nb[k] >= static_cast<int>(n) || s.pair_i[k] < 0 ||
+        s.pair_i[k] >= static_cast<int>(n))
+      fail("entry " + std::to_string(k) + " names a particle out of range");
+  for (const WallCandidate& w : s.walls)
+    if (w.i < 0 || w.i >= static_cast<int>(n) || w.wall < 0 || w.wall > 2)
+      fail("a wall candidate is out of range");
+  if (s.wall_hist.size() != 3 * n) fail("wall_hist is not 3 per particle");
+  if (s.x_ref.cols() != static_cast<Eigen::Index>(n) && s.x_ref.cols() != 0)
+    fail("the reference positions are not one per particle");
+  row_start = std::move(s.row_start);
+  nb = std::move(s.nb);
+  pair_i = std::move(s.pair_i);
+  sqrt_meff = std::move(s.sqrt_meff);
+  hist = std::move(s.hist);
+  walls = std::move(s.walls);
+  wall_hist = std::move(s.wall_hist);
+  builds = s.builds;
+  dangerous_builds = s.dangerous_builds;
+  x_ref_ = std::move(s.x_ref);
+}
+
 std::vector<std::pair<int, int>> NeighborList::bruteForcePairs(const Particles& p, double reach) {
   std::vector<std::pair<int, int>> out;
   const int n = static_cast<int>(p.size());

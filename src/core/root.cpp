@@ -210,6 +210,23 @@ void Root::kickSlow(double half_dt) {
   }
 }
 
+void Root::setState(State s, const std::string& what) {
+  if (s.bodies.size() < 2 || s.rest.size() != s.bodies.size() ||
+      s.stiffness.size() != s.bodies.size())
+    throw ConfigError(what + ": the root has " + std::to_string(s.bodies.size()) + " bodies, " +
+                      std::to_string(s.rest.size()) + " rest angles and " +
+                      std::to_string(s.stiffness.size()) +
+                      " stiffnesses (expected a seed and at least one element, one of each per body)");
+  if (rigid_ && s.bodies.size() != 2)
+    throw ConfigError(what + ": a penetrometer bar has one element, the state has " +
+                      std::to_string(s.bodies.size() - 1));
+  bodies = std::move(s.bodies);
+  rest = std::move(s.rest);
+  stiffness_ = std::move(s.stiffness);
+  u_g_ = s.growth_rate;
+  excess_ = s.excess;
+}
+
 std::vector<Eigen::Vector2d> Root::shape() const {
   std::vector<Eigen::Vector2d> pts;
   for (std::size_t k = 1; k < bodies.size(); ++k) pts.push_back(bodies[k].start());

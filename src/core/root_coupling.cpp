@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "contact_force.h"
+#include "rhizodem/core/errors.h"
 #include "rhizodem/core/geometry.h"
 #include "rhizodem/core/neighbor_list.h"
 
@@ -105,6 +106,30 @@ void RootCoupling::build(const Root& root, const Particles& p) {
       hist_.push_back(h);
     }
   }
+}
+
+void RootCoupling::setState(State s, std::size_t bodies, std::size_t particles,
+                            const std::string& what) {
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(what + ": the root's pair list " + why);
+  };
+  if (s.part.size() != s.body.size() || s.hist.size() != s.body.size())
+    fail("has arrays of different lengths");
+  for (std::size_t k = 0; k < s.body.size(); ++k)
+    if (s.body[k] < 0 || s.body[k] >= static_cast<int>(bodies) || s.part[k] < 0 ||
+        s.part[k] >= static_cast<int>(particles))
+      fail("entry " + std::to_string(k) + " names a body or particle out of range");
+  for (int i : s.listed)
+    if (i < 0 || i >= static_cast<int>(particles)) fail("lists a particle out of range");
+  if (s.ref_a.size() != s.ref_b.size() || s.ref_a.size() > bodies)
+    fail("has " + std::to_string(s.ref_a.size()) + " reference points for " +
+         std::to_string(bodies) + " bodies");
+  body_ = std::move(s.body);
+  part_ = std::move(s.part);
+  listed_ = std::move(s.listed);
+  hist_ = std::move(s.hist);
+  ref_a_ = std::move(s.ref_a);
+  ref_b_ = std::move(s.ref_b);
 }
 
 RootForceStats RootCoupling::forces(Root& root, const Particles& p, Eigen::Matrix2Xd& f,

@@ -275,6 +275,69 @@ void Simulation::run(std::int64_t steps) {
   }
 }
 
+Simulation::State Simulation::state() const {
+  State s;
+  s.step = step_;
+  s.x = p_.x;
+  s.v = p_.v;
+  s.f = p_.f;
+  s.theta = p_.theta;
+  s.omega = p_.omega;
+  s.torque = p_.torque;
+  s.neighbors = nl_.state();
+  s.last = last_;
+  s.counters = counters_;
+  s.times = times_;
+  s.has_root = root_.has_value();
+  if (root_) {
+    s.root = root_->state();
+    s.coupling = coupling_.state();
+    s.root_stats = root_stats_;
+    s.cap = cap_;
+    s.fast_f = fast_f_;
+    s.fast_t = fast_t_;
+    s.new_element = new_element_;
+  }
+  s.ledger = ledger_.state();
+  return s;
+}
+
+void Simulation::restoreState(State s, const std::string& what) {
+  const Eigen::Index n = static_cast<Eigen::Index>(p_.size());
+  if (s.x.cols() != n || s.v.cols() != n || s.f.cols() != n || s.theta.size() != n ||
+      s.omega.size() != n || s.torque.size() != n)
+    throw ConfigError(what + ": the state holds " + std::to_string(s.x.cols()) +
+                      " particles, this run has " + std::to_string(n));
+  if (s.has_root != root_.has_value())
+    throw ConfigError(what + ": the state is of a run " + (s.has_root ? "with" : "without") +
+                      " a root, this run has " + (root_ ? "one" : "none"));
+  if (s.step < 0) throw ConfigError(what + ": negative step count " + std::to_string(s.step));
+  if (root_) {
+    const bool sized = s.fast_f.cols() == 0 || (s.fast_f.cols() == n && s.fast_t.size() == n);
+    if (!sized) throw ConfigError(what + ": the root's forces on the disks are not one per particle");
+    const std::size_t bodies = s.root.bodies.size();
+    root_->setState(std::move(s.root), what);
+    coupling_.setState(std::move(s.coupling), bodies, p_.size(), what);
+    root_stats_ = s.root_stats;
+    cap_ = s.cap;
+    fast_f_ = std::move(s.fast_f);
+    fast_t_ = std::move(s.fast_t);
+    new_element_ = s.new_element;
+  }
+  nl_.setState(std::move(s.neighbors), p_.size(), what);
+  step_ = s.step;
+  p_.x = std::move(s.x);
+  p_.v = std::move(s.v);
+  p_.f = std::move(s.f);
+  p_.theta = std::move(s.theta);
+  p_.omega = std::move(s.omega);
+  p_.torque = std::move(s.torque);
+  last_ = s.last;
+  counters_ = s.counters;
+  times_ = s.times;
+  ledger_.setState(s.ledger);
+}
+
 EnergySnapshot Simulation::energyNow() const {
   RootLoad load;
   if (root_) {

@@ -59,6 +59,22 @@ class EnergyLedger {
   // (stored now − stored at start) + dissipated − root work.
   double residual() const;
 
+  // The running sums and the last snapshot (a checkpoint).
+  struct State {
+    EnergySnapshot last;
+    double initial = 0, damping = 0, tangential = 0, root_work = 0;
+    std::int64_t steps = -1;
+  };
+  State state() const { return {last_, initial_, damping_, tangential_, root_work_, steps_}; }
+  void setState(const State& s) {
+    last_ = s.last;
+    initial_ = s.initial;
+    damping_ = s.damping;
+    tangential_ = s.tangential;
+    root_work_ = s.root_work;
+    steps_ = s.steps;
+  }
+
  private:
   EnergySnapshot last_;
   double initial_ = 0, damping_ = 0, tangential_ = 0, root_work_ = 0;

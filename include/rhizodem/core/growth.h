@@ -10,7 +10,7 @@
 namespace rhizodem {
 
 struct GrowthSummary {
-  std::string stop_reason;   // "depth", "floor", "max_time"
+  std::string stop_reason;   // "depth", "floor", "max_time", "interrupted"
   std::int64_t steps = 0;    // steps of the growth run
   double time = 0;           // simulated growth time [s]
   double tg = 0;             // t_g = √(⟨d⟩/g) [s]
@@ -36,12 +36,33 @@ struct GrowthProgress {
   double steps_per_second = 0;
 };
 
+// The growth loop's running statistics of the axial cap force over the
+// records with the tip below the surface (Welford's mean and M2), and the
+// step the run started at: what a checkpoint keeps of the loop.
+struct GrowthStats {
+  std::int64_t start_step = 0;
+  std::int64_t samples = 0;
+  double mean = 0, m2 = 0, max = 0;  // [N], [N²], [N]
+};
+
+// How a driver takes part in the loop without a call out of a step: a
+// restarted run gives the statistics it saved, and `between_steps` (if set)
+// is called after every step that did not end the run, with the statistics
+// up to that step; returning false ends the run there (stop_reason
+// "interrupted": the state is then that of a run that goes on, e.g. to be
+// checkpointed).
+struct GrowthControl {
+  const GrowthStats* resume = nullptr;
+  std::function<bool(const GrowthStats&)> between_steps;
+};
+
 // Runs until the tip is root.max_depth below the surface, or within
 // root.floor_margin_d ⟨d⟩ of the floor, or root.max_time passed (stop_reason
 // says which). The observer sees every cap-force record (root.record_interval)
 // and every new element; the progress callback about every diagnostics interval.
 GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
-                        const std::function<void(const GrowthProgress&)>& progress);
+                        const std::function<void(const GrowthProgress&)>& progress,
+                        const GrowthControl& control = {});
 
 std::string formatGrowthSummary(const GrowthSummary& s);
 

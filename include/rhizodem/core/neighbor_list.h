@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -53,6 +54,22 @@ class NeighborList {
 
   // Forgets every list and history (after particles were added or removed).
   void reset();
+
+  // Everything a step reads or carries over (a checkpoint): the list, its
+  // histories, the build counters and the reference positions of the
+  // rebuild test. The cell grid is scratch of build() and is not in it.
+  struct State {
+    std::vector<int> row_start, nb, pair_i;
+    std::vector<double> sqrt_meff, hist;
+    std::vector<WallCandidate> walls;
+    std::vector<double> wall_hist;
+    std::int64_t builds = 0, dangerous_builds = 0;
+    Eigen::Matrix2Xd x_ref;
+  };
+  State state() const;
+  // Takes a state of a list of `n` particles; ConfigError (naming `what`)
+  // when its arrays do not fit together or do not fit n.
+  void setState(State s, std::size_t n, const std::string& what);
 
   std::vector<int> row_start;   // size n + 1
   std::vector<int> nb;          // j of each entry (j > i)

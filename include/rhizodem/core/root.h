@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "rhizodem/core/growth_rules.h"
@@ -103,6 +104,20 @@ class Root {
   StableStep jointStep() const;
   // Lightest mass / inertia a root body can have during the run.
   double minMass() const;
+
+  // The root's dynamic state (a checkpoint): bodies, rest angles, joint
+  // stiffnesses, growth rate and the length grown past ℓ_g that the next
+  // meristem starts with. The options, rigidity, radius and K_e come from
+  // the scene and are not in it.
+  struct State {
+    std::vector<RootBody> bodies;
+    std::vector<double> rest, stiffness;
+    double growth_rate = 0, excess = 0;
+  };
+  State state() const { return {bodies, rest, stiffness_, u_g_, excess_}; }
+  // ConfigError (naming `what`) if the state is not one of a root (a seed
+  // and at least one element, one rest angle and stiffness per joint).
+  void setState(State s, const std::string& what);
 
  private:
   void setMassFromLength(RootBody& b, double length) const;

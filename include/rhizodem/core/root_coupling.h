@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "rhizodem/core/contact_law.h"
@@ -54,6 +55,19 @@ class RootCoupling {
   // δt of the tangential springs' increments (the sub-step when the root
   // contacts are sub-stepped).
   void setStep(double dt) { coef_.dt = dt; }
+
+  // The pair list with its friction histories, the listed particles and the
+  // root points at the last build (a checkpoint); the coefficients and
+  // kernels come from configure().
+  struct State {
+    std::vector<int> body, part, listed;
+    std::vector<double> hist;
+    std::vector<Eigen::Vector2d> ref_a, ref_b;
+  };
+  State state() const { return {body_, part_, listed_, hist_, ref_a_, ref_b_}; }
+  // ConfigError (naming `what`) if it names bodies or particles beyond
+  // `bodies`, `particles` or its arrays differ in length.
+  void setState(State s, std::size_t bodies, std::size_t particles, const std::string& what);
 
  private:
   template <bool Damp, bool Fric>

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/diagnostics.h"
@@ -124,6 +125,41 @@ class Simulation {
   // Who answers the root's growth requests (default: GrowthRules of the
   // scene's root options, in-process). Set it before addRoot.
   void setGrowthController(GrowthController c) { growth_controller_ = std::move(c); }
+
+  // Everything a step reads that earlier steps wrote (a checkpoint): the
+  // step counter, the particles' motion and last forces (velocity Verlet
+  // kicks with them), the neighbor list in full, the root, its pair list and
+  // cap force, the root's contact forces on the disks that carry over to
+  // the next step's first sub-step kick (time.root_respa), the energy
+  // budget, and the counters and stage timers. What the scene, the sample
+  // and addRoot give (masses, radii, coefficients, δt, sub-steps, the
+  // surface) is not in it: a restart builds the Simulation as the run did,
+  // then calls restoreState.
+  struct State {
+    std::int64_t step = 0;
+    Eigen::Matrix2Xd x, v, f;
+    Eigen::VectorXd theta, omega, torque;
+    NeighborList::State neighbors;
+    ForceStats last;
+    EffectCounters counters;
+    StageTimes times;
+    bool has_root = false;
+    Root::State root;
+    RootCoupling::State coupling;
+    RootForceStats root_stats;
+    CapForce cap;
+    Eigen::Matrix2Xd fast_f;
+    Eigen::VectorXd fast_t;
+    bool new_element = false;
+    EnergyLedger::State ledger;
+  };
+  State state() const;
+  // Continues from `s`, a state of this same run (same scene, sample and
+  // root). ConfigError naming `what` (e.g. the checkpoint file) when it
+  // cannot be one: another particle count, a root where there is none, or
+  // arrays that do not fit; the simulation may then be partly restored and
+  // must not be stepped.
+  void restoreState(State s, const std::string& what);
 
  private:
   void advance();
