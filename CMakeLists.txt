@@ -52,6 +52,7 @@ set_target_properties(rhizodem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(rhizodem_io
   src/io/scene_yaml.cpp
   src/io/cpu_time.cpp
+  src/io/checkpoint.cpp
   src/io/sample_file.cpp
   src/io/version.cpp
 )

@@ -1,5 +1,6 @@
 # Unit tests of the ROS-free core (gtest). Included from CMakeLists.txt.
 set(RHIZODEM_TESTS
+  test_checkpoint
   test_contact_law
   test_effects
   test_energy
