@@ -13,6 +13,11 @@ int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE
 int summary(const Args& args);   // summary FILE
 int benchRun(const Args& args);  // bench-run ... (see usage)
 int grow(const Args& args);      // grow SCENE.yaml --sample FILE -o OUTDIR [--set K=V,…] [--quiet]
+                                 //   [--checkpoint-every S] [--resume]
+
+// Exit status of a grow stopped by SIGTERM or SIGUSR1 after it wrote its
+// checkpoint (EX_TEMPFAIL of sysexits.h: try again, with --resume).
+constexpr int kExitCheckpointed = 75;
 
 std::string usage();
 

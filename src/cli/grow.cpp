@@ -1,9 +1,14 @@
 // grow: one root (or penetrometer) run through a prepared sample, written as
 // CSV files: the effective scene, the cap-force series, the root's shape at every new element,
-// the final particles and root, and a summary.
+// the final particles and root, and a summary. With --checkpoint-every the run
+// saves its whole state to OUTDIR/checkpoint.bin every S wall seconds and when
+// SIGTERM or SIGUSR1 comes (then it exits 75); --resume continues from it.
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +19,7 @@
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth.h"
+#include "rhizodem/io/checkpoint.h"
 #include "rhizodem/io/cpu_time.h"
 #include "rhizodem/io/sample_file.h"
 #include "rhizodem/io/scene_yaml.h"
@@ -49,14 +55,69 @@ void writeFinalState(const Simulation& sim, const std::string& dir) {
   }
 }
 
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onStopSignal(int s) { g_signal = s; }
+
+void catchStopSignals() {
+  struct sigaction sa {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  for (int s : {SIGTERM, SIGUSR1}) sigaction(s, &sa, nullptr);
+}
+
+// The appended outputs reach the disk before a checkpoint that counts their bytes.
+std::uint64_t syncedSize(std::ofstream& out, const std::string& path) {
+  out.flush();
+  if (!out) throw ConfigError("error writing '" + path + "'");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  return std::filesystem::file_size(path);
+}
+
+// The checkpoint's outputs, checked before anything is cut: each must still
+// hold at least the bytes it had then.
+void checkOutputs(const RunCheckpoint& c, const std::string& ckpt, const std::string& out) {
+  for (const char* name : {"cap_force.csv", "shape.csv"}) {
+    const OutputMark* m = nullptr;
+    for (const OutputMark& o : c.outputs)
+      if (o.name == name) m = &o;
+    if (!m) throw ConfigError("checkpoint '" + ckpt + "' does not record the size of " + name);
+    const std::string path = out + "/" + name;
+    std::error_code ec;
+    const std::uintmax_t have = std::filesystem::file_size(path, ec);
+    if (ec || have < m->bytes)
+      throw ConfigError("checkpoint '" + ckpt + "' is at step " + std::to_string(c.state.step) +
+                        ", when " + path + " had " + std::to_string(m->bytes) + " bytes, but it " +
+                        (ec ? "cannot be read (" + ec.message() + ")"
+                            : "has only " + std::to_string(have)) +
+                        ": records were lost; nothing was changed (remove the checkpoint to start "
+                        "the run over)");
+  }
+}
+
+std::uint64_t markOf(const RunCheckpoint& c, const std::string& name) {
+  for (const OutputMark& o : c.outputs)
+    if (o.name == name) return o.bytes;
+  return 0;
+}
+
 }  // namespace
 
 int grow(const Args& args) {
-  const Parsed a = parse(args, {"sample", "out", "set"}, {"quiet"}, 1, "grow");
+  const Parsed a =
+      parse(args, {"sample", "out", "set", "checkpoint-every"}, {"quiet", "resume"}, 1, "grow");
   if (!a.has("sample") || !a.has("out"))
     throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,…]\n" + usage());
   const std::string scene_path = a.pos[0], sample = a.get("sample"), out = a.get("out");
   const bool quiet = a.has("quiet");
+  const bool checkpointing = a.has("checkpoint-every"), resume = a.has("resume");
+  const double every = a.num("checkpoint-every", 0.0);
+  if (!(every >= 0) || !std::isfinite(every))
+    throw ConfigError("grow: option --checkpoint-every = '" + a.get("checkpoint-every") +
+                      "': allowed: wall seconds >= 0 (0: a checkpoint only on SIGTERM or SIGUSR1)");
   const Scene run = loadScene(scene_path, a.overrides());
   if (run.kind != SceneKind::Grow && run.kind != SceneKind::Penetrometer)
     throw ConfigError(scene_path + ": scene = " + sceneKindName(run.kind) +
@@ -64,7 +125,31 @@ int grow(const Args& args) {
   Simulation sim = loadSample(sample);
   sim.adoptRunScene(run);
   sim.addRoot(run.kind == SceneKind::Penetrometer);
+  // What a checkpoint of this run must match, taken before the first step.
+  const std::string identity = runIdentity(sim);
+  const std::string ckpt = out + "/checkpoint.bin";
+  RunCheckpoint from;  // where a resumed run starts (its outputs, times, statistics)
+  bool resumed = false;
+  if (resume && std::filesystem::exists(ckpt)) {
+    from = readCheckpoint(ckpt, identity);
+    checkOutputs(from, ckpt, out);
+    const std::int64_t at = from.state.step;
+    sim.restoreState(std::move(from.state), "checkpoint '" + ckpt + "'");
+    resumed = true;
+    std::fprintf(stderr,
+                 "[grow] resuming from %s: step %lld (t = %.6g s, depth %.3f mm, %d elements), "
+                 "restart %d\n",
+                 ckpt.c_str(), static_cast<long long>(at), sim.time(), 1e3 * sim.capForce().depth,
+                 sim.root().elements(), from.restarts + 1);
+  } else if (resume) {
+    std::fprintf(stderr, "[grow] --resume: no checkpoint %s, starting the run\n", ckpt.c_str());
+  }
   std::filesystem::create_directories(out);
+  if (!resumed) {
+    // A checkpoint of an earlier run here would not match the outputs this one writes.
+    std::filesystem::remove(ckpt);
+    std::filesystem::remove(ckpt + ".tmp");
+  }
   // The effective scene (file, overrides and defaults together), every key.
   std::ofstream(out + "/scene.yaml") << "# effective scene of " << scene_path << " with its overrides\n"
                                       << sceneToYaml(run);
@@ -89,10 +174,23 @@ int grow(const Args& args) {
 
   // Every double of the cap force to the last bit (17 digits), so the ROS
   // graph's bag can be compared with it exactly.
-  std::ofstream cap = openCsv(out + "/cap_force.csv",
-                              "step,time,time_tg,force_mg,axial,fx,fy,contacts,tip_x,tip_y,depth,elements",
-                              17);
-  std::ofstream shape = openCsv(out + "/shape.csv", "step,joint,x,y");
+  const std::string cap_path = out + "/cap_force.csv", shape_path = out + "/shape.csv";
+  std::ofstream cap, shape;
+  if (resumed) {
+    // Back to the records up to the checkpoint's step: none twice, none lost.
+    const auto reopen = [&](std::ofstream& f, const std::string& path, const char* name, int digits) {
+      std::filesystem::resize_file(path, markOf(from, name));
+      f.open(path, std::ios::app);
+      if (!f) throw ConfigError("cannot write '" + path + "'");
+      f.precision(digits);
+    };
+    reopen(cap, cap_path, "cap_force.csv", 17);
+    reopen(shape, shape_path, "shape.csv", 10);
+  } else {
+    cap = openCsv(cap_path,
+                  "step,time,time_tg,force_mg,axial,fx,fy,contacts,tip_x,tip_y,depth,elements", 17);
+    shape = openCsv(shape_path, "step,joint,x,y");
+  }
   RootObserver obs;
   obs.on_cap = [&](const CapForce& c) {
     cap << c.step << "," << c.time << "," << c.time / tg << "," << c.axial / mg << "," << c.axial
@@ -120,9 +218,46 @@ int grow(const Args& args) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuSeconds();
+  const auto wallSoFar = [&] {
+    return from.wall_seconds +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const int restarts = resumed ? from.restarts + 1 : 0;
+  GrowthControl control;
+  if (resumed) control.resume = &from.growth;
+  if (checkpointing) {
+    catchStopSignals();
+    auto last = std::chrono::steady_clock::now();
+    control.between_steps = [&, last](const GrowthStats& st) mutable {
+      const int sig = g_signal;
+      if (sig == 0) {
+        if (every <= 0) return true;
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last).count() < every) return true;
+        last = now;
+      }
+      RunCheckpoint c;
+      c.outputs = {{"cap_force.csv", syncedSize(cap, cap_path)},
+                   {"shape.csv", syncedSize(shape, shape_path)}};
+      c.state = sim.state();
+      c.growth = st;
+      c.wall_seconds = wallSoFar();
+      c.cpu_seconds = from.cpu_seconds + threadCpuSeconds() - cpu0;
+      c.restarts = restarts;
+      try {
+        writeCheckpoint(ckpt, identity, c);
+      } catch (const ConfigError& e) {
+        if (sig) throw;
+        std::fprintf(stderr, "%s[grow] warning: %s; the run goes on\n", open_line ? "\n" : "",
+                     e.what());
+        open_line = false;
+      }
+      return sig == 0;
+    };
+  }
   GrowthSummary summary;
   try {
-    summary = runGrowth(sim, obs, progress);
+    summary = runGrowth(sim, obs, progress, control);
   } catch (const SimulationError&) {
     if (open_line) std::fprintf(stderr, "\n");
     cap.flush();
@@ -131,11 +266,22 @@ int grow(const Args& args) {
     std::fprintf(stderr, "[grow] what was recorded so far is in %s/\n", out.c_str());
     throw;
   }
-  const double cpu = threadCpuSeconds() - cpu0;
+  const double cpu = from.cpu_seconds + threadCpuSeconds() - cpu0;
   if (open_line) std::fprintf(stderr, "\n");
+  if (summary.stop_reason == "interrupted") {
+    cap.flush();
+    shape.flush();
+    const int sig = g_signal;
+    std::fprintf(stderr,
+                 "[grow] stopped by %s at step %lld (depth %.3f mm): the run's state is in %s; the "
+                 "same command with --resume continues it (exit %d)\n",
+                 sig == SIGUSR1 ? "SIGUSR1" : "SIGTERM", static_cast<long long>(sim.stepCount()),
+                 1e3 * sim.capForce().depth, ckpt.c_str(), kExitCheckpointed);
+    return kExitCheckpointed;
+  }
   obs.on_new_element(sim.stepCount(), sim.root());
   writeFinalState(sim, out);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = wallSoFar();
   std::string text = "# " + sceneKindName(run.kind) + " run of " + scene_path + " in " + sample +
                      "\n" + formatGrowthSummary(summary);
   char extra[512];
@@ -153,8 +299,16 @@ int grow(const Args& args) {
                   sim.stageTimes().energy);
     text += extra;
   }
+  if (restarts > 0) {
+    std::snprintf(extra, sizeof extra,
+                  "restarts: %d  # continued from a checkpoint (wall and cpu seconds are totals)\n",
+                  restarts);
+    text += extra;
+  }
   text += sim.stepPolicy().yaml();
   std::ofstream(out + "/summary.yaml") << text;
+  // The run is complete: its checkpoint would only restart a finished run.
+  std::filesystem::remove(ckpt);
   std::printf("%s# outputs in %s/: scene.yaml, cap_force.csv, shape.csv, particles.csv, contacts.csv, root_final.csv, summary.yaml\n",
               text.c_str(), out.c_str());
   return 0;
