@@ -118,6 +118,8 @@ int grow(const Args& args) {
   if (!(every >= 0) || !std::isfinite(every))
     throw ConfigError("grow: option --checkpoint-every = '" + a.get("checkpoint-every") +
                       "': allowed: wall seconds >= 0 (0: a checkpoint only on SIGTERM or SIGUSR1)");
+  // From here on a stop signal is noted, and acted on after the next step.
+  if (checkpointing) catchStopSignals();
   const Scene run = loadScene(scene_path, a.overrides());
   if (run.kind != SceneKind::Grow && run.kind != SceneKind::Penetrometer)
     throw ConfigError(scene_path + ": scene = " + sceneKindName(run.kind) +
@@ -226,7 +228,6 @@ int grow(const Args& args) {
   GrowthControl control;
   if (resumed) control.resume = &from.growth;
   if (checkpointing) {
-    catchStopSignals();
     auto last = std::chrono::steady_clock::now();
     control.between_steps = [&, last](const GrowthStats& st) mutable {
       const int sig = g_signal;
