@@ -2,7 +2,7 @@
 """Parameter sweeps of root runs (scripts/rhizodem sweep).
 
 usage: sweep.py SPEC.yaml -o DIR [--engine slurm|parallel|local] [--jobs N] [--dry-run]
-                [--graph] [--throttle K] [--wait]
+                [--graph] [--throttle K] [--wait] [--checkpoint-every S]
        sweep.py run-one DIR INDEX        (one run of a planned sweep; what the engines call)
 
 The spec (scripts/study/spec.py) gives a base scene, samples, fixed overrides and axes;
@@ -13,6 +13,11 @@ prepare are prepared first, once, into DIR/samples/. Runs whose status is `done`
 skipped, so the same command resumes a sweep. Engines: local (a pool of N processes),
 parallel (GNU parallel, the default when installed), slurm (a job array of sbatch, then
 the analysis job afterany; returns after submitting unless --wait).
+Batch runs checkpoint every S wall seconds (default 300) and when they are stopped by
+SIGTERM or SIGUSR1, and start with --resume: a run that was stopped (Ctrl-C, scancel, a
+requeued Slurm task) goes on from its checkpoint when it runs again. Slurm tasks are
+submitted with --requeue --signal=B:USR1@120: before a time limit the task checkpoints and
+requeues itself.
 Exit status: 0 all runs done (slurm without --wait: submitted), 1 a run failed,
 2 a bad spec or option.
 """
@@ -26,7 +31,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import engines, estimate, plan as plan_mod, progress, run_one  # noqa: E402
-from study.cli_args import positive_int  # noqa: E402
+from study.cli_args import non_negative_float, positive_int  # noqa: E402
 from study.spec import Spec, SpecError  # noqa: E402
 
 
@@ -46,6 +51,9 @@ def parse_args(argv):
                     help="slurm: at most K array tasks at a time (default: no limit)")
     ap.add_argument("--wait", action="store_true",
                     help="slurm: wait for the array and the analysis job, showing progress")
+    ap.add_argument("--checkpoint-every", type=non_negative_float, default=plan_mod.CHECKPOINT_EVERY,
+                    metavar="S", help="batch runs: a checkpoint every S wall seconds (0: only when "
+                    "stopped by a signal; default %(default)s)")
     return ap.parse_args(argv)
 
 
@@ -126,7 +134,7 @@ def main(argv):
     else:
         check_keys(cli, spec)
     out_dir = os.path.abspath(a.out)
-    plan = plan_mod.make_plan(spec, out_dir, cli, a.graph)
+    plan = plan_mod.make_plan(spec, out_dir, cli, a.graph, a.checkpoint_every)
     if a.dry_run:
         print("[sweep] %s: dry run, engine %s, output %s" % (spec.name, engine, out_dir))
         estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))

@@ -14,6 +14,9 @@ from study.spec import SpecError
 SWEEP = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "sweep.py")
 PY = "/usr/bin/python3"
 STATE_DIR = os.environ.get("RHIZODEM_SLURM_DIR", "/tmp/rhizodem-slurm")
+# Slurm warns a task this many seconds before its time limit (SIGUSR1 to the batch shell,
+# which is run-one): it checkpoints and requeues itself (study/run_one.py).
+SIGNAL_LEAD = 120
 
 
 def run_one_cmd(out_dir, index):
@@ -115,12 +118,16 @@ def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
     array = ",".join(str(i) for i in indices) + ("%%%d" % throttle if throttle else "")
     name = "sweep-" + plan["sweep"]
     common = ["--chdir", plan["repo"], "--cpus-per-task", "1"]
-    job = sbatch(common + ["--job-name", name, "--array", array,
+    # Requeueable tasks (preemption, node failure, scontrol requeue, or their own requeue
+    # at SIGUSR1 before a time limit) go on from their checkpoint; the requeued task's
+    # output is appended to its log.
+    job = sbatch(common + ["--job-name", name, "--array", array, "--requeue",
+                           "--signal", "B:USR1@%d" % SIGNAL_LEAD, "--open-mode", "append",
                            "--output", os.path.join(sdir, "task-%a.out"), run], env)
     ajob = sbatch(common + ["--job-name", name + "-analyze", "--dependency", "afterany:" + job,
                             "--output", os.path.join(sdir, "analyze.out"), ana], env)
-    print("[sweep] slurm: array job %s (%d tasks, --array=%s), analysis job %s (afterany:%s)"
-          % (job, len(indices), array, ajob, job), flush=True)
+    print("[sweep] slurm: array job %s (%d tasks, --array=%s, --requeue --signal=B:USR1@%d), "
+          "analysis job %s (afterany:%s)" % (job, len(indices), array, SIGNAL_LEAD, ajob, job), flush=True)
     print("[sweep] slurm: task logs in %s; SLURM_CONF=%s" % (sdir, env.get("SLURM_CONF", "(default)")),
           flush=True)
     if not wait:

@@ -4,7 +4,9 @@ DIR/sweep.yaml   a copy of the spec
 DIR/runs.tsv     index, run_id, kind, sample, overrides: array task i <-> run i
 DIR/plan.json    the same runs with absolute paths, for `sweep.py run-one DIR i`
 DIR/runs/<run_id>/{run.yaml, log.txt, status, ...}
-A status file holds one line: `done`, or `failed <exit code> <diagnosis>`.
+A status file holds one line: `done`, `failed <exit code> <diagnosis>`, or
+`interrupted 75 <where>` (the run was stopped by a signal after it wrote its checkpoint,
+DIR/runs/<run_id>/checkpoint.bin: running it again continues it).
 """
 import json
 import os
@@ -57,10 +59,15 @@ def run_entry(r, out_dir):
             "overrides": dict(r.overrides), "group": dict(r.group), "set_arg": r.set_arg()}
 
 
-def make_plan(spec, out_dir, cli, graph):
+# Wall seconds between a batch run's checkpoints (sweep.py --checkpoint-every).
+CHECKPOINT_EVERY = 300.0
+
+
+def make_plan(spec, out_dir, cli, graph, checkpoint_every=CHECKPOINT_EVERY):
     out_dir = os.path.abspath(out_dir)
     plan = {"sweep": spec.name, "repo": spec_mod.repo_root(), "cli": os.path.abspath(cli),
             "graph": bool(graph), "code_version": code_version(spec_mod.repo_root()),
+            "checkpoint_every": float(checkpoint_every),
             "samples": [{"name": s.name, "file": s.path(out_dir), "prepare": s.prepare}
                         for s in spec.samples],
             "runs": [run_entry(r, out_dir) for r in spec.runs]}
@@ -119,7 +126,7 @@ def run_dir(out_dir, entry):
 
 
 def read_status(rdir):
-    """'done', 'failed ...', or None (not run, or running)."""
+    """'done', 'failed ...', 'interrupted ...', or None (not run, or running)."""
     try:
         with open(os.path.join(rdir, "status")) as f:
             return f.readline().strip() or None

@@ -32,7 +32,7 @@ class Progress:
             st = plan_mod.read_status(plan_mod.run_dir(self.out_dir, self.plan["runs"][i]))
             if st == "done":
                 done += 1
-            elif st:
+            elif st and not st.startswith("interrupted"):  # interrupted: it goes on when rerun
                 failed += 1
         return done, failed
 

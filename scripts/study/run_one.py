@@ -1,8 +1,14 @@
 """One run of a sweep (`sweep.py run-one DIR INDEX`): run.yaml first, then the batch CLI
 (or the node graph with a plan made by --graph), log.txt, and the status file last.
 
+A batch run is `grow ... --resume --checkpoint-every S`: stopped by SIGTERM, SIGINT or
+SIGUSR1 (passed on to it), it writes RUN/checkpoint.bin and exits 75, the status says
+`interrupted 75 ...`, and the next run-one of the same index continues it (log.txt is then
+appended to). SIGUSR1 is what Slurm sends before a time limit (sbatch --signal=B:USR1@T):
+after the checkpoint the task requeues itself (`scontrol requeue $SLURM_JOB_ID`).
+
 Exit status: 0 when the run is done (or was done already), else the run's exit code
-(2 a bad point, 3 an unstable run, 128+N killed by signal N).
+(2 a bad point, 3 an unstable run, 75 checkpointed and stopped, 128+N killed by signal N).
 """
 import os
 import re
@@ -22,6 +28,7 @@ NOISE_RE = re.compile(r"(\x1b\[[0-9;]*m|(?<=\]) \[\d+\.\d+\](?=:))")  # colours,
 # Consequences of an error said earlier in the log: a nodelet's start-up error comes first,
 # the loader's "Failed to load nodelet" and bag_report's "no bag" (the run never wrote one) after.
 FOLLOW_UP = ("Failed to load nodelet", "bag_report: error: no bag")
+EXIT_CHECKPOINTED = 75  # rhizodem_cli grow: stopped by a signal after writing its checkpoint
 
 
 def diagnosis(log_path):
@@ -47,7 +54,8 @@ def free_port():
 
 def batch_command(plan, e, rdir):
     cli = os.environ.get("RHIZODEM_CLI") or plan["cli"]
-    cmd = [cli, "grow", e["scene"], "--sample", e["sample_file"], "-o", rdir, "--quiet"]
+    cmd = [cli, "grow", e["scene"], "--sample", e["sample_file"], "-o", rdir, "--quiet",
+           "--resume", "--checkpoint-every", spec_mod.fmt(plan.get("checkpoint_every", plan_mod.CHECKPOINT_EVERY))]
     return cmd + (["--set", e["set_arg"]] if e["set_arg"] else []), None
 
 
@@ -70,18 +78,48 @@ def graph_command(plan, e, rdir):
 
 
 class Child:
-    """The running command, stopped with its process group on SIGTERM/SIGINT (scancel, Ctrl-C)."""
+    """The running command, stopped with its process group on SIGTERM/SIGINT (scancel, Ctrl-C)
+    and SIGUSR1 (Slurm's warning before a time limit: then requeue the task)."""
     proc = None
     signum = None
+    requeue = False
+    batch = False
 
     @classmethod
     def stop(cls, signum, frame):
-        cls.signum = signum
+        if cls.signum is None or signum == signal.SIGUSR1:
+            cls.signum = signum
+        if signum == signal.SIGUSR1:
+            cls.requeue = True
         if cls.proc and cls.proc.poll() is None:
             try:
-                os.killpg(cls.proc.pid, signal.SIGTERM)
+                # The batch CLI checkpoints on either; the node graph stops on SIGTERM.
+                os.killpg(cls.proc.pid, signal.SIGUSR1 if cls.batch and signum == signal.SIGUSR1
+                          else signal.SIGTERM)
             except OSError:
                 pass
+
+
+def stop_line(log_path):
+    """The CLI's `[grow] stopped by ...` line of the last segment in the log."""
+    try:
+        with open(log_path, errors="replace") as f:
+            lines = [l.strip() for l in f if l.startswith("[grow] stopped by")]
+    except OSError:
+        lines = []
+    return lines[-1][len("[grow] "):] if lines else "stopped by a signal after its checkpoint"
+
+
+def requeue_self():
+    """scontrol requeue of this Slurm task (it goes on from its checkpoint when it runs again)."""
+    job = os.environ.get("SLURM_JOB_ID")
+    if not job:
+        return
+    p = subprocess.run(["scontrol", "requeue", job], capture_output=True, text=True,
+                       env=dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", "")))
+    msg = "[sweep] scontrol requeue %s: %s" % (job, "ok" if p.returncode == 0 else
+                                               "failed (exit %d): %s" % (p.returncode, p.stderr.strip()))
+    print(msg, flush=True)
 
 
 def run(cmd, env, log, cwd):
@@ -114,11 +152,14 @@ def run_one(out_dir, index):
     if mean_d is not None:
         meta["mean_d"] = mean_d
     plan_mod.atomic_write(os.path.join(rdir, "run.yaml"), yaml.safe_dump(meta, sort_keys=False))
-    for s in (signal.SIGTERM, signal.SIGINT):
+    Child.batch = not plan["graph"]
+    for s in (signal.SIGTERM, signal.SIGINT, signal.SIGUSR1):
         signal.signal(s, Child.stop)
     log_path = os.path.join(rdir, "log.txt")
     t0 = time.monotonic()
-    with open(log_path, "w") as log:
+    # A run that goes on from its checkpoint keeps the log of its earlier part.
+    resuming = Child.batch and os.path.exists(os.path.join(rdir, "checkpoint.bin"))
+    with open(log_path, "a" if resuming else "w") as log:
         try:
             cmd, env = (graph_command if plan["graph"] else batch_command)(plan, e, rdir)
             log.write("$ %s\n" % " ".join(cmd))
@@ -133,11 +174,15 @@ def run_one(out_dir, index):
         except (OSError, ValueError) as err:
             log.write("rhizodem: error: cannot run: %s\n" % err)
             rc = 127
-    if Child.signum is not None:
+    if Child.batch and rc == EXIT_CHECKPOINTED:
+        line = "interrupted %d %s; it goes on from its checkpoint when run again" % (rc, stop_line(log_path))
+    elif Child.signum is not None:
         rc = 128 + Child.signum
         line = "failed %d stopped by signal %d (%s)" % (rc, Child.signum, signal.Signals(Child.signum).name)
     else:
         line = "done" if rc == 0 else "failed %d %s" % (rc, diagnosis(log_path))
     plan_mod.atomic_write(status, line + "\n")
     print("[sweep] %s: %s (%.1f s)" % (e["run_id"], line, time.monotonic() - t0), flush=True)
+    if Child.requeue:  # last: Slurm ends this task when it takes the requeue
+        requeue_self()
     return rc

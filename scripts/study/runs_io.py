@@ -71,7 +71,8 @@ class Series:
 
 
 def read_status(run_dir):
-    """('done', '') | ('failed', text) | ('missing', text) from DIR/runs/<id>/status."""
+    """('done', '') | ('failed', text) | ('missing', text) from DIR/runs/<id>/status
+    (an `interrupted` run, checkpointed to go on, is missing: it has not finished)."""
     path = os.path.join(run_dir, "status")
     if not os.path.isfile(path):
         return "missing", "no status file (the run never finished)"
@@ -81,6 +82,8 @@ def read_status(run_dir):
         return "done", ""
     if line.startswith("failed"):
         return "failed", line[len("failed"):].strip() or "no diagnosis"
+    if line.startswith("interrupted"):
+        return "missing", line
     return "failed", "unexpected status line %r" % line
 
 
