@@ -20,6 +20,7 @@
 
 #include "rhizodem/core/errors.h"
 #include "rhizodem/io/checkpoint.h"
+#include "rhizodem/io/version.h"
 #include "root_fixture.h"
 
 namespace rhizodem {
@@ -172,6 +173,8 @@ void restoreExactly(const Options& opt) {
     const RunCheckpoint c = readCheckpoint(file, identity);
     EXPECT_EQ(c.wall_seconds, 1.5);
     EXPECT_EQ(c.restarts, 2);
+    EXPECT_EQ(c.written_by, codeVersion());
+    EXPECT_EQ(c.code_versions, std::vector<std::string>{codeVersion()});
     ASSERT_EQ(c.outputs.size(), 1u);
     EXPECT_EQ(c.outputs[0].name, "cap_force.csv");
     EXPECT_EQ(c.outputs[0].bytes, 123u);

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "args.h"
 #include "commands.h"
@@ -138,6 +140,12 @@ int grow(const Args& args) {
     const std::int64_t at = from.state.step;
     sim.restoreState(std::move(from.state), "checkpoint '" + ckpt + "'");
     resumed = true;
+    if (from.written_by != codeVersion())
+      std::fprintf(stderr,
+                   "[grow] warning: %s was written by code version %s, this is %s: the run goes "
+                   "on, but it is the uninterrupted run bit for bit only if both builds compute "
+                   "the same (summary.yaml lists both in code_versions)\n",
+                   ckpt.c_str(), from.written_by.c_str(), codeVersion());
     std::fprintf(stderr,
                  "[grow] resuming from %s: step %lld (t = %.6g s, depth %.3f mm, %d elements), "
                  "restart %d\n",
@@ -245,6 +253,7 @@ int grow(const Args& args) {
       c.wall_seconds = wallSoFar();
       c.cpu_seconds = from.cpu_seconds + threadCpuSeconds() - cpu0;
       c.restarts = restarts;
+      c.code_versions = from.code_versions;
       try {
         writeCheckpoint(ckpt, identity, c);
       } catch (const ConfigError& e) {
@@ -305,6 +314,14 @@ int grow(const Args& args) {
                   "restarts: %d  # continued from a checkpoint (wall and cpu seconds are totals)\n",
                   restarts);
     text += extra;
+    std::vector<std::string> versions = from.code_versions;
+    if (versions.empty() || versions.back() != codeVersion()) versions.push_back(codeVersion());
+    if (versions.size() > 1) {
+      text += "code_versions: [";
+      for (std::size_t k = 0; k < versions.size(); ++k)
+        text += (k ? ", '" : "'") + versions[k] + "'";
+      text += "]  # the builds that ran parts of the run, in order\n";
+    }
   }
   text += sim.stepPolicy().yaml();
   std::ofstream(out + "/summary.yaml") << text;

@@ -510,6 +510,10 @@ void writeCheckpoint(const std::string& path, const std::string& identity, const
   w.pod(c.wall_seconds);
   w.pod(c.cpu_seconds);
   w.pod(c.restarts);
+  std::vector<std::string> versions = c.code_versions;
+  if (versions.empty() || versions.back() != codeVersion()) versions.push_back(codeVersion());
+  w.pod<std::uint64_t>(versions.size());
+  for (const std::string& v : versions) w.str(v);
   const std::uint64_t sum = fnv(w.bytes().data(), w.bytes().size());
   w.pod(sum);
 
@@ -566,12 +570,6 @@ RunCheckpoint readCheckpoint(const std::string& path, const std::string& identit
   Reader r(b, b.size() - 8, path);
   r.skip(head);
   const std::string version = r.str("code version");
-  if (version != codeVersion())
-    throw ConfigError("checkpoint '" + path + "': written by code version " + version +
-                      ", this is " + codeVersion() +
-                      " (a restart must give the bits of the uninterrupted run, so it needs the "
-                      "same build); resume with that build, or remove the checkpoint to start "
-                      "the run over");
   const std::uint64_t id_hash = r.pod<std::uint64_t>("identity hash");
   const std::string saved = r.str("identity");
   if (fnv(saved.data(), saved.size()) != id_hash) r.fail("its identity does not match its hash");
@@ -599,6 +597,10 @@ RunCheckpoint readCheckpoint(const std::string& path, const std::string& identit
   c.wall_seconds = r.pod<double>("run times");
   c.cpu_seconds = r.pod<double>("run times");
   c.restarts = r.pod<std::int32_t>("restarts");
+  const std::uint64_t versions = r.pod<std::uint64_t>("code versions");
+  if (versions > 100000) r.fail("an impossible number of code versions");
+  for (std::uint64_t k = 0; k < versions; ++k) c.code_versions.push_back(r.str("code versions"));
+  c.written_by = version;
   if (!r.done()) r.fail(std::to_string(b.size() - 8 - r.pos()) + " bytes left over after the state");
   return c;
 }

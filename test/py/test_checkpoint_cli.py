@@ -172,6 +172,26 @@ class CheckpointCliTest(unittest.TestCase):
         p = self.grow(out, "--checkpoint-every", "-1")
         self.assertEqual(p.returncode, 2, p.stderr)
         self.assertIn("--checkpoint-every = '-1'", p.stderr)
+        # A checkpoint of another build goes on, with a warning, and says so in the summary.
+        for n, data in before.items():
+            with open(os.path.join(out, n), "wb") as f:
+                f.write(data)
+        data = before["checkpoint.bin"]
+        n = int.from_bytes(data[16:24], "little")  # the code version: after magic, format, byte order
+        old = data[24:24 + n].decode()
+        # The writer's version in the header and in the list of the run's builds.
+        data = bytearray(data.replace(old.encode(), (old[:-1] + "X").encode()))
+        h = 0xcbf29ce484222325
+        for c in bytes(data[:-8]):
+            h = ((h ^ c) * 0x100000001b3) & 0xffffffffffffffff
+        data[-8:] = h.to_bytes(8, "little")
+        with open(ckpt, "wb") as f:
+            f.write(data)
+        p = self.grow(out, "--resume")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("was written by code version %sX, this is %s" % (old[:-1], old), p.stderr)
+        self.assertEqual(summary(out)["code_versions"], [old[:-1] + "X", old])
+        self.assertEqual(read(cap, "rb"), read(os.path.join(self.full, "cap_force.csv"), "rb"))
 
 
 if __name__ == "__main__":

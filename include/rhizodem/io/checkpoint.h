@@ -12,7 +12,8 @@
 //   str code version, u64 identity hash, str identity (see runIdentity)
 //   the state: Simulation::State with its NeighborList, Root, RootCoupling
 //   and EnergyLedger states, GrowthStats, the run's output file sizes,
-//   wall and CPU seconds so far, the number of restarts
+//   wall and CPU seconds so far, the number of restarts, the code versions
+//   that ran parts of the run
 //   u64 FNV-1a 64 of every byte above
 // (str: u64 length then the bytes; arrays: u64 count then the elements.)
 // Written to FILE.tmp, flushed to disk (fsync), then renamed: an existing
@@ -51,6 +52,11 @@ struct RunCheckpoint {
   std::vector<OutputMark> outputs;
   double wall_seconds = 0, cpu_seconds = 0;  // of the run so far
   std::int32_t restarts = 0;                 // how often it was continued from a checkpoint
+  // The builds that ran the run up to the checkpoint, each once, in order;
+  // writeCheckpoint adds the writer's own (codeVersion()) if it is not the last.
+  std::vector<std::string> code_versions;
+  // Set by readCheckpoint: the build that wrote it.
+  std::string written_by;
 };
 
 // Writes atomically; ConfigError naming the file on an I/O error.
@@ -58,9 +64,11 @@ void writeCheckpoint(const std::string& path, const std::string& identity, const
 
 // Reads a checkpoint written for `identity` (runIdentity of the run that
 // restarts). ConfigError naming the file and what is wrong: not a
-// checkpoint, another format version, another code version, truncated or
-// corrupt (checksum), or made by another scene or sample (naming the first
-// key that differs, with both values).
+// checkpoint, another format version, truncated or corrupt (checksum), or
+// made by another scene or sample (naming the first key that differs, with
+// both values). A checkpoint of another build is read (`written_by` says
+// which): the restart is then exact only if that build computes the same
+// bits, which the caller must say.
 RunCheckpoint readCheckpoint(const std::string& path, const std::string& identity);
 
 }  // namespace rhizodem
