@@ -147,13 +147,30 @@ def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
     return True
 
 
-def in_queue(job, env):
-    p = subprocess.run(["squeue", "-h", "-j", job, "-o", "%i %T"], env=env, capture_output=True, text=True)
+# Job states after which a job does not run again (a requeued task passes through COMPLETING
+# and REQUEUED back to PENDING: it is still in the queue).
+FINAL_STATES = {"BOOT_FAIL", "CANCELLED", "COMPLETED", "DEADLINE", "FAILED", "NODE_FAIL",
+                "OUT_OF_MEMORY", "PREEMPTED", "TIMEOUT", "REVOKED"}
+
+
+def in_queue(job, env, tries=5, pause=2.0):
+    """True while some task of the job is not in a final state (squeue --states=all shows the
+    ones slurmctld still holds, finished or not). A busy slurmctld may time out: squeue is
+    asked again, `tries` times in all, before that is an error."""
+    for attempt in range(tries):
+        p = subprocess.run(["squeue", "-h", "-j", job, "--states=all", "-o", "%i %T"], env=env,
+                           capture_output=True, text=True)
+        if p.returncode == 0 or "Invalid job id" in p.stderr:
+            break
+        if attempt + 1 < tries:
+            time.sleep(pause)
     if p.returncode != 0:
         if "Invalid job id" in p.stderr:
             return False
-        raise SpecError("squeue -j %s failed (exit %d): %s" % (job, p.returncode, p.stderr.strip()))
-    return bool(p.stdout.strip())
+        raise SpecError("squeue -j %s failed %d times (exit %d): %s"
+                        % (job, tries, p.returncode, p.stderr.strip()))
+    states = [line.split()[-1] for line in p.stdout.splitlines() if line.strip()]
+    return any(s not in FINAL_STATES for s in states)
 
 
 def read_text(path):

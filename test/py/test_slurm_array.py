@@ -109,7 +109,8 @@ class SlurmArrayTest(unittest.TestCase):
         while state != "PENDING" and time.monotonic() - t1 < 300:
             time.sleep(0.1)
             state = self.task_state(task)
-        self.assertEqual(state, "PENDING", "the requeued task %s is not pending again" % task)
+        self.assertEqual(state, "PENDING", "the requeued task %s is not pending again (%s)\n%s"
+                         % (task, state, self.story()))
         u = subprocess.run(["scontrol", "update", "jobid=" + task, "StartTime=now"], env=self.env,
                            capture_output=True, text=True)
         self.assertEqual(u.returncode, 0, u.stdout + u.stderr)
@@ -146,14 +147,30 @@ class SlurmArrayTest(unittest.TestCase):
         out = os.path.join(self.tmp, "requeue")
         run = os.path.join(out, "runs", "small__x" + x)
         t1 = time.monotonic()
-        sweep = subprocess.Popen([sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm", "--wait",
-                                  "--checkpoint-every", "1"], env=self.env, stdout=subprocess.PIPE,
-                                 stderr=subprocess.STDOUT, text=True)
+        sweep_log = os.path.join(self.tmp, "requeue-sweep.out")
+        with open(sweep_log, "w") as f:
+            sweep = subprocess.Popen([sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm", "--wait",
+                                      "--checkpoint-every", "1"], env=self.env, stdout=f,
+                                     stderr=subprocess.STDOUT, text=True)
+
+        def story():
+            """What the sweep, the task and the run said, for a failure's message."""
+            parts = []
+            for name, path in (("sweep", sweep_log), ("task", os.path.join(out, "slurm", "task-0.out")),
+                               ("run", os.path.join(run, "log.txt"))):
+                try:
+                    with open(path, errors="replace") as f:
+                        parts.append("--- %s (%s):\n%s" % (name, path, f.read()[-3000:]))
+                except OSError as e:
+                    parts.append("--- %s: %s" % (name, e))
+            return "\n".join(parts)
+        self.story = story
         try:
             ckpt = os.path.join(run, "checkpoint.bin")
             while not os.path.exists(ckpt) and sweep.poll() is None and time.monotonic() - t1 < 300:
                 time.sleep(0.1)
-            self.assertTrue(os.path.exists(ckpt), "no checkpoint of the running task (sweep exit %s)" % sweep.poll())
+            self.assertTrue(os.path.exists(ckpt), "no checkpoint of the running task (sweep exit %s)\n%s"
+                            % (sweep.poll(), story()))
             task = subprocess.run(["squeue", "-h", "--name", "sweep-requeue", "-t", "R", "-o", "%i"],
                                   env=self.env, capture_output=True, text=True).stdout.split()
             self.assertEqual(len(task), 1, "one running task, got %r" % task)
@@ -166,19 +183,22 @@ class SlurmArrayTest(unittest.TestCase):
             log_path = os.path.join(run, "log.txt")
             while self.resumes(log_path) < 1 and sweep.poll() is None and time.monotonic() - t1 < 300:
                 time.sleep(0.1)
-            self.assertEqual(self.resumes(log_path), 1, "the requeued task did not start again")
+            self.assertEqual(self.resumes(log_path), 1, "the requeued task did not start again (sweep exit "
+                             "%s)\n%s" % (sweep.poll(), story()))
             time.sleep(1.0)
             k = subprocess.run(["scancel", "--batch", "--signal=USR1", task[0]], env=self.env,
                                capture_output=True, text=True)
             self.assertEqual(k.returncode, 0, k.stdout + k.stderr)
             t_usr1 = time.monotonic() - t1
             self.release(task[0], t1)
-            text, _ = sweep.communicate(timeout=400)
+            sweep.wait(timeout=400)
         finally:
             if sweep.poll() is None:
                 sweep.kill()
         t_sweep = time.monotonic() - t1
-        self.assertEqual(sweep.returncode, 0, text)
+        with open(sweep_log) as f:
+            text = f.read()
+        self.assertEqual(sweep.returncode, 0, story())
         self.assertIn("progress: 1/1 done, 0 failed, 0 left", text)
         with open(os.path.join(run, "status")) as f:
             self.assertEqual(f.read().strip(), "done")
