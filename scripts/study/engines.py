@@ -14,6 +14,9 @@ from study.spec import SpecError
 SWEEP = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "sweep.py")
 PY = "/usr/bin/python3"
 STATE_DIR = os.environ.get("RHIZODEM_SLURM_DIR", "/tmp/rhizodem-slurm")
+# Slurm warns a task this many seconds before its time limit (SIGUSR1 to the batch shell,
+# which is run-one): it checkpoints and requeues itself (study/run_one.py).
+SIGNAL_LEAD = 120
 
 
 def run_one_cmd(out_dir, index):
@@ -115,12 +118,16 @@ def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
     array = ",".join(str(i) for i in indices) + ("%%%d" % throttle if throttle else "")
     name = "sweep-" + plan["sweep"]
     common = ["--chdir", plan["repo"], "--cpus-per-task", "1"]
-    job = sbatch(common + ["--job-name", name, "--array", array,
+    # Requeueable tasks (preemption, node failure, scontrol requeue, or their own requeue
+    # at SIGUSR1 before a time limit) go on from their checkpoint; the requeued task's
+    # output is appended to its log.
+    job = sbatch(common + ["--job-name", name, "--array", array, "--requeue",
+                           "--signal", "B:USR1@%d" % SIGNAL_LEAD, "--open-mode", "append",
                            "--output", os.path.join(sdir, "task-%a.out"), run], env)
     ajob = sbatch(common + ["--job-name", name + "-analyze", "--dependency", "afterany:" + job,
                             "--output", os.path.join(sdir, "analyze.out"), ana], env)
-    print("[sweep] slurm: array job %s (%d tasks, --array=%s), analysis job %s (afterany:%s)"
-          % (job, len(indices), array, ajob, job), flush=True)
+    print("[sweep] slurm: array job %s (%d tasks, --array=%s, --requeue --signal=B:USR1@%d), "
+          "analysis job %s (afterany:%s)" % (job, len(indices), array, SIGNAL_LEAD, ajob, job), flush=True)
     print("[sweep] slurm: task logs in %s; SLURM_CONF=%s" % (sdir, env.get("SLURM_CONF", "(default)")),
           flush=True)
     if not wait:
@@ -140,13 +147,30 @@ def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
     return True
 
 
-def in_queue(job, env):
-    p = subprocess.run(["squeue", "-h", "-j", job, "-o", "%i %T"], env=env, capture_output=True, text=True)
+# Job states after which a job does not run again (a requeued task passes through COMPLETING
+# and REQUEUED back to PENDING: it is still in the queue).
+FINAL_STATES = {"BOOT_FAIL", "CANCELLED", "COMPLETED", "DEADLINE", "FAILED", "NODE_FAIL",
+                "OUT_OF_MEMORY", "PREEMPTED", "TIMEOUT", "REVOKED"}
+
+
+def in_queue(job, env, tries=5, pause=2.0):
+    """True while some task of the job is not in a final state (squeue --states=all shows the
+    ones slurmctld still holds, finished or not). A busy slurmctld may time out: squeue is
+    asked again, `tries` times in all, before that is an error."""
+    for attempt in range(tries):
+        p = subprocess.run(["squeue", "-h", "-j", job, "--states=all", "-o", "%i %T"], env=env,
+                           capture_output=True, text=True)
+        if p.returncode == 0 or "Invalid job id" in p.stderr:
+            break
+        if attempt + 1 < tries:
+            time.sleep(pause)
     if p.returncode != 0:
         if "Invalid job id" in p.stderr:
             return False
-        raise SpecError("squeue -j %s failed (exit %d): %s" % (job, p.returncode, p.stderr.strip()))
-    return bool(p.stdout.strip())
+        raise SpecError("squeue -j %s failed %d times (exit %d): %s"
+                        % (job, tries, p.returncode, p.stderr.strip()))
+    states = [line.split()[-1] for line in p.stdout.splitlines() if line.strip()]
+    return any(s not in FINAL_STATES for s in states)
 
 
 def read_text(path):
