@@ -104,13 +104,18 @@ class SlurmArrayTest(unittest.TestCase):
 
     def release(self, task, t1):
         """Slurm holds a requeued job for its credential lifetime + 1 s (cred_expire, 121 s by
-        default) before it may start again: once the task is pending again, let it start now."""
+        default) before it may start again: once the task is pending again, let it start soon.
+        Not at once: a credential made in the same second as the old one's revocation is taken
+        for the revoked one, and slurmd fails the job ("Killing non-startable batch JobId=…: Job
+        credential revoked"); 3 s later, and with the update itself waking the scheduler (a
+        begin time in the future would wait for its next periodic pass, up to 60 s)."""
         state = self.task_state(task)
         while state != "PENDING" and time.monotonic() - t1 < 300:
             time.sleep(0.1)
             state = self.task_state(task)
         self.assertEqual(state, "PENDING", "the requeued task %s is not pending again (%s)\n%s"
                          % (task, state, self.story()))
+        time.sleep(3.0)
         u = subprocess.run(["scontrol", "update", "jobid=" + task, "StartTime=now"], env=self.env,
                            capture_output=True, text=True)
         self.assertEqual(u.returncode, 0, u.stdout + u.stderr)
@@ -125,8 +130,8 @@ class SlurmArrayTest(unittest.TestCase):
 
     def test_requeue_goes_on_from_the_checkpoint(self):
         """A one-task array; `scontrol requeue` of the task once its first checkpoint is written:
-        Slurm stops it (SIGTERM: it checkpoints again and exits 75) and runs it again (at once:
-        the test lifts Slurm's 121 s hold on requeued jobs); then SIGUSR1 to its batch shell, as
+        Slurm stops it (SIGTERM: it checkpoints again and exits 75) and runs it again (3 s later:
+        the test shortens Slurm's 121 s hold on requeued jobs); then SIGUSR1 to its batch shell, as
         --signal=B:USR1@T sends before a time limit: it checkpoints and requeues itself. It goes
         on with --resume to the cap force, shape and summary of an uninterrupted run."""
         self.assertTrue(os.access(CLI, os.X_OK), "rhizodem_cli not built at %s" % CLI)
@@ -157,7 +162,8 @@ class SlurmArrayTest(unittest.TestCase):
             """What the sweep, the task and the run said, for a failure's message."""
             parts = []
             for name, path in (("sweep", sweep_log), ("task", os.path.join(out, "slurm", "task-0.out")),
-                               ("run", os.path.join(run, "log.txt"))):
+                               ("run", os.path.join(run, "log.txt")),
+                               ("slurmctld", os.path.join(self.state, "slurmctld.log"))):
                 try:
                     with open(path, errors="replace") as f:
                         parts.append("--- %s (%s):\n%s" % (name, path, f.read()[-3000:]))
