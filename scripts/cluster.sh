@@ -3,7 +3,9 @@
 # (scripts/rhizodem cluster ...). `up` starts munged (as user munge), slurmctld and
 # slurmd for one node on 127.0.0.1 with CPUs = nproc and RealMemory from /proc/meminfo,
 # config and state under $RHIZODEM_SLURM_DIR (default /tmp/rhizodem-slurm), waits until
-# the node is idle and prints the `export SLURM_CONF=...` line. `down` stops the
+# the node is idle and prints the `export SLURM_CONF=...` line. The munged is the
+# cluster's own, on a socket in the state dir (AuthInfo=socket=...), so clusters of
+# several users or tests on one machine neither share nor stop each other's. `down` stops the
 # daemons it started; `status` shows sinfo and squeue, or says the cluster is down
 # (exit 1). Both are idempotent. Ports: $RHIZODEM_SLURM_PORT (slurmctld, default 6817)
 # and the next one (slurmd). Needs root (the daemons and munged's key).
@@ -15,6 +17,10 @@ CONF="$S/slurm.conf"
 PORT="${RHIZODEM_SLURM_PORT:-6817}"
 NODE=rhizodem1
 KEY=/etc/munge/munge.key
+# munged runs as user munge, which may not enter $S (a private temporary dir): its socket,
+# pid, seed and log go to a dir of its own under /run, named after the state dir.
+MUNGE_DIR="/run/rhizodem-munge/$(realpath -m "$S" | md5sum | cut -c1-16)"
+SOCKET="$MUNGE_DIR/munge.socket"
 export SLURM_CONF="$CONF"
 
 say() { echo "[cluster] $*"; }
@@ -30,9 +36,11 @@ need_root() {
   done
 }
 
+munge_ok() { munge -n --socket="$SOCKET" </dev/null 2>/dev/null | unmunge --socket="$SOCKET" >/dev/null 2>&1; }
+
 start_munge() {
-  if munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1; then
-    return 0  # a munged answers already (ours or the system's)
+  if alive "$MUNGE_DIR/munged.pid" && munge_ok; then
+    return 0  # ours answers already
   fi
   if [[ ! -s "$KEY" ]]; then
     say "creating the munge key $KEY"
@@ -42,21 +50,20 @@ start_munge() {
   chown munge:munge /etc/munge "$KEY"
   chmod 700 /etc/munge
   chmod 400 "$KEY"
-  local d
-  for d in /run/munge /var/lib/munge /var/log/munge; do
-    mkdir -p "$d"
-    chown munge:munge "$d"
-  done
-  chmod 755 /run/munge
-  runuser -u munge -- munged --pid-file=/run/munge/munged.pid ||
-    die "munged did not start (see /var/log/munge/munged.log)"
-  cp /run/munge/munged.pid "$S/munged.pid"  # we started it: `down` stops it
+  mkdir -p "$MUNGE_DIR"
+  chmod 755 /run/rhizodem-munge
+  chown munge:munge "$MUNGE_DIR"
+  chmod 755 "$MUNGE_DIR"
+  rm -f "$SOCKET" "$SOCKET.lock"
+  runuser -u munge -- munged --socket="$SOCKET" --pid-file="$MUNGE_DIR/munged.pid" \
+    --seed-file="$MUNGE_DIR/munged.seed" --log-file="$MUNGE_DIR/munged.log" --key-file="$KEY" ||
+    die "munged did not start (see $MUNGE_DIR/munged.log)"
   local i
   for i in $(seq 1 50); do
-    munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1 && return 0
+    munge_ok && return 0
     sleep 0.1
   done
-  die "munged runs but munge/unmunge fail (see /var/log/munge/munged.log)"
+  die "munged runs but munge/unmunge fail on $SOCKET (see $MUNGE_DIR/munged.log)"
 }
 
 write_conf() {
@@ -74,6 +81,7 @@ SlurmdPort=$(( PORT + 1 ))
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
+AuthInfo=socket=$SOCKET
 StateSaveLocation=$S/state
 SlurmdSpoolDir=$S/spool
 SlurmctldPidFile=$S/slurmctld.pid
@@ -102,7 +110,7 @@ node_state() { sinfo -h -n "$NODE" -o %T 2>/dev/null | head -n 1; }
 do_up() {
   need_root
   mkdir -p "$S"
-  if alive "$S/slurmctld.pid" && alive "$S/slurmd.pid" && [[ "$(node_state)" == idle* || "$(node_state)" == mixed* || "$(node_state)" == alloc* ]]; then
+  if alive "$S/slurmctld.pid" && alive "$S/slurmd.pid" && alive "$MUNGE_DIR/munged.pid" && [[ "$(node_state)" == idle* || "$(node_state)" == mixed* || "$(node_state)" == alloc* ]]; then
     say "already up ($NODE: $(node_state))"
     echo "export SLURM_CONF=$CONF"
     return 0
@@ -147,9 +155,8 @@ do_down() {
   fi
   stop_pid "$S/slurmd.pid" slurmd
   stop_pid "$S/slurmctld.pid" slurmctld
-  if [[ -f "$S/munged.pid" ]]; then
-    stop_pid "$S/munged.pid" munged
-  fi
+  stop_pid "$MUNGE_DIR/munged.pid" munged
+  rm -rf "$MUNGE_DIR"
   say "down"
 }
 
