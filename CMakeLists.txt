@@ -16,6 +16,14 @@ if(RHIZODEM_NATIVE)
   add_compile_options(-march=native -Wno-maybe-uninitialized)
 endif()
 add_compile_options(-Wall -Wextra)
+# The core's Eigen ABI (include/rhizodem/core/eigen_abi.h): Eigen's default on
+# x86-64 (16-byte alignment, heap blocks from malloc) whatever the SIMD flags,
+# so that a program built with the distribution's default flags can share the
+# core's Eigen objects. With -march=native alone, Eigen would allocate them
+# with its own 64-byte-aligned allocator (AVX-512) and such a program would
+# free them with plain free(). The hot loops work on raw arrays and keep
+# -march=native's code; only Eigen's own SIMD packets are off.
+add_compile_definitions(EIGEN_DONT_VECTORIZE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -25,6 +33,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(rhizodem_core
   src/core/contact_report.cpp
   src/core/effects.cpp
+  src/core/eigen_abi.cpp
   src/core/force_kernels.cpp
   src/core/geometry.cpp
   src/core/growth.cpp
@@ -73,6 +82,15 @@ foreach(f ${core_sources})
   file(STRINGS ${f} ros_includes REGEX "#include *[<\"](ros|rosbag|std_msgs|visualization_msgs|catkin)/")
   if(ros_includes)
     message(FATAL_ERROR "ROS include in the ROS-free core: ${f}: ${ros_includes}")
+  endif()
+endforeach()
+# Public headers reach Eigen only through eigen_abi.h, which checks that the
+# including program's Eigen has the core's ABI.
+file(GLOB_RECURSE public_headers ${CMAKE_CURRENT_SOURCE_DIR}/include/rhizodem/*.h)
+foreach(f ${public_headers})
+  file(STRINGS ${f} eigen_includes REGEX "#include *[<\"](Eigen|eigen3)/")
+  if(eigen_includes AND NOT f MATCHES "/rhizodem/core/eigen_abi\\.h$")
+    message(FATAL_ERROR "${f} includes Eigen directly (${eigen_includes}); include \"rhizodem/core/eigen_abi.h\" instead")
   endif()
 endforeach()
 

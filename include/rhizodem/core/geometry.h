@@ -1,7 +1,7 @@
 // Spheroline geometry: closest points, distances, mass and inertia.
 #pragma once
 
-#include <Eigen/Core>
+#include "rhizodem/core/eigen_abi.h"
 
 namespace rhizodem {
 

@@ -7,11 +7,11 @@
 // carried over on rebuild.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "rhizodem/core/eigen_abi.h"
 #include "rhizodem/core/particles.h"
 
 namespace rhizodem {

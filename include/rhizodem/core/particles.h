@@ -2,9 +2,10 @@
 // cold per-particle properties beside them. Index i is the particle's id.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
+
+#include "rhizodem/core/eigen_abi.h"
 
 namespace rhizodem {
 

@@ -6,10 +6,10 @@
 // ones. A penetrometer is the same root with one rigid, immobile bar.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
+#include "rhizodem/core/eigen_abi.h"
 #include "rhizodem/core/growth_rules.h"
 #include "rhizodem/core/scene.h"
 

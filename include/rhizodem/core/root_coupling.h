@@ -7,12 +7,12 @@
 // not in the compiled kernel at all.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/effects.h"
+#include "rhizodem/core/eigen_abi.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
 

@@ -3,7 +3,6 @@
 // The integer step counter is the clock: t = step · δt.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -11,6 +10,7 @@
 
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/diagnostics.h"
+#include "rhizodem/core/eigen_abi.h"
 #include "rhizodem/core/neighbor_list.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
