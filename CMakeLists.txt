@@ -123,6 +123,7 @@ catkin_package(
   LIBRARIES rhizodem_core rhizodem_io rhizodem_ros rhizodem_nodes rhizodem_nodelets rhizodem_viz
   CATKIN_DEPENDS roscpp std_msgs rosgraph_msgs rosbag nodelet pluginlib visualization_msgs
     message_runtime
+  DEPENDS EIGEN3
 )
 
 # The ROS side: message conversion (the one seam); the nodes build on it.

@@ -20,7 +20,7 @@
   <depend>visualization_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
-  <build_depend>eigen</build_depend>
+  <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>rviz</exec_depend>
 
