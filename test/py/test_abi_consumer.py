@@ -49,6 +49,8 @@ class CoreFromAnotherProgram(unittest.TestCase):
         build = os.path.join(cls.tmp, "build")
         cls.cxxflags = buildflags("CPPFLAGS") + " " + buildflags("CXXFLAGS")
         env = dict(os.environ, PATH="/usr/bin:/bin:" + os.environ.get("PATH", ""))
+        for k in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL"):  # not the calling make's (run_tests)
+            env.pop(k, None)
         configure = subprocess.run(
             ["cmake", "-S", os.path.join(REPO, "test/abi_consumer"), "-B", build,
              "-DCMAKE_PREFIX_PATH=" + DEVEL, "-DCMAKE_BUILD_TYPE=None",
@@ -57,11 +59,13 @@ class CoreFromAnotherProgram(unittest.TestCase):
             capture_output=True, text=True, env=env, timeout=300)
         if configure.returncode != 0:
             raise AssertionError("configuring test/abi_consumer failed" + tail(configure))
-        make = subprocess.run(["cmake", "--build", build, "--", "VERBOSE=1"], capture_output=True,
-                              text=True, env=env, timeout=600)
+        make = subprocess.run(["cmake", "--build", build], capture_output=True, text=True, env=env,
+                              timeout=600)
         if make.returncode != 0:
             raise AssertionError("building test/abi_consumer failed" + tail(make))
-        cls.compile_lines = [l for l in make.stdout.splitlines() if "abi_consumer.cpp" in l and " -c " in l]
+        # What the compiler got: CMake's record of the target's flags and definitions.
+        with open(os.path.join(build, "CMakeFiles", "abi_consumer.dir", "flags.make")) as f:
+            cls.flags = dict(l.split(" = ", 1) for l in f.read().splitlines() if " = " in l)
         consumer = os.path.join(build, "abi_consumer")
 
         # The two runs side by side.
@@ -86,11 +90,10 @@ class CoreFromAnotherProgram(unittest.TestCase):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def test_built_with_the_default_flags_only(self):
-        self.assertTrue(self.compile_lines, "no compile line for abi_consumer.cpp in the build output")
-        for line in self.compile_lines:
-            self.assertIn("-O2", line)
-            for flag in ("-march", "-mavx", "-mfma", "EIGEN_"):
-                self.assertNotIn(flag, line)
+        flags, defines = self.flags["CXX_FLAGS"], self.flags.get("CXX_DEFINES", "")
+        self.assertIn("-O2", flags)
+        for flag in ("-march", "-mavx", "-mfma", "-mtune", "EIGEN_"):
+            self.assertNotIn(flag, flags + " " + defines)
 
     def test_consumer_runs_clean_with_the_cores_eigen_abi(self):
         r = self.results["consumer"]
