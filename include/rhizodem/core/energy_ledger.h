@@ -7,7 +7,7 @@
 // energy (its joints, bodies and contacts' springs) is not in the budget.
 #pragma once
 
-#include <Eigen/Core>
+#include "rhizodem/core/eigen_abi.h"
 #include <cstdint>
 #include <vector>
 

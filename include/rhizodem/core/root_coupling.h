@@ -7,7 +7,6 @@
 // not in the compiled kernel at all.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +14,7 @@
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/contact_record.h"
 #include "rhizodem/core/effects.h"
+#include "rhizodem/core/eigen_abi.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
 
