@@ -24,10 +24,10 @@ import sys
 import tempfile
 
 import numpy as np
-from scipy import stats as sps
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import machine, runs_io  # noqa: E402
+from study.intervals import ci95, welch_ci95  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CLI = os.path.join(REPO, ".ws", "devel", "lib", "rhizodem", "rhizodem_cli")
@@ -57,23 +57,6 @@ def meristem_mass(limited_by):
     """'… (mass 0.000785398 kg)' -> '0.785 g'."""
     m = re.search(r"mass ([0-9.eE+-]+) kg", limited_by)
     return "%.3g g" % (1e3 * float(m.group(1))) if m else "?"
-
-
-def ci95(values):
-    """(mean, half-width of the 95 % interval of the mean, n)."""
-    v = np.asarray(values, dtype=float)
-    n = len(v)
-    if n < 2:
-        return float(v.mean()), float("nan"), n
-    return float(v.mean()), float(sps.t.ppf(0.975, n - 1) * v.std(ddof=1) / np.sqrt(n)), n
-
-
-def welch_ci95(a, b):
-    """(mean(b) − mean(a), half-width of its 95 % interval) by Welch's t."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
-    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1))
-    return float(b.mean() - a.mean()), float(sps.t.ppf(0.975, dof) * np.sqrt(va + vb))
 
 
 def load_runs(sweep_dir):
