@@ -28,12 +28,25 @@ import subprocess
 import sys
 import time
 
+import report as report_md
+import root_vs_old
+import same_work
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 DEFAULT_CLI = os.path.join(REPO, ".ws", "devel", "lib", "rhizodem", "rhizodem_cli")
 DECK = os.path.join(HERE, "lammps", "in.bench2d")
 SCENES = os.path.join(HERE, "scenes")
 FULL_SCENE = os.path.join(SCENES, "full.yaml")
+# Beds larger than LARGE_BED are settled with settle_large.yaml (same material,
+# looser settle criterion, largest settling δt): full.yaml's takes about an
+# hour at N = 96000 on one core (bench/README.md).
+LARGE_BED = 24000
+SETTLE_LARGE_SCENE = os.path.join(SCENES, "settle_large.yaml")
+DEFAULT_SIZES = [1500, 6000, 24000, 96000]
+ROOT_VS_DEFAULT = "97f585b"   # the start of issue 11
+ROOT_DEPTH = 0.002            # root.max_depth of the short default root run [m]
+PER_PARTICLE_TARGET = 1.15    # ns/particle-step at the largest N / at the smallest
 
 
 def find_gen_lattice():
@@ -47,7 +60,7 @@ def find_gen_lattice():
 
 # Lattice columns per size (shared/anchors/README.md); other sizes keep the
 # bed's aspect ratio (columns ~ sqrt(N)).
-NCOL = {1500: 29, 6000: 58, 24000: 116}
+NCOL = {1500: 29, 6000: 58, 24000: 116, 96000: 232}
 # Steps timed per size: ~6e7 particle-steps (a few seconds per run for either
 # code on one core); --quick uses a quarter of that at N = 1500.
 FULL_PARTICLE_STEPS = 6.0e7
@@ -283,6 +296,10 @@ def snapshot_cli(cli, out):
     sys.exit(f"run_bench: {cli} does not run; build it first: scripts/rhizodem build")
 
 
+def settle_scene(n):
+    return SETTLE_LARGE_SCENE if n > LARGE_BED else FULL_SCENE
+
+
 def scene_key(path):
     """Hash of the parsed scene (comments and layout do not invalidate a cached bed)."""
     sc = read_scene(path)
@@ -295,7 +312,8 @@ def make_bed(n, cli, lat_txt, W, out, resettle):
     data = os.path.join(out, f"bed{n}.data")
     txt = os.path.join(out, f"bed{n}.txt")
     meta_path = os.path.join(out, f"bed{n}.json")
-    key = {"lattice": sha(lat_txt), "scene": scene_key(FULL_SCENE), "width": W}
+    settle_path = settle_scene(n)
+    key = {"lattice": sha(lat_txt), "scene": scene_key(settle_path), "width": W}
     if not resettle and all(os.path.isfile(p) for p in (sample, data, txt, meta_path)):
         try:
             meta = json.load(open(meta_path))
@@ -305,27 +323,43 @@ def make_bed(n, cli, lat_txt, W, out, resettle):
                 return sample, data, txt, meta
         except (ValueError, OSError):
             pass
-    say(f"bed N={n}: settling the lattice with rhizodem (automatic δt; this is done once "
-        f"and cached; N=24000 takes minutes)...")
+    say(f"bed N={n}: settling the lattice with rhizodem ({os.path.basename(settle_path)}, "
+        f"automatic δt; this is done once and cached; N=24000 takes minutes, N=96000 longer)...")
     t = time.time()
-    cmd = [cli, "bench-run", "--scene", FULL_SCENE, "--lattice", lat_txt, "--width", repr(W),
+    cmd = [cli, "bench-run", "--scene", settle_path, "--lattice", lat_txt, "--width", repr(W),
            "--settle", "--save", sample, "--export-lammps", data, "--steps", "0"]
     rc, _ = run_streaming(cmd, os.path.join(out, "logs", f"settle_{n}.log"), f"settle N={n}: ")
     if rc != 0:
         sys.exit(f"run_bench: settling N={n} failed (rc {rc}); see "
                  f"{os.path.join(out, 'logs', f'settle_{n}.log')}")
-    wall = time.time() - t
-    Wd, pts = read_lammps_data(data)
+    meta = record_bed(n, out, key, settle_path, time.time() - t)
+    say(f"bed N={n}: settled in {meta['settle_wall_s']:.1f} s (simulated "
+        f"{meta['settle_time_last_progress_s']} s) -> {os.path.relpath(sample, REPO)}, "
+        f"{os.path.relpath(data, REPO)}")
+    return sample, data, txt, meta
+
+
+def record_bed(n, out, key, settle_path, wall):
+    """bedN.txt (positions of bedN.data) and bedN.json (cache key, how it was settled)."""
+    data, txt = os.path.join(out, f"bed{n}.data"), os.path.join(out, f"bed{n}.txt")
+    _, pts = read_lammps_data(data)
     with open(txt, "w") as f:
         for x, y, r in pts:
             f.write(f"{x!r} {y!r} 0.0 {r!r}\n")
+    sc = read_scene(settle_path)
+    last = None
+    log = os.path.join(out, "logs", f"settle_{n}.log")
+    if os.path.isfile(log):
+        for m in re.finditer(r"step (\d+)\s+t ([0-9.eE+-]+) s", open(log).read()):
+            last = m
     meta = {"key": key, "settle_wall_s": wall, "date": datetime.date.today().isoformat(),
-            "n": len(pts)}
-    with open(meta_path, "w") as f:
+            "n": len(pts), "settle_scene": "bench/scenes/" + os.path.basename(settle_path),
+            "settle": sc.get("settle", {}), "safety": sc.get("time", {}).get("safety"),
+            "settle_steps_last_progress": int(last.group(1)) if last else None,
+            "settle_time_last_progress_s": float(last.group(2)) if last else None}
+    with open(os.path.join(out, f"bed{n}.json"), "w") as f:
         json.dump(meta, f, indent=1)
-    say(f"bed N={n}: settled in {wall:.1f} s -> {os.path.relpath(sample, REPO)}, "
-        f"{os.path.relpath(data, REPO)}")
-    return sample, data, txt, meta
+    return meta
 
 
 # ---------------------------------------------------------------------------
@@ -471,7 +505,8 @@ def main():
                                  epilog="Output: OUT/results.json, OUT/PERFORMANCE.md; see bench/README.md")
     ap.add_argument("--quick", action="store_true",
                     help="fast check: N=1500 only, fewer steps, 3 reps")
-    ap.add_argument("--sizes", default=None, help="comma-separated N (default 1500,6000,24000)")
+    ap.add_argument("--sizes", default=None,
+                    help="comma-separated N (default " + ",".join(map(str, DEFAULT_SIZES)) + ")")
     ap.add_argument("--reps", type=int, default=3, help="repetitions per code and case (>= 3)")
     ap.add_argument("--steps", type=int, default=0, help="steps per timed run (default: by size)")
     ap.add_argument("--out", default=os.path.join(HERE, "out"), help="output folder (bench/out)")
@@ -481,12 +516,21 @@ def main():
     ap.add_argument("--no-control", action="store_true",
                     help="skip the tiled-bed control of the scaling in N")
     ap.add_argument("--resettle", action="store_true", help="re-settle the beds (ignore the cache)")
+    ap.add_argument("--root-vs", metavar="COMMIT", default=None,
+                    help=f"also time the default root run against a build of COMMIT (default "
+                         f"{ROOT_VS_DEFAULT}, the start of issue 11; not with --quick unless given)")
+    ap.add_argument("--no-root-vs", action="store_true", help="skip the root run against the old build")
+    ap.add_argument("--root-reps", type=int, default=3, help="reps of each build's root run (>= 3)")
+    ap.add_argument("--root-depth", type=float, default=ROOT_DEPTH,
+                    help=f"root.max_depth of the root runs [m] (default {ROOT_DEPTH})")
     ap.add_argument("--cli", default=DEFAULT_CLI, help="rhizodem_cli binary")
     ap.add_argument("--lmp", default=shutil.which("lmp", path="/usr/bin:" + os.environ.get("PATH", "")) or "lmp",
                     help="LAMMPS binary (lmp)")
     a = ap.parse_args()
     if a.reps < 1:
         ap.error("--reps must be >= 1")
+    if a.root_reps < 1:
+        ap.error("--root-reps must be >= 1")
     if a.sizes:
         try:
             sizes = [int(s) for s in a.sizes.split(",") if s.strip()]
@@ -495,7 +539,8 @@ def main():
         if not sizes or min(sizes) < 10:
             ap.error("--sizes: sizes must be >= 10")
     else:
-        sizes = [1500] if a.quick else [1500, 6000, 24000]
+        sizes = [1500] if a.quick else list(DEFAULT_SIZES)
+    root_vs = None if a.no_root_vs else (a.root_vs or (None if a.quick else ROOT_VS_DEFAULT))
     reps = a.reps
     if reps < 3:
         print(f"run_bench: warning: --reps {reps} < 3; medians of fewer than 3 runs are not a "
@@ -524,11 +569,13 @@ def main():
 
     scene = read_scene(FULL_SCENE)
     runs, summary, checks, effects, params_by_n, beds, control = [], {}, {}, {}, {}, {}, {}
+    bed_metas = {}
     cases = ["static"] + ([] if a.no_sediment else ["sediment"])
 
     for n in sizes:
         lat_txt, lat_data, W = gen_lattice(n, out, gen)
         sample, bed_data, bed_txt, bed_meta = make_bed(n, cli, lat_txt, W, out, a.resettle)
+        bed_metas[n] = bed_meta
         Wb, bed_pts = read_lammps_data(bed_data)
         beds[n] = (bed_txt, Wb, bed_pts)
         mean_r2 = sum(p[2] ** 2 for p in bed_pts) / len(bed_pts)
@@ -581,6 +628,13 @@ def main():
             s["rhizodem_psps"] = steps * n / s["rhizodem_s"]
             s["lammps_psps"] = steps * n / s["lammps_s"]
             s["ratio"] = s["rhizodem_psps"] / s["lammps_psps"]
+            # contacts per second: touching particle pairs at the end (the same at
+            # every step on a bed at rest) times steps per second of the timed loop
+            rc_end = median([r["contacts"] for r in rz])
+            lz_end = median([r.get("contacts_per_particle") for r in lm
+                             if r.get("contacts_per_particle") is not None])
+            s["rhizodem_contacts_per_s"] = rc_end * steps / s["rhizodem_s"]
+            s["lammps_contacts_per_s"] = 0.5 * lz_end * n * steps / s["lammps_s"]
             for st in ("integrate", "neighbors", "forces"):
                 s[f"rhizodem_{st}_s"] = median([r[f"{st}_s"] for r in rz])
             for st in ("pair", "neigh", "comm", "output", "modify", "other"):
@@ -712,6 +766,14 @@ def main():
                 f"N={n0} bed {control[n]['tiled_ns']:.1f} ns/ps (N={n0} itself: "
                 f"{control[n]['small_ns']:.1f})")
 
+    root = None
+    if root_vs:
+        root = root_vs_old.compare(REPO, root_vs, cli, out, a.root_reps, a.root_depth,
+                                   child_env(rhizodem=True), child_env(), say)
+        say(f"root-vs  median ns/particle-step (CPU): {root['short']} {root['old_ns']:.1f}, "
+            f"current {root['new_ns']:.1f}: {root['speedup']:.2f}x; steps {root['old_steps']} "
+            f"vs {root['new_steps']}")
+
     meta["loadavg_end"] = loadavg()
     meta["total_wall_s"] = time.time() - T0
     scaling = {}
@@ -728,10 +790,13 @@ def main():
                "checks": {str(n): v for n, v in checks.items()},
                "effects": {str(n): v for n, v in effects.items()},
                "scaling": scaling, "control": {str(n): v for n, v in control.items()},
+               "beds": {str(n): v for n, v in bed_metas.items()},
+               "same_work": same_work.check({str(n): v for n, v in checks.items()}),
+               "root_vs": root, "per_particle_target": PER_PARTICLE_TARGET,
                "runs": runs}
     with open(os.path.join(out, "results.json"), "w") as f:
         json.dump(results, f, indent=1)
-    md = report(results)
+    md = report_md.report(results, EFFECT_VARIANTS)
     with open(os.path.join(out, "PERFORMANCE.md"), "w") as f:
         f.write(md)
     if a.report:
@@ -747,220 +812,14 @@ def main():
         r = effects[n]["ratios"]
         print(f"effect_cost N={n} friction_on/off {r['friction_on_over_off']:.2f} "
               f"damping_on/off {r['damping_on_over_off']:.2f} cohesion_on/off {r['cohesion_on_over_off']:.2f}")
+    if len(sizes) > 1:
+        sc = scaling["static"]
+        print(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
+    if root:
+        print(f"root_run_speedup_vs_{root['short']} {root['speedup']:.2f}")
     for n in sizes:
         print(f"speedup_vs_lammps N={n} {summary[n]['static']['ratio']:.2f}", flush=True)
-
-
-# ---------------------------------------------------------------------------
-# Markdown report.
-
-def fmt(x, p=2):
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "–"
-    return f"{x:.{p}f}"
-
-
-def fmt_list(xs, p=2):
-    xs = [x for x in xs if x is not None]
-    return ", ".join(fmt(x, p) for x in xs) if xs else "–"
-
-
-def report(R):
-    m, S = R["meta"], R["summary"]
-    sizes = m["sizes"]
-    L = []
-    L.append("# rhizodem vs LAMMPS: performance\n")
-    L.append(f"Generated by `{m['command']}` (bench/run_bench.py); raw data in `results.json`.\n")
-    total_ps = sum(r["steps"] * r["n"] for r in R["runs"])
-    L.append(f"Size of the runs: N = {', '.join(map(str, sizes))} disks, "
-             f"{m['reps']} repetitions per code and case, "
-             f"{len(R['runs'])} timed runs in all ({total_ps:.3g} particle-steps), "
-             f"total bench wall time {m['total_wall_s'] / 60:.1f} min"
-             f"{' (--quick)' if m['quick'] else ''}.\n")
-    L.append("## Setup\n")
-    mc = m["machine"]
-    L.append("| item | value |\n|---|---|")
-    L.append(f"| machine | {mc.get('model')} — {mc.get('cores')} CPUs"
-             f"{' (' + str(mc.get('threads_per_core')) + ' thread/core)' if mc.get('threads_per_core') else ''}"
-             f", host {mc.get('host')} |")
-    L.append(f"| date | {m['date']} |")
-    L.append(f"| code version | `{m['code_version']}` (git describe --always --dirty); "
-             f"rhizodem_cli sha256 {m.get('rhizodem_cli_sha256', '?')} |")
-    L.append(f"| LAMMPS | {m['lammps_version']} (`{m['lammps_binary']}`), deck bench/lammps/in.bench2d |")
-    L.append(f"| threads | {m['threads']} |")
-    L.append(f"| load average (start → end) | {m['loadavg_start']} → {m['loadavg_end']} |")
-    p0 = R["params"][str(sizes[0])]
-    L.append(f"| contact law | K_n = K_t = {p0['kn']:g} N/m, α_n = {p0['alpha_n']:g}, μ = μ_wall = "
-             f"{p0['mu']:g}, δt = {p0['dt']:g} s (both codes), skin {p0['skin']:g} m, "
-             f"neighbor check every step |")
-    gl = ", ".join(f"N={n}: γ_n = γ_t = {R['params'][str(n)]['gn']:.5g} 1/s (pairs), "
-                   f"{R['params'][str(n)]['gnw']:.5g} 1/s (walls)" for n in sizes)
-    L.append(f"| LAMMPS damping | {gl} |")
-    L.append("")
-    L.append(
-        "Both codes run the same scene: disks of density 2600 kg/m³ with m = ρπR² and I = mR²/2 "
-        "(LAMMPS: `set group all density/disc 2600`, `fix nve/sphere disc`, `dimension 2`, "
-        "`fix enforce2d`), linear spring-dashpot normal force, tangential spring with history "
-        "and Coulomb friction, frictional floor and side walls (LAMMPS `fix wall/gran "
-        "hooke/history`), gravity. rhizodem's damping is f_n = −2α_n√(m_eff K_n)v_n (approach "
-        "only), LAMMPS's is −m_eff γ_n v_n; they are equal for one m_eff, so LAMMPS gets "
-        "γ_n = 2α_n√(K_n/m_eff) with m_eff = ⟨m⟩/2 of the mean pair (⟨m⟩ = ρπ⟨R²⟩ of the "
-        "configuration), and γ_t = γ_t-factor·2α_n√(K_t/m_eff) (= γ_n here). Walls count as "
-        "infinite mass (m_eff = m_i) in both codes, so the wall fixes get m_eff = ⟨m⟩. "
-        "Remaining differences of the law: LAMMPS also damps during separation (rhizodem only "
-        "on approach), and the dashpot matches exactly only for the mean pair; neither changes "
-        "the per-contact work.\n")
-    L.append(
-        "Configurations: the lattice of `shared/anchors/gen_lattice.py N NCOL` (seed 12345; "
-        "`.txt` for rhizodem, `.data` for LAMMPS) for **sediment** (the first S steps after "
-        "release from the lattice); the lattice settled once by rhizodem (its automatic δt), "
-        "saved as `bedN.sample` and exported as `bedN.data`, for **static** (rhizodem "
-        "`bench-run --sample bedN.sample --dt 3e-7`, LAMMPS reads `bedN.data`; both start "
-        "with no tangential spring history). Each rep runs both codes, alternating which goes "
-        "first. rhizodem's time is its step loop (steady_clock), LAMMPS's the `Loop time` of "
-        "the timed `run`. ns per particle-step = time / (steps · N).\n")
-    for case, title in (("static", "Settled bed (static)"), ("sediment", "Sedimentation from the lattice")):
-        if not any(case in S[str(n)] for n in sizes):
-            continue
-        L.append(f"## {title}\n")
-        L.append("| N | steps timed | reps | rhizodem median s | LAMMPS median s | rhizodem ns/particle-step "
-                 "| LAMMPS ns/particle-step | rhizodem Mparticle-steps/s | LAMMPS Mparticle-steps/s "
-                 "| ratio (rhizodem/LAMMPS) |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|")
-        for n in sizes:
-            s = S[str(n)][case]
-            L.append(f"| {n} | {s['steps']} | {s['reps']} | {fmt(s['rhizodem_s'], 3)} "
-                     f"({fmt_list(s['rhizodem_s_all'], 3)}) | {fmt(s['lammps_s'], 3)} "
-                     f"({fmt_list(s['lammps_s_all'], 3)}) | {fmt(s['rhizodem_ns'], 1)} | "
-                     f"{fmt(s['lammps_ns'], 1)} | {fmt(s['rhizodem_psps'] / 1e6, 1)} | "
-                     f"{fmt(s['lammps_psps'] / 1e6, 1)} | **{fmt(s['ratio'])}** |")
-        L.append("")
-        L.append("Stage split (medians; ns per particle-step, and share of the timed loop):\n")
-        L.append("| N | rhizodem integrate | rhizodem neighbors | rhizodem forces | LAMMPS Pair | "
-                 "LAMMPS Neigh | LAMMPS Modify (walls, gravity, nve, enforce2d) | LAMMPS Comm+Output+Other |")
-        L.append("|---|---|---|---|---|---|---|---|")
-        for n in sizes:
-            s = S[str(n)][case]
-            k = s["steps"] * n / 1e9
-
-            def cell(v, tot):
-                return f"{fmt(v / k, 1)} ({100 * v / tot:.0f} %)" if v is not None and tot else "–"
-            rt, lt = s["rhizodem_s"], s["lammps_s"]
-            other = sum(s.get(f"lammps_{x}_s", 0.0) for x in ("comm", "output", "other"))
-            L.append(f"| {n} | {cell(s['rhizodem_integrate_s'], rt)} | {cell(s['rhizodem_neighbors_s'], rt)} "
-                     f"| {cell(s['rhizodem_forces_s'], rt)} | {cell(s.get('lammps_pair_s'), lt)} | "
-                     f"{cell(s.get('lammps_neigh_s'), lt)} | {cell(s.get('lammps_modify_s'), lt)} | "
-                     f"{cell(other, lt)} |")
-        L.append("")
-        sc = R["scaling"].get(case)
-        if sc:
-            def verdict(x):
-                return "linear (within 20 %)" if abs(x - 1) <= 0.2 else (
-                    "super-linear" if x > 1 else "sub-linear")
-            L.append(f"Linear in N? ns/particle-step at N={sc['n_large']} ÷ at N={sc['n_small']}: "
-                     f"rhizodem {fmt(sc['rhizodem'])} ({verdict(sc['rhizodem'])}), "
-                     f"LAMMPS {fmt(sc['lammps'])} ({verdict(sc['lammps'])}).\n")
-    L.append("## Same work?\n")
-    L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
-             "(static: from the bed's geometry; sediment: the lattice has none) and at the end of "
-             "each timed run; neighbor-list builds during the timed run; kinetic energy per "
-             "particle at the end, against a scale: static, ⟨m⟩g⟨d⟩ (a grain's potential energy "
-             "over one diameter); sediment, ½⟨m⟩(g·S·δt)² (free fall over the timed window).\n")
-    have_rke = any("ke_end_rhizodem_per_particle" in c for n in sizes
-                   for c in R["checks"][str(n)].values())
-    L.append("| case | N | Z start | Z end rhizodem | Z end LAMMPS | builds rhizodem | builds LAMMPS | "
-             + ("KE/particle end rhizodem [J] | " if have_rke else "")
-             + "KE/particle end LAMMPS [J] | scale [J] |")
-    L.append("|---|---|---|---|---|---|---|---|---|" + ("---|" if have_rke else ""))
-
-    def es(xs):
-        return ", ".join("%.2e" % x for x in xs if x is not None) or "–"
-    for case in ("static", "sediment"):
-        for n in sizes:
-            c = R["checks"][str(n)].get(case)
-            if not c:
-                continue
-            L.append(f"| {case} | {n} | {fmt(c['z_start'], 3)} | {fmt_list(c['z_end_rhizodem'], 3)} | "
-                     f"{fmt_list(c['z_end_lammps'], 3)} | {fmt_list(c['builds_rhizodem'], 0)} | "
-                     f"{fmt_list(c['builds_lammps'], 0)} | "
-                     + (f"{es(c.get('ke_end_rhizodem_per_particle', []))} | " if have_rke else "")
-                     + f"{es(c['ke_end_lammps_per_particle'])} | {c['ke_scale']:.2e} |")
-    L.append("")
-    if R["effects"]:
-        L.append("## Cost of effects (rhizodem alone, settled bed)\n")
-        L.append("Each variant runs the same settled bed (positions of `bedN.data` given as a lattice "
-                 "file, so that the variant's scene applies; zero velocities and spring history), "
-                 "same δt and steps; medians of the reps, interleaved.\n")
-        L.append("| N | steps | variant | effects | median s | ns/particle-step | forces s | Z end | builds |")
-        L.append("|---|---|---|---|---|---|---|---|---|")
-        for n, e in R["effects"].items():
-            for name, fn, _ in EFFECT_VARIANTS:
-                v = e[name]
-                zs = [2.0 * c / int(n) for c in v["contacts_end"]]
-                L.append(f"| {n} | {e['steps']} | {name} | {v['effects']} | {fmt(v['seconds'], 3)} | "
-                         f"{fmt(v['ns_per_particle_step'], 1)} | {fmt(v['forces_s'], 3)} | "
-                         f"{fmt_list(zs, 2)} | {fmt_list(v['builds'], 0)} |")
-        L.append("")
-        for n, e in R["effects"].items():
-            zf = median([2.0 * c / int(n) for c in e["full"]["contacts_end"]])
-            for name, fn, _ in EFFECT_VARIANTS[1:]:
-                z = median([2.0 * c / int(n) for c in e[name]["contacts_end"]])
-                if zf > 0 and abs(z - zf) > 0.1 * zf:
-                    L.append(f"Note (N={n}): with *{name}* the settled bed is not at rest (Z ends at "
-                             f"{z:.2f} instead of {zf:.2f}, {fmt_list(e[name]['builds'], 0)} neighbor "
-                             f"builds): the bed was settled with friction and damping, so the ratio "
-                             f"also contains that change of work.\n")
-        L.append("| N | friction on/off | damping on/off | cohesion on/off |")
-        L.append("|---|---|---|---|")
-        for n, e in R["effects"].items():
-            r = e["ratios"]
-            L.append(f"| {n} | {fmt(r['friction_on_over_off'])} | {fmt(r['damping_on_over_off'])} | "
-                     f"{fmt(r['cohesion_on_over_off'])} |")
-        L.append("\n(time with the effect ÷ time without; baseline = elastic+damping+friction+gravity, "
-                 "cohesion f_c = 2⟨m⟩g.)\n")
-    if R.get("control"):
-        L.append("## Control: why the cost per particle grows with N (rhizodem)\n")
-        L.append("The large bed is timed against a bed of the same N made of mirrored copies of the "
-                 "smallest bed, placed side by side. It has the same memory footprint, the same "
-                 "kind of contacts and about the same contacts per particle, but only the smallest "
-                 "bed's contacts, repeated. All three (real bed, copies, small bed) are read as lattice "
-                 "files (zero velocities, no spring history), with the same δt; medians of the reps, "
-                 "interleaved.\n")
-        L.append("| N | steps | real bed ns/particle-step (forces) | copies of the small bed ns/particle-step (forces) | "
-                 "small bed itself ns/particle-step (forces) | contacts real / copies |")
-        L.append("|---|---|---|---|---|---|")
-        for n, c in R["control"].items():
-            L.append(f"| {n} | {c['steps']} | {fmt(c['bed_ns'], 1)} ({fmt(c['bed_forces_ns'], 1)}) | "
-                     f"{fmt(c['tiled_ns'], 1)} ({fmt(c['tiled_forces_ns'], 1)}), {c['copies']} × N={c['from_n']} | "
-                     f"{fmt(c['small_ns'], 1)} ({fmt(c.get('small_forces_ns'), 1)}), N={c['from_n']}, {c.get('small_steps', '?')} steps | "
-                     f"{int(median(c['bed_contacts']))} / {int(median(c['tiled_contacts']))} |")
-        L.append("")
-        for n, c in R["control"].items():
-            if c["bed_ns"] < 1.3 * c["small_ns"]:
-                L.append(f"N={n}: the real bed costs less than 1.3× the small bed per particle-step; "
-                         f"the control says nothing at this size (the differences are within the "
-                         f"machine's noise).\n")
-            elif c["tiled_ns"] < 0.7 * c["bed_ns"] and c["tiled_ns"] < 1.3 * c["small_ns"]:
-                L.append(f"N={n}: the copies run at the small bed's speed and the real bed does not, "
-                         f"so the growth with N is not a memory or cache effect. It follows the "
-                         f"number of distinct contacts. This fits the CPU learning the branch "
-                         f"outcomes of the force loop (contact or not, approach or not, slip or "
-                         f"not), which repeat step after step on a bed at rest, when the pattern "
-                         f"is short enough. A small static bed therefore flatters any code whose "
-                         f"force loop branches on contact data.\n")
-            elif c["tiled_ns"] >= 0.9 * c["bed_ns"]:
-                L.append(f"N={n}: the copies cost about as much as the real bed, so the growth with "
-                         f"N comes with the size of the data (memory), not with the contact pattern.\n")
-            else:
-                L.append(f"N={n}: the copies fall between the small bed and the real bed: "
-                         f"inconclusive.\n")
-    L.append("## Result\n")
-    L.append("```")
-    for n in sizes:
-        L.append(f"speedup_vs_lammps N={n} {S[str(n)]['static']['ratio']:.2f}")
-    L.append("```")
-    L.append("")
-    return "\n".join(L)
+    same_work.enforce(results["same_work"], sys.stderr)
 
 
 if __name__ == "__main__":

@@ -50,7 +50,7 @@ def check(checks):
     tolerance, rule, ok)."""
     out = []
     for n in sorted(checks, key=int):
-        for case in sorted(checks[n]):
+        for case in sorted(checks[n], key=lambda c: (c != "static", c)):
             c = checks[n][case]
             out.append(_pair("contacts per particle Z at end", case, n,
                              _median(c.get("z_end_rhizodem")), _median(c.get("z_end_lammps")),
