@@ -41,7 +41,7 @@ FULL_SCENE = os.path.join(SCENES, "full.yaml")
 # Beds larger than LARGE_BED are settled with settle_large.yaml (same material,
 # looser settle criterion, largest settling δt): full.yaml's takes about an
 # hour at N = 96000 on one core (bench/README.md).
-LARGE_BED = 24000
+LARGE_BED = 6000
 SETTLE_LARGE_SCENE = os.path.join(SCENES, "settle_large.yaml")
 DEFAULT_SIZES = [1500, 6000, 24000, 96000]
 ROOT_VS_DEFAULT = "97f585b"   # the start of issue 11

@@ -1,5 +1,5 @@
-# Benchmark scene for settling the largest beds (N >= 96000; bench/run_bench.py
-# SETTLE_SCENE): full.yaml with a looser settle criterion and the largest settling δt.
+# Benchmark scene for settling the large beds (N > 6000: bench/run_bench.py
+# LARGE_BED): full.yaml with a looser settle criterion and the largest settling δt.
 # Same material and contact law as full.yaml, so the timed runs are the same.
 # Benchmark scene: the reference sedimentation material with every effect of the
 # like-for-like comparison with LAMMPS (bench/lammps/in.bench2d): linear normal
@@ -29,10 +29,12 @@ time:
   dt: 0                      # automatic (settling); bench-run --dt overrides for timing
   safety: 0.5                # settling δt = 0.5 × the stable bound, the largest allowed: preparation only
 
-# Settling the N = 96000 bed (1.5 m tall, twice the N = 24000 bed): with full.yaml's
-# 1e-3 it takes about an hour on one core. A mean speed below 3e-3 √(g⟨d⟩) (≈ 5e-4 m/s)
-# held for 3 t_g moves the bed < 1e-7 m over its timed window (625 steps of 3e-7 s),
-# 4000 × less than the skin: at rest for timing.
+# Settling the large beds: full.yaml's 1e-3 is reached only once a slowly damped
+# oscillation of the tall bed has died out (about 10 min of one idle core at N = 24000,
+# more than an hour at N = 96000, which is 1.5 m tall). A mean speed below
+# 1e-2 √(g⟨d⟩) (≈ 1.7e-3 m/s) held for 3 t_g moves the bed < 1.3e-6 m over its timed
+# window (2500 steps of 3e-7 s at N = 24000, 600 at N = 96000), 300 × less than the
+# skin: at rest for timing (bench/README.md).
 settle:
   speed_ratio: 1.0e-2
   hold_tg: 3.0
