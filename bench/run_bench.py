@@ -85,11 +85,10 @@ def ncol_for(n):
     return NCOL.get(n, max(2, int(round(29 * math.sqrt(n / 1500.0)))))
 
 
-def steps_for(n, quick, override):
+def steps_for(n, particle_steps, override):
     if override:
         return override
-    ps = QUICK_PARTICLE_STEPS if quick else FULL_PARTICLE_STEPS
-    return max(100, int(round(ps / n / 100.0)) * 100)
+    return max(100, int(round(particle_steps / n / 100.0)) * 100)
 
 
 def sha(path):
@@ -509,6 +508,9 @@ def main():
                     help="comma-separated N (default " + ",".join(map(str, DEFAULT_SIZES)) + ")")
     ap.add_argument("--reps", type=int, default=3, help="repetitions per code and case (>= 3)")
     ap.add_argument("--steps", type=int, default=0, help="steps per timed run (default: by size)")
+    ap.add_argument("--particle-steps", type=float, default=0,
+                    help=f"particle-steps per timed run, the steps by size follow (default "
+                         f"{FULL_PARTICLE_STEPS:g}, --quick {QUICK_PARTICLE_STEPS:g})")
     ap.add_argument("--out", default=os.path.join(HERE, "out"), help="output folder (bench/out)")
     ap.add_argument("--report", default=None, help="also copy the Markdown report to this path")
     ap.add_argument("--no-effects", action="store_true", help="skip the effect-cost runs")
@@ -545,6 +547,10 @@ def main():
     if reps < 3:
         print(f"run_bench: warning: --reps {reps} < 3; medians of fewer than 3 runs are not a "
               f"benchmark result", file=sys.stderr)
+    if root_vs and a.root_reps < 3:
+        print(f"run_bench: warning: --root-reps {a.root_reps} < 3; the root-run ratio needs 3 or more",
+              file=sys.stderr)
+    pstep = a.particle_steps or (QUICK_PARTICLE_STEPS if a.quick else FULL_PARTICLE_STEPS)
     out = os.path.abspath(a.out)
     os.makedirs(os.path.join(out, "logs"), exist_ok=True)
     if not os.path.isfile(a.cli):
@@ -560,6 +566,7 @@ def main():
         "machine": machine_info(), "code_version": code_version(),
         "lammps_version": lammps_version(a.lmp), "lammps_binary": shutil.which(a.lmp),
         "rhizodem_cli": a.cli, "rhizodem_cli_sha256": cli_sha, "python": sys.version.split()[0], "quick": a.quick,
+        "particle_steps_per_run": pstep,
         "sizes": sizes, "reps": reps, "loadavg_start": loadavg(),
         "threads": "one core each (OMP_NUM_THREADS=1, one MPI rank, rhizodem single-threaded)",
     }
@@ -582,7 +589,7 @@ def main():
         par = lammps_params(scene, mean_r2)
         params_by_n[n] = par
         pairs0, walls0 = count_contacts(bed_pts, Wb)
-        steps = steps_for(n, a.quick, a.steps)
+        steps = steps_for(n, pstep, a.steps)
         summary[n] = {}
         for case in cases:
             if case == "static":
@@ -732,12 +739,12 @@ def main():
                         xx = c * W0 + (W0 - x if c % 2 else x)
                         f.write(f"{xx!r} {y!r} 0.0 {r!r}\n")
             Wt = copies * W0
-            steps = steps_for(n, a.quick, a.steps)
+            steps = steps_for(n, pstep, a.steps)
             bed_txt, Wb, _ = beds[n]
             srcs = {"bed": ["--lattice", bed_txt, "--width", repr(Wb)],
                     "tiled": ["--lattice", tile, "--width", repr(Wt)],
                     "small": ["--lattice", txt0, "--width", repr(W0)]}
-            nsteps = {"bed": steps, "tiled": steps, "small": steps_for(n0, a.quick, a.steps)}
+            nsteps = {"bed": steps, "tiled": steps, "small": steps_for(n0, pstep, a.steps)}
             res = {"bed": [], "tiled": [], "small": []}
             for k in range(1, reps + 1):
                 for name in (("bed", "tiled", "small") if k % 2 else ("small", "tiled", "bed")):
