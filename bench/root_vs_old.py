@@ -1,6 +1,6 @@
 """The root run against an older build (`run_bench.py --root-vs COMMIT`).
 
-Makes (or reuses) a git worktree of COMMIT under OUT/old_<sha>, builds its
+Makes (or reuses) a git worktree of COMMIT at bench/out/old_<sha>, builds its
 rhizodem_cli with catkin_make in Release (the CMake arguments of
 `scripts/rhizodem build`, only the rhizodem_cli target), then times a short
 default root run with the old and the current build alternately, rep by rep:
@@ -102,9 +102,10 @@ def grow(cli, src, depth, run_dir, env, log_path):
     return res
 
 
-def compare(repo, commit, new_cli, out, reps, depth, env, old_env, say):
-    """Alternating old/new root runs; the summary dict for results.json."""
-    sha, path = worktree(repo, commit, out, say)
+def compare(repo, commit, new_cli, tree_dir, out, reps, depth, env, old_env, say):
+    """Alternating old/new root runs; the summary dict for results.json. The
+    worktree and its build live in tree_dir (bench/out, whatever --out is)."""
+    sha, path = worktree(repo, commit, tree_dir, say)
     logs = os.path.join(out, "logs")
     old_cli = build(path, old_env, say, os.path.join(logs, f"build_old_{sha[:7]}.log"))
     builds = {"old": (old_cli, path, old_env), "new": (new_cli, repo, env)}

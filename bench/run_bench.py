@@ -775,8 +775,9 @@ def main():
 
     root = None
     if root_vs:
-        root = root_vs_old.compare(REPO, root_vs, cli, out, a.root_reps, a.root_depth,
-                                   child_env(rhizodem=True), child_env(), say)
+        root = root_vs_old.compare(REPO, root_vs, cli, os.path.join(HERE, "out"), out,
+                                   a.root_reps, a.root_depth, child_env(rhizodem=True),
+                                   child_env(), say)
         say(f"root-vs  median ns/particle-step (CPU): {root['short']} {root['old_ns']:.1f}, "
             f"current {root['new_ns']:.1f}: {root['speedup']:.2f}x; steps {root['old_steps']} "
             f"vs {root['new_steps']}")
