@@ -5,13 +5,17 @@ Times rhizodem (`rhizodem_cli bench-run`) and LAMMPS (bench/lammps/in.bench2d)
 on the same configuration, contact law and time step, alternating the two codes
 rep by rep, for several sizes N, on a settled bed ("static") and from the
 starting lattice ("sediment"); then the cost of effects in rhizodem alone
-(friction, damping, cohesion on/off on the settled bed). Writes
-OUT/results.json and OUT/PERFORMANCE.md and ends with one line per size:
+(friction, damping, cohesion on/off on the settled bed), and the default root
+run against a build of an older commit (bench/root_vs_old.py). Writes
+OUT/results.json and OUT/PERFORMANCE.md and ends with
 
-    speedup_vs_lammps N=<n> <ratio>
+    per_particle_cost_ratio N=<largest>/<smallest> <ratio>
+    root_run_speedup_vs_<commit> <ratio>
+    speedup_vs_lammps N=<n> <ratio>          (one line per size)
 
 (settled bed: rhizodem particle-steps/s / LAMMPS particle-steps/s, medians).
-See bench/README.md. Standard library only (numpy is not needed).
+Exits with status 1 when the two codes did not do the same work
+(bench/same_work.py). See bench/README.md. Standard library only.
 """
 import argparse
 import datetime
