@@ -43,8 +43,9 @@ DECK = os.path.join(HERE, "lammps", "in.bench2d")
 SCENES = os.path.join(HERE, "scenes")
 FULL_SCENE = os.path.join(SCENES, "full.yaml")
 # Beds larger than LARGE_BED are settled with settle_large.yaml (same material,
-# looser settle criterion, largest settling δt): full.yaml's takes about an
-# hour at N = 96000 on one core (bench/README.md).
+# looser settle criterion, largest settling δt): full.yaml's criterion takes
+# about 10 minutes of an idle core at N = 24000 and more than an hour at
+# N = 96000 (bench/README.md).
 LARGE_BED = 6000
 SETTLE_LARGE_SCENE = os.path.join(SCENES, "settle_large.yaml")
 DEFAULT_SIZES = [1500, 6000, 24000, 96000]
