@@ -26,6 +26,9 @@ SCAN_FILES = ["README.md", "CMakeLists.txt", "package.xml", "nodelet_plugins.xml
 SCAN_EXT = (".h", ".hpp", ".cpp", ".cc", ".py", ".md", ".yaml", ".yml", ".txt", ".cmake",
             ".launch", ".test", ".msg", ".xml", ".sh", "")
 SKIP_DIRS = {".git", ".ws", "__pycache__", "figures"}
+# The bench's output (git-ignored): cached beds, logs, and the worktree of an old
+# commit that `scripts/rhizodem bench --root-vs` builds, whose text is that commit's.
+SKIP_PATHS = {os.path.join("bench", "out")}
 
 HEADING = re.compile(r"^#{1,6}\s+§(\d+(?:\.\d+)*)\s", re.M)
 CODE_LINE = re.compile(r"^\s*(?:[-*]\s*)?\**Code:\**\s*(.+)$", re.M)
@@ -104,7 +107,8 @@ def repo_text_files(repo):
     for d in SCAN_DIRS:
         root = os.path.join(repo, d)
         for dirpath, dirnames, filenames in os.walk(root):
-            dirnames[:] = sorted(x for x in dirnames if x not in SKIP_DIRS)
+            dirnames[:] = sorted(x for x in dirnames if x not in SKIP_DIRS and os.path.relpath(
+                os.path.join(dirpath, x), repo) not in SKIP_PATHS)
             for f in sorted(filenames):
                 if os.path.splitext(f)[1] in SCAN_EXT:
                     yield os.path.relpath(os.path.join(dirpath, f), repo)
