@@ -73,7 +73,8 @@ def imported_modules(repo=REPO):
     found = {}
     for top in SCAN_DIRS:
         for dirpath, dirnames, filenames in os.walk(os.path.join(repo, top)):
-            dirnames[:] = [d for d in dirnames if d != "__pycache__"]
+            dirnames[:] = [d for d in dirnames if d != "__pycache__"
+                           and os.path.join(dirpath, d) != os.path.join(repo, "bench", "out")]
             for fn in sorted(filenames):
                 path = os.path.join(dirpath, fn)
                 for src in _python_sources(path):
