@@ -176,9 +176,13 @@ def report(R, effect_variants):
                      f"LAMMPS {fmt(sc['lammps'])} ({verdict(sc['lammps'])}).\n")
             if case == "static":
                 t = R.get("per_particle_target", 1.15)
-                met = "met" if sc["rhizodem"] <= t else "not met"
-                L.append(f"Per-particle cost ratio (issue 11: at most {t:g}): rhizodem "
-                         f"{fmt(sc['rhizodem'])} at N={sc['n_large']}/{sc['n_small']}, {met}.\n")
+                if sc["n_large"] < 96000:
+                    met = "the target is for N=96000/1500, which this run does not have"
+                else:
+                    met = "met" if sc["rhizodem"] <= t else "not met"
+                L.append(f"Per-particle cost ratio (issue 11: at most {t:g} at N=96000/1500): "
+                         f"rhizodem {fmt(sc['rhizodem'])} at N={sc['n_large']}/{sc['n_small']}; "
+                         f"{met}.\n")
     L.append("## Same work?\n")
     L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
              "(static: from the bed's geometry; sediment: the lattice has none) and at the end of "
