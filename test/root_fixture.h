@@ -39,7 +39,7 @@ inline Particles parkedDisk() { return disksAt({{0.95, 0.95, 1e-3}}, true); }
 
 // Steps until the tip is `depth` below the seed bottom (or `max_steps`).
 inline void growTo(Simulation& sim, double depth, std::int64_t max_steps = 5000000) {
-  for (std::int64_t k = 0; k < max_steps && sim.capForce().depth < depth; ++k) sim.step();
+  for (std::int64_t k = 0; k < max_steps && sim.capForce().depth < depth; ++k) stepWithRules(sim);
 }
 
 // Drives a Root alone: RESPA steps with an optional constant force at the tip.
@@ -97,7 +97,7 @@ inline Simulation plantedIn(const Simulation& sample, const RootOptions& o, Scen
   run.effects = sample.scene().effects.with(Effect::Root);
   run.root = o;
   sim.adoptRunScene(run);
-  sim.addRoot(kind == SceneKind::Penetrometer);
+  addRoot(sim, kind == SceneKind::Penetrometer);
   return sim;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/errors.h"
 #include "root_fixture.h"
 
@@ -37,7 +38,7 @@ inline StabilityRun runSteps(Simulation& sim, std::int64_t steps) {
     const double r_min = sim.particles().minRadius();
     const double scale = sim.hasRoot() ? std::min(r_min, sim.root().radius()) : r_min;
     for (; r.steps < steps; ++r.steps) {
-      sim.step();
+      stepWithRules(sim);
       r.max_overlap = std::max(r.max_overlap, -sim.lastForceStats().min_gap / r_min);
       if (sim.hasRoot()) r.max_overlap = std::max(r.max_overlap, -sim.lastRootStats().min_gap / scale);
     }
@@ -97,7 +98,7 @@ inline Scene jointScene() {
 
 inline double jointBound() {
   Simulation sim(jointScene(), parkedDisk(), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   return sim.jointStepBound();
 }
 
@@ -107,8 +108,8 @@ inline Simulation jointAt(double fraction) {
   Scene s = jointScene();
   s.time.dt = fraction * jointBound();
   Simulation sim(s, parkedDisk(), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
-  while (sim.root().elements() < 5) sim.step();
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
+  while (sim.root().elements() < 5) stepWithRules(sim);
   sim.mutableRoot().bodies[2].w = 1.0;  // the kick that starts the oscillation
   return sim;
 }
@@ -150,7 +151,7 @@ inline Particles disksBesideTheSeed(const RootOptions& o) {
 inline double rootContactBound(bool respa) {
   const Scene s = rootContactScene(respa);
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   return respa ? sim.stepPolicy().root_contact.bound : sim.stableStep().bound;
 }
 
@@ -161,7 +162,7 @@ inline Simulation rootContactAt(double fraction, bool respa) {
   s.time.unsafe = 1;
   if (respa) s.root.contact_substeps = 1;
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   sim.mutableRoot().bodies.back().v.x() = 0.01;  // the kick that starts the oscillation
   return sim;
 }

@@ -18,6 +18,7 @@
 #include <tuple>
 #include <vector>
 
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/io/checkpoint.h"
 #include "rhizodem/io/version.h"
@@ -51,7 +52,7 @@ Simulation planted(const Options& opt) {
   run.time.root_respa = opt.respa;
   run.diagnostics.energy = opt.energy;
   sim.adoptRunScene(run);
-  sim.addRoot(false);
+  addRoot(sim, false);
   return sim;
 }
 
@@ -123,7 +124,7 @@ void restoreExactly(const Options& opt) {
   std::int64_t touching = 0;
   while (a.stepCount() < 1500 || touching < 500 || a.capForce().contacts == 0) {
     ASSERT_LT(a.stepCount(), 100000) << "the root does not reach the soil";
-    a.step();
+    stepWithRules(a);
     if (a.lastRootStats().particle_contacts > 0) ++touching;
   }
   const std::string path = tempPath("a.bin");
@@ -143,7 +144,7 @@ void restoreExactly(const Options& opt) {
          a.neighbors().builds == builds0) {
     ASSERT_LT(a.stepCount() - at, 200000) << "no maturation and rebuild within 200000 steps";
     const int before = a.root().elements();
-    a.step();
+    stepWithRules(a);
     ref.push_back(record(a));
     if (a.capForce().contacts > 0) ++cap_loaded;
     if (path_mature.empty() && a.root().elements() > before) {
@@ -182,7 +183,7 @@ void restoreExactly(const Options& opt) {
     ASSERT_EQ(b.stepCount(), from);
     std::vector<Record> got;
     while (b.stepCount() < a.stepCount()) {
-      b.step();
+      stepWithRules(b);
       got.push_back(record(b));
     }
     ASSERT_EQ(got.size(), ref.size() - skip);
@@ -212,7 +213,7 @@ TEST(Checkpoint, RestartKeepsTheEnergyBudget) {
   restoreExactly({0, 1});
 }
 
-// runGrowth stopped by its driver between two steps, checkpointed, and
+// A growth run stopped by its driver between two steps, checkpointed, and
 // resumed in a fresh simulation with the saved statistics: the summary and
 // the cap-force series of the uninterrupted run.
 TEST(Checkpoint, AnInterruptedGrowthRunResumesToTheSameSummary) {
@@ -232,18 +233,19 @@ TEST(Checkpoint, AnInterruptedGrowthRunResumesToTheSameSummary) {
   std::vector<Record> series;
   GrowthStats saved;
   {
+    // The driver's own loop (growth.h), stopped between two steps.
     Simulation first = planted(opt);
     const std::string identity = runIdentity(first);
-    RootObserver obs;
-    obs.on_cap = [&](const CapForce&) { series.push_back(record(first)); };
-    GrowthControl control;
-    control.between_steps = [&](const GrowthStats& st) {
-      if (first.stepCount() < stop_at) return true;
-      saved = st;
-      save(first, identity, path, st);
-      return false;
-    };
-    const GrowthSummary part = runGrowth(first, obs, nullptr, control);
+    GrowthRun run(first);
+    while (first.stepCount() < stop_at) {
+      const StepEvents e = stepWithRules(first);
+      if (e.record_due) series.push_back(record(first));
+      run.afterStep(e);
+      ASSERT_EQ(run.stopReason(), "") << "the run stops later";
+    }
+    saved = run.stats();
+    save(first, identity, path, saved);
+    const GrowthSummary part = run.summary();
     EXPECT_EQ(part.stop_reason, "interrupted");
     EXPECT_EQ(part.steps, stop_at);
     EXPECT_GT(saved.samples, 0) << "the checkpoint is below the surface";
@@ -255,9 +257,7 @@ TEST(Checkpoint, AnInterruptedGrowthRunResumesToTheSameSummary) {
   second.restoreState(c.state, path);
   RootObserver obs;
   obs.on_cap = [&](const CapForce&) { series.push_back(record(second)); };
-  GrowthControl control;
-  control.resume = &c.growth;
-  const GrowthSummary rest = runGrowth(second, obs, nullptr, control);
+  const GrowthSummary rest = runGrowth(second, obs, nullptr, &c.growth);
   EXPECT_EQ(rest.stop_reason, whole.stop_reason);
   EXPECT_EQ(rest.steps, whole.steps);
   EXPECT_EQ(rest.samples, whole.samples);
@@ -294,7 +294,7 @@ TEST(Checkpoint, RefusesAnotherRunsOrABrokenFileNamingWhatDiffers) {
   Options opt;
   Simulation a = planted(opt);
   const std::string identity = runIdentity(a);
-  for (int k = 0; k < 50; ++k) a.step();
+  for (int k = 0; k < 50; ++k) stepWithRules(a);
   const std::string path = tempPath("refuse.bin");
   save(a, identity, path);
   ASSERT_NO_THROW(readCheckpoint(path, identity));
@@ -317,7 +317,7 @@ TEST(Checkpoint, RefusesAnotherRunsOrABrokenFileNamingWhatDiffers) {
     s.stateChanged();
     Scene run = a.scene();
     s.adoptRunScene(run);
-    s.addRoot(false);
+    addRoot(s, false);
     e = refused(path, runIdentity(s));
     EXPECT_NE(e.find("sample.state is "), std::string::npos) << e;
     EXPECT_NE(e.find("another run"), std::string::npos) << e;

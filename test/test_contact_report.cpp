@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/lattice.h"
 #include "root_fixture.h"
@@ -29,14 +30,14 @@ Simulation planted(bool respa, EffectSet extra = EffectSet()) {
   run.time.root_respa = respa ? 1 : 0;
   sample.adoptRunScene(run);
   sample.setContactRecordInterval(5);
-  sample.addRoot(false);
+  addRoot(sample, false);
   return sample;
 }
 
 // Steps until the meristem touches disks, then to a recorded step.
 void growIntoTheSoil(Simulation& sim) {
-  while (sim.stepCount() < 2000 || sim.capForce().contacts < 2) sim.step();
-  while (sim.stepCount() % sim.contactRecordInterval() != 0) sim.step();
+  while (sim.stepCount() < 2000 || sim.capForce().contacts < 2) stepWithRules(sim);
+  while (sim.stepCount() % sim.contactRecordInterval() != 0) stepWithRules(sim);
 }
 
 // Each particle's force is gravity plus its contacts' (non-respa: the root's
@@ -134,7 +135,7 @@ TEST(ContactReport, OutsideARecordedStepTheStateIsReadWithoutDashpots) {
     EXPECT_EQ(state.contacts[k].fd, 0.0);
     EXPECT_DOUBLE_EQ(state.contacts[k].fn, exact.contacts[k].fn);
   }
-  sim.step();
+  stepWithRules(sim);
   EXPECT_FALSE(contactNetwork(sim).exact);
 }
 
@@ -172,8 +173,8 @@ TEST(ContactReport, RecordingChangesNothingInTheRun) {
   Simulation a = planted(true), b = planted(true);
   b.setContactRecordInterval(0);
   for (int k = 0; k < 3000; ++k) {
-    a.step();
-    b.step();
+    stepWithRules(a);
+    stepWithRules(b);
   }
   EXPECT_EQ(test::stateHash(a.particles()), test::stateHash(b.particles()));
   EXPECT_EQ(a.capForce().force, b.capForce().force);

@@ -120,10 +120,10 @@ Budget grow(double dt, int respa, bool ledger, int steps) {
   run.time.root_respa = respa;
   run.diagnostics.energy = ledger ? 1 : 0;
   sim.adoptRunScene(run);
-  sim.addRoot(false);
+  addRoot(sim, false);
   Budget b{};
   for (int k = 0; k < steps; ++k) {
-    sim.step();
+    stepWithRules(sim);
     b.cap.push_back(sim.capForce().axial);
   }
   b.hash = test::stateHash(sim.particles());

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "hard_case_report.h"
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth_limits.h"
 #include "rhizodem/io/sample_file.h"
@@ -24,7 +25,7 @@ std::string num(double v) {
 std::string plantingError(const Scene& scene, bool rigid = false) {
   Simulation sim(scene, test::parkedDisk(), 1.0);
   try {
-    sim.addRoot(rigid, Eigen::Vector2d(0.5, 0.5));
+    addRoot(sim, rigid, Eigen::Vector2d(0.5, 0.5));
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -34,7 +35,7 @@ std::string plantingError(const Scene& scene, bool rigid = false) {
 // δt and u_g of a root planted with the scene (ℓ_g and max_depth do not change them).
 double growthPerStep(const Scene& scene) {
   Simulation sim(scene, test::parkedDisk(), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   return sim.root().growthRate() * sim.dt();
 }
 
@@ -55,7 +56,7 @@ TEST(GrowthLimits, AnElementLengthOf1e9IsRefusedAsANewUserWouldMeetIt) {
   Simulation sim = loadSample(dir + "/config/samples/reference.sample");
   sim.adoptRunScene(run);
   try {
-    sim.addRoot(false);
+    addRoot(sim, false);
     FAIL() << "accepted root.element_length = 1e-9";
   } catch (const ConfigError& e) {
     const double per_step = sim.root().growthRate() * sim.dt();
@@ -81,7 +82,7 @@ TEST(GrowthLimits, ATipThatAdvancesMoreThanAHundredthOfTheRadiusPerStepIsRefused
   Scene s = test::rootScene(1.0, 10.0);
   s.root.element_length = 0.1;  // long enough for the element check
   Simulation probe(test::rootScene(), test::parkedDisk(), 1.0);
-  probe.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(probe, false, Eigen::Vector2d(0.5, 0.5));
   const double dt = probe.dt(), largest = 0.01 * 0.5e-3;  // min(R_min, R_r) = R_r
   expectHas(plantingError(s), {"u_g = 10 m/s", "0.01 min(R_min, R_r) = " + num(largest) + " m",
                                "u_g <= " + num(largest / dt) + " m/s"});
@@ -100,7 +101,7 @@ TEST(GrowthLimits, ARecordIntervalLongerThanTheRunIsRefused) {
   s.root.max_time = 1e-3;
   const double dt = [&] {
     Simulation sim(s, test::parkedDisk(), 1.0);
-    sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
     return sim.dt();
   }();
   const double steps = std::floor(1e-3 / dt);

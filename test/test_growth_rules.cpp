@@ -1,7 +1,10 @@
 // The growth rules apart from the mechanics: what they answer, and that a
-// run asking an outside controller (as the ROS graph does) is the same run.
+// driver answering the stepper's requests itself (as the ROS graph does) gives the same run.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth_rules.h"
 #include "root_fixture.h"
@@ -51,19 +54,23 @@ Simulation bentRootRun() {
   return Simulation(s, p, 1.0);
 }
 
-TEST(GrowthController, AnOutsideControllerWithTheSameRulesGivesTheSameRun) {
+TEST(GrowthDriver, AnOutsideDriverWithTheSameRulesGivesTheSameRun) {
   Simulation a = bentRootRun(), b = bentRootRun();
   int asked = 0;
   const GrowthRules rules(b.scene().root);
-  b.setGrowthController([&](const GrowthRequest& r) {
-    ++asked;
-    return rules.decide(r);
-  });
-  a.addRoot(false, Eigen::Vector2d(0.5, 0.5));
-  b.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(a, false, Eigen::Vector2d(0.5, 0.5));
+  b.answerGrowth(rules.decide(b.plantRoot(false, Eigen::Vector2d(0.5, 0.5))));
+  ++asked;
   for (int k = 0; k < 60000; ++k) {
-    a.step();
-    b.step();
+    stepWithRules(a);
+    StepEvents e = b.step();
+    if (e.growth) {
+      ++asked;
+      EXPECT_FALSE(e.stepped) << "the step is paused for the rules";
+      e = b.answerGrowth(rules.decide(*e.growth));
+      EXPECT_TRUE(e.new_element);
+    }
+    EXPECT_TRUE(e.stepped);
   }
   ASSERT_GT(a.root().elements(), 3);
   EXPECT_EQ(asked, a.root().elements()) << "one Start, then one request per new element";
@@ -75,16 +82,44 @@ TEST(GrowthController, AnOutsideControllerWithTheSameRulesGivesTheSameRun) {
   EXPECT_EQ(a.capForce().axial, b.capForce().axial);
 }
 
-TEST(GrowthController, ACommandStifferThanTheTimeStepWasChosenForIsRefused) {
+TEST(GrowthDriver, APausedStepRefusesAnotherStepUntilAnswered) {
+  Simulation sim = bentRootRun();
+  const GrowthRequest start = sim.plantRoot(false, Eigen::Vector2d(0.5, 0.5));
+  EXPECT_EQ(start.kind, GrowthRequest::Kind::Start);
+  EXPECT_THROW(sim.step(), std::logic_error);
+  sim.answerGrowth(GrowthRules(sim.scene().root).decide(start));
+  EXPECT_THROW(sim.answerGrowth(GrowthRules(sim.scene().root).decide(start)), std::logic_error)
+      << "no request is open";
+  StepEvents e;
+  while (!e.growth) e = sim.step();
+  EXPECT_EQ(e.growth->kind, GrowthRequest::Kind::Mature);
+  ASSERT_TRUE(sim.openGrowthRequest());
+  EXPECT_THROW(sim.step(), std::logic_error);
+  EXPECT_THROW(sim.state(), std::logic_error) << "no checkpoint of half a step";
+  const std::int64_t at = sim.stepCount();
+  e = sim.answerGrowth(GrowthRules(sim.scene().root).decide(*e.growth));
+  EXPECT_TRUE(e.stepped);
+  EXPECT_EQ(sim.stepCount(), at + 1);
+}
+
+TEST(GrowthDriver, CheckRootThrowsWhatPlantingWouldAndChangesNothing) {
+  Simulation sim = bentRootRun();
+  EXPECT_NO_THROW(sim.checkRoot(false, Eigen::Vector2d(0.5, 0.5)));
+  EXPECT_FALSE(sim.hasRoot());
+  Scene s = sim.scene();
+  s.root.gap_ratio = 0.01;  // d_gap/2 above the smallest radius
+  Simulation bad(s, sim.particles(), 1.0);
+  EXPECT_THROW(bad.checkRoot(false, Eigen::Vector2d(0.5, 0.5)), ConfigError);
+  EXPECT_THROW(addRoot(bad, false, Eigen::Vector2d(0.5, 0.5)), ConfigError);
+}
+
+TEST(GrowthDriver, ACommandStifferThanTheTimeStepWasChosenForIsRefused) {
   Simulation sim = bentRootRun();
   const GrowthRules rules(sim.scene().root);
-  sim.setGrowthController([&](const GrowthRequest& r) {
-    GrowthCommand c = rules.decide(r);
-    c.stiffness.back() *= 10;
-    return c;
-  });
+  GrowthCommand c = rules.decide(sim.plantRoot(false, Eigen::Vector2d(0.5, 0.5)));
+  c.stiffness.back() *= 10;
   try {
-    sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    sim.answerGrowth(c);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("joint 1"), std::string::npos) << e.what();
@@ -92,42 +127,39 @@ TEST(GrowthController, ACommandStifferThanTheTimeStepWasChosenForIsRefused) {
   }
 }
 
-TEST(GrowthController, AnAnswerToAnotherStepOrWithTheWrongJointCountIsRefused) {
+TEST(GrowthDriver, AnAnswerToAnotherStepOrWithTheWrongJointCountIsRefused) {
   Simulation sim = bentRootRun();
   const GrowthRules rules(sim.scene().root);
-  sim.setGrowthController([&](const GrowthRequest& r) {
-    GrowthCommand c = rules.decide(r);
-    c.step += 1;
-    return c;
-  });
-  EXPECT_THROW(sim.addRoot(false, Eigen::Vector2d(0.5, 0.5)), ConfigError);
+  GrowthCommand c = rules.decide(sim.plantRoot(false, Eigen::Vector2d(0.5, 0.5)));
+  c.step += 1;
+  EXPECT_THROW(sim.answerGrowth(c), ConfigError);
   Simulation sim2 = bentRootRun();
-  sim2.setGrowthController([&](const GrowthRequest& r) {
-    GrowthCommand c = rules.decide(r);
-    if (r.kind == GrowthRequest::Kind::Mature) c.rest.pop_back();
-    return c;
-  });
-  sim2.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim2, false, Eigen::Vector2d(0.5, 0.5));
   EXPECT_THROW(
       {
-        for (int k = 0; k < 60000; ++k) sim2.step();
+        for (int k = 0; k < 60000; ++k) {
+          const StepEvents e = sim2.step();
+          if (!e.growth) continue;
+          GrowthCommand m = rules.decide(*e.growth);
+          m.rest.pop_back();
+          sim2.answerGrowth(m);
+        }
       },
       ConfigError);
 }
 
-TEST(RootObserver, CapRecordsCarryTheStepAndTimeOfTheStateTheyMeasure) {
+TEST(StepEvents, CapRecordsCarryTheStepAndTimeOfTheStateTheyMeasure) {
   Simulation sim = bentRootRun();
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   int records = 0;
-  RootObserver obs;
-  obs.on_cap = [&](const CapForce& c) {
+  for (int k = 0; k < 100; ++k) {
+    if (!stepWithRules(sim).record_due) continue;
     ++records;
+    const CapForce& c = sim.capForce();
     EXPECT_EQ(c.step, sim.stepCount());
     EXPECT_EQ(c.step % sim.scene().root.record_interval, 0);
     EXPECT_EQ(c.time, sim.time());
-  };
-  sim.setRootObserver(obs);
-  for (int k = 0; k < 100; ++k) sim.step();
+  }
   EXPECT_EQ(records, 100 / sim.scene().root.record_interval);
 }
 

@@ -55,7 +55,7 @@ CaseRun runUntil(Simulation& sim, std::int64_t max_steps, const std::function<bo
   try {
     while (r.steps < max_steps && !done()) {
       ++r.steps;
-      sim.step();
+      stepWithRules(sim);
       measure();
     }
   } catch (const SimulationError& e) {
@@ -159,8 +159,8 @@ TEST_P(FiredParticle, BouncesOffTheRoot) {
   const double r = 1.5e-3;
   Scene scene = test::rootScene(1.0, 0.05);
   Simulation sim(scene, test::disks({{0.9, 0.9, r}}), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
-  while (sim.root().elements() < 4) sim.step();
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
+  while (sim.root().elements() < 4) stepWithRules(sim);
   const std::size_t target = at_meristem ? sim.root().meristemIndex() : 2;
   const Eigen::Vector2d aim = sim.root().bodies[target].c;
   const double speed = 10 * std::sqrt(scene.gravity * sim.particles().meanDiameter());
@@ -175,7 +175,7 @@ TEST_P(FiredParticle, BouncesOffTheRoot) {
   const double r_min = sim.particles().minRadius();
   try {
     for (; run.steps < steps; ++run.steps) {
-      sim.step();
+      stepWithRules(sim);
       contacts = std::max<int>(contacts, sim.lastRootStats().particle_contacts);
       run.root_overlap = std::max(run.root_overlap, -sim.lastRootStats().min_gap /
                                                         std::min(r_min, sim.root().radius()));
@@ -233,7 +233,7 @@ TEST_P(CohesiveClump, IsPenetratedOrStopsTheRootCleanly) {
   const CaseRun rest = runSteps(sim, stepsFor(sim, 0.02));
   ASSERT_FALSE(rest.stopped) << rest.message;
   const double top = sim.particles().x.row(1).maxCoeff() + r;
-  sim.addRoot(false);
+  addRoot(sim, false);
 
   CaseRun run;
   double penetration = 0;
@@ -476,7 +476,7 @@ TEST(HardCases, ZeroGravityRefusesTauOverTgAndSettling) {
   {
     Simulation sim(s, lat.particles, lat.box_width);
     try {
-      sim.addRoot(false);
+      addRoot(sim, false);
       ADD_FAILURE() << "a growth rate from tau_over_tg was accepted with gravity 0";
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("root.growth_rate must be given"), std::string::npos)
@@ -507,7 +507,7 @@ void growInAWeightlessCloud(bool zero_g, double growth_rate, const std::string& 
   s.root.tau_over_tg = 5;
   Lattice lat = triangularLattice(s.particles);
   Simulation sim(s, lat.particles, lat.box_width);
-  sim.addRoot(false);
+  addRoot(sim, false);
   if (growth_rate > 0) EXPECT_DOUBLE_EQ(sim.root().growthRate(), growth_rate);
   CaseRun run;
   GrowthSummary g;

@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/ros/msg_conversion.h"
@@ -43,8 +44,8 @@ TEST(MsgConversion, ContactForcesRoundTrip) {
   o.max_depth = 4e-3;
   Simulation sim = test::plantedIn(test::smallSample(), o, SceneKind::Grow);
   sim.setContactRecordInterval(7);
-  while (sim.stepCount() < 700 || sim.capForce().contacts == 0) sim.step();
-  while (sim.stepCount() % 7 != 0) sim.step();
+  while (sim.stepCount() < 700 || sim.capForce().contacts == 0) stepWithRules(sim);
+  while (sim.stepCount() % 7 != 0) stepWithRules(sim);
   const ContactNetwork net = contactNetwork(sim);
   ASSERT_TRUE(net.exact);
   ASSERT_GT(net.contacts.size(), 100u);
@@ -83,7 +84,7 @@ TEST(MsgConversion, ContactForcesRoundTrip) {
   bad.kind[0] = 9;
   EXPECT_THROW(fromMsg(bad), ConfigError);
   // Not recorded at this step: read off the state, and said so.
-  sim.step();
+  stepWithRules(sim);
   EXPECT_FALSE(toMsg(contactNetwork(sim), sim.stepCount(), simTime(sim.stepCount(), sim.dt())).exact);
 }
 

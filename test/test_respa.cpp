@@ -49,10 +49,10 @@ Window grow(const Simulation& sample, double coarse_dt, int per, bool respa, int
   run.time.dt = coarse_dt / per;
   run.time.root_respa = respa ? 1 : 0;
   sim.adoptRunScene(run);
-  sim.addRoot(false);
+  addRoot(sim, false);
   Window w{sim, {}};
   for (int k = 0; k < coarse_steps; ++k) {
-    for (int j = 0; j < per; ++j) w.sim.step();
+    for (int j = 0; j < per; ++j) stepWithRules(w.sim);
     w.cap.push_back(w.sim.capForce().axial);
   }
   return w;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/errors.h"
 #include "root_fixture.h"
 
@@ -16,12 +17,12 @@ TEST(RootGrowth, InEmptySpaceTheTipAdvancesAtUgAndTheRootStaysStraight) {
   Scene s = test::rootScene(1.0, 0.05);
   Simulation sim(s, test::parkedDisk(), 1.0);
   const Eigen::Vector2d seed(0.5, 0.5);
-  sim.addRoot(false, seed);
+  addRoot(sim, false, seed);
   const double u_g = sim.root().growthRate(), lg = s.root.element_length;
   EXPECT_DOUBLE_EQ(u_g, 0.05);
   const std::int64_t steps = static_cast<std::int64_t>(0.2 / sim.dt());
   for (std::int64_t k = 0; k < steps; ++k) {
-    sim.step();
+    stepWithRules(sim);
     ASSERT_EQ(sim.capForce().axial, 0.0) << "no soil, no force";
   }
   const Root& r = sim.root();
@@ -152,7 +153,7 @@ TEST(RootTimeStep, WithRespaTheSoilKeepsItsStepAndTheRootContactsAreSubStepped) 
   s.time.root_respa = 1;
   Simulation sim(s, test::parkedDisk(), 1.0);
   const double soil_dt = sim.dt();
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   const StepPolicy& p = sim.stepPolicy();
   EXPECT_TRUE(p.respa);
   EXPECT_EQ(sim.dt(), soil_dt) << "the meristem no longer sets the soil's step";
@@ -174,7 +175,7 @@ TEST(RootTimeStep, WithRespaTheSoilKeepsItsStepAndTheRootContactsAreSubStepped) 
   few.root.contact_substeps = 2;
   Simulation sim2(few, test::parkedDisk(), 1.0);
   try {
-    sim2.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    addRoot(sim2, false, Eigen::Vector2d(0.5, 0.5));
     FAIL() << "accepted a root-contact sub-step above the safe fraction";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("root.contact_substeps = 2"), std::string::npos) << e.what();
@@ -187,7 +188,7 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
   s.time.root_respa = 0;
   Simulation sim(s, test::parkedDisk(), 1.0);
   const double soil_dt = sim.dt();
-  sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   EXPECT_LT(sim.dt(), soil_dt) << "the light meristem's contacts are stiffer than the soil's";
   EXPECT_NE(sim.stableStep().limited_by.find("root"), std::string::npos);
   EXPECT_LE(sim.dt() / sim.rootSubsteps(), s.time.safety * sim.jointStepBound() * (1 + 1e-12));
@@ -197,7 +198,7 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
   Scene scaled = s;
   scaled.root.mass_scale = 100;
   Simulation sim2(scaled, test::parkedDisk(), 1.0);
-  sim2.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(sim2, false, Eigen::Vector2d(0.5, 0.5));
   EXPECT_NEAR(sim2.jointStepBound() / sim.jointStepBound(), 10.0, 1e-9);
 
   // Too few explicit sub-steps are refused, naming both numbers.
@@ -205,7 +206,7 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
   few.root.substeps = 1;
   Simulation sim3(few, test::parkedDisk(), 1.0);
   try {
-    sim3.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    addRoot(sim3, false, Eigen::Vector2d(0.5, 0.5));
     FAIL() << "accepted too few sub-steps";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("root.substeps = 1"), std::string::npos) << e.what();
@@ -216,7 +217,7 @@ TEST(RootTimeStep, TheStepAccountsForTheRootAndTheJointsAreSubStepped) {
 TEST(RootTimeStep, ASubStepCountAboveTheSafeFractionIsRefusedUnlessUnsafe) {
   Scene s = test::rootScene();
   Simulation probe(s, test::parkedDisk(), 1.0);
-  probe.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(probe, false, Eigen::Vector2d(0.5, 0.5));
   const double jb = probe.jointStepBound();
   const int fewest = static_cast<int>(std::ceil(probe.dt() / (kSafeStepFraction * jb)));
   ASSERT_LT(probe.dt() / (fewest - 1), jb) << "one sub-step fewer is still below the bound itself";
@@ -224,7 +225,7 @@ TEST(RootTimeStep, ASubStepCountAboveTheSafeFractionIsRefusedUnlessUnsafe) {
   few.root.substeps = fewest - 1;
   Simulation sim(few, test::parkedDisk(), 1.0);
   try {
-    sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
     FAIL() << "accepted a joint step above the safe fraction";
   } catch (const ConfigError& e) {
     const std::string msg = e.what();
@@ -235,11 +236,11 @@ TEST(RootTimeStep, ASubStepCountAboveTheSafeFractionIsRefusedUnlessUnsafe) {
   }
   few.root.substeps = fewest;
   Simulation enough(few, test::parkedDisk(), 1.0);
-  EXPECT_NO_THROW(enough.addRoot(false, Eigen::Vector2d(0.5, 0.5)));
+  EXPECT_NO_THROW(addRoot(enough, false, Eigen::Vector2d(0.5, 0.5)));
   few.root.substeps = fewest - 1;
   few.time.unsafe = 1;
   Simulation unsafe(few, test::parkedDisk(), 1.0);
-  unsafe.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(unsafe, false, Eigen::Vector2d(0.5, 0.5));
   EXPECT_EQ(unsafe.rootSubsteps(), fewest - 1);
 }
 

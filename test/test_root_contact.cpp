@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/geometry.h"
 #include "root_fixture.h"
 
@@ -70,10 +71,10 @@ GapRun growBetweenTwoDisks(double s, bool fixed) {
   scene.root.gap_ratio = s;
   const double R = 1.5e-3, x0 = 0.02, y0 = 0.01;
   Simulation sim(scene, test::disksAt({{x0 - R, y0, R}, {x0 + R, y0, R}}, fixed), 0.04);
-  sim.addRoot(false, Eigen::Vector2d(x0, y0 + 5e-3));
+  addRoot(sim, false, Eigen::Vector2d(x0, y0 + 5e-3));
   GapRun out;
   while (sim.capForce().depth < 10e-3) {
-    sim.step();
+    stepWithRules(sim);
     out.max_contacts = std::max<std::int64_t>(out.max_contacts, sim.lastRootStats().particle_contacts);
   }
   out.final_separation = (sim.particles().x.col(1) - sim.particles().x.col(0)).norm();
@@ -98,7 +99,7 @@ TEST(RootDeflection, ASoftRootIsDeflectedByAFixedDiskInItsPath) {
   Scene scene = test::rootScene(1e-4);
   const double x0 = 0.02, y0 = 0.01;
   Simulation sim(scene, test::disksAt({{x0 + 0.8e-3, y0, 1.5e-3}}, true), 0.04);
-  sim.addRoot(false, Eigen::Vector2d(x0, y0 + 4e-3));
+  addRoot(sim, false, Eigen::Vector2d(x0, y0 + 4e-3));
   growTo(sim, 9e-3);
   const Root& r = sim.root();
   EXPECT_LT(r.tip().x(), x0 - 1e-3) << "the tip went round the disk on the free side";
@@ -110,7 +111,7 @@ TEST(RootDeflection, AStiffRootPushesAFreeDiskAway) {
   Scene scene = test::rootScene(10.0);
   const double x0 = 0.02, y0 = 0.01;
   Simulation sim(scene, test::disksAt({{x0 + 0.5e-3, y0, 1.5e-3}}, false), 0.04);
-  sim.addRoot(false, Eigen::Vector2d(x0, y0 + 4e-3));
+  addRoot(sim, false, Eigen::Vector2d(x0, y0 + 4e-3));
   growTo(sim, 7e-3);
   EXPECT_GT((sim.particles().x.col(0) - Eigen::Vector2d(x0 + 0.5e-3, y0)).norm(), 1e-3)
       << "the disk was pushed out of the way";

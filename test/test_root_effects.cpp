@@ -86,9 +86,9 @@ TEST(RootEffects, ARootThatSagsUnderItsWeightOnlyWithRootGravity) {
     Scene s = test::rootScene(1.0, 0.05);
     if (gravity) s.effects = s.effects.with(Effect::RootGravity);
     Simulation sim(s, test::parkedDisk(), 1.0);
-    sim.addRoot(false, Eigen::Vector2d(0.5, 0.5));
+    addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
     const auto steps = static_cast<std::int64_t>(0.1 / sim.dt());
-    for (std::int64_t k = 0; k < steps; ++k) sim.step();
+    for (std::int64_t k = 0; k < steps; ++k) stepWithRules(sim);
     const double grown = sim.root().growthRate() * sim.time();
     const double stretch = (0.5 - sim.root().tip().y()) - grown;
     if (gravity)

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "hard_case_report.h"
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/errors.h"
 #include "root_fixture.h"
 
@@ -84,17 +85,17 @@ TEST(RootStability, VeryStiffOldJointsKbRatio1e4) {
 
 void runFor(Simulation& sim, double seconds) {
   const auto steps = static_cast<std::int64_t>(seconds / sim.dt());
-  for (std::int64_t k = 0; k < steps; ++k) sim.step();
+  for (std::int64_t k = 0; k < steps; ++k) stepWithRules(sim);
 }
 
 Simulation rootAboveTheFloor(double kb) {
   Scene scene = test::rootScene(kb, 0.05);
   Simulation sim(scene, test::parkedDisk(), 1.0);
-  sim.addRoot(false, Eigen::Vector2d(0.5, 3e-3));
+  addRoot(sim, false, Eigen::Vector2d(0.5, 3e-3));
   // A perfectly straight column on a flat floor cannot choose a side to
   // buckle to (its imperfections are below the resolution of x = 0.5 m): a
   // small spin of the meristem when it meets the floor breaks the symmetry.
-  while (sim.lastRootStats().wall_contacts == 0) sim.step();
+  while (sim.lastRootStats().wall_contacts == 0) stepWithRules(sim);
   sim.mutableRoot().bodies.back().w = 0.1;
   return sim;
 }
@@ -129,7 +130,7 @@ TEST(RootStability, RootSqueezedAlongASideWallByAFixedDisk) {
   Scene scene = test::rootScene(0.1, 0.05);
   const double edge = 1.05e-3, rp = 1.5e-3 - 0.5 * 1e-3 / 1.54;
   Simulation sim(scene, test::disksAt({{edge + rp, 0.02, 1.5e-3}}, true), 0.04);
-  sim.addRoot(false, Eigen::Vector2d(1.5e-3, 0.025));
+  addRoot(sim, false, Eigen::Vector2d(1.5e-3, 0.025));
   runFor(sim, 0.3);
   expectSane(sim);
   EXPECT_GT(sim.capForce().depth, 10e-3) << "it got through";
@@ -143,7 +144,7 @@ TEST(RootStability, AJammedRootStopsWithADiagnosis) {
   Scene scene = test::rootScene(1.0, 0.05);
   const double x0 = 0.6e-3;
   Simulation sim(scene, test::disksAt({{x0 + 1.2e-3, 0.02, 1.5e-3}}, true), 0.04);
-  sim.addRoot(false, Eigen::Vector2d(x0, 0.025));
+  addRoot(sim, false, Eigen::Vector2d(x0, 0.025));
   try {
     runFor(sim, 0.3);
     FAIL() << "the jammed run did not stop";
@@ -161,7 +162,7 @@ TEST(RootStability, GrainTrappedBetweenRootAndWall) {
   Scene scene = test::rootScene(1.0, 0.05);
   // A free grain against the left wall, half in the root's path.
   Simulation sim(scene, test::disksAt({{2.05e-3, 0.02, 2e-3}}, false), 0.04);
-  sim.addRoot(false, Eigen::Vector2d(3.5e-3, 0.027));
+  addRoot(sim, false, Eigen::Vector2d(3.5e-3, 0.027));
   runFor(sim, 0.3);
   expectSane(sim);
   EXPECT_GT(sim.particles().x(0, 0), 0.0) << "the grain stays in the box";

@@ -10,6 +10,7 @@
 #include "args.h"
 #include "progress.h"
 #include "rhizodem/core/errors.h"
+#include "rhizodem/core/growth.h"
 #include "rhizodem/core/sedimentation.h"
 #include "rhizodem/io/cpu_time.h"
 #include "rhizodem/io/sample_file.h"
@@ -83,8 +84,8 @@ std::unique_ptr<Simulation> plantRoot(const Simulation& sample, const std::strin
     soil.contact.cohesion_mg = grow.contact.cohesion_mg > 0 ? grow.contact.cohesion_mg : 2.0;
   auto sim = std::make_unique<Simulation>(soil, sample.particles(), sample.boxWidth());
   sim->adoptRunScene(grow);
-  sim->addRoot(grow.kind == SceneKind::Penetrometer);
-  while (sim->capForce().depth < depth) sim->step();
+  addRoot(*sim, grow.kind == SceneKind::Penetrometer);
+  while (sim->capForce().depth < depth) stepWithRules(*sim);
   return sim;
 }
 
@@ -135,7 +136,7 @@ int benchRun(const Args& args) {
   const auto builds0 = sim->neighbors().builds;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuSeconds();
-  for (long k = 0; k < steps; ++k) sim->step();
+  for (long k = 0; k < steps; ++k) stepWithRules(*sim);
   const double cpu = threadCpuSeconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const StageTimes& st = sim->stageTimes();

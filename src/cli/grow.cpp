@@ -23,6 +23,7 @@
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth.h"
+#include "rhizodem/core/growth_rules.h"
 #include "rhizodem/io/checkpoint.h"
 #include "rhizodem/io/cpu_time.h"
 #include "rhizodem/io/sample_file.h"
@@ -150,7 +151,7 @@ int grow(const Args& args) {
   // The snapshots' contacts carry the parts of their step's force pass
   // (recording only reads: the run is the same bit for bit).
   sim.setContactRecordInterval(snapshot_every);
-  sim.addRoot(run.kind == SceneKind::Penetrometer);
+  addRoot(sim, run.kind == SceneKind::Penetrometer);
   // What a checkpoint of this run must match, taken before the first step.
   const std::string identity = runIdentity(sim);
   const std::string ckpt = out + "/checkpoint.bin";
@@ -228,14 +229,13 @@ int grow(const Args& args) {
                   "step,time,time_tg,force_mg,axial,fx,fy,contacts,tip_x,tip_y,depth,elements", 17);
     shape = openCsv(shape_path, "step,joint,x,y");
   }
-  RootObserver obs;
-  obs.on_cap = [&](const CapForce& c) {
+  const auto writeCap = [&](const CapForce& c) {
     cap << c.step << "," << c.time << "," << c.time / tg << "," << c.axial / mg << "," << c.axial
         << "," << c.force.x() << "," << c.force.y() << "," << c.contacts << "," << c.tip.x() << ","
         << c.tip.y() << "," << c.depth << "," << c.elements << "\n";
     if (snapshots && c.step % snapshot_every == 0) snapshots->write(sim);
   };
-  obs.on_new_element = [&](std::int64_t step, const Root& r) {
+  const auto writeShape = [&](std::int64_t step, const Root& r) {
     const auto pts = r.shape();
     for (std::size_t k = 0; k < pts.size(); ++k)
       shape << step << "," << k << "," << pts[k].x() << "," << pts[k].y() << "\n";
@@ -261,41 +261,51 @@ int grow(const Args& args) {
            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const int restarts = resumed ? from.restarts + 1 : 0;
-  GrowthControl control;
-  if (resumed) control.resume = &from.growth;
-  if (checkpointing) {
-    auto last = std::chrono::steady_clock::now();
-    control.between_steps = [&, last](const GrowthStats& st) mutable {
-      const int sig = g_signal;
-      if (sig == 0) {
-        if (every <= 0) return true;
-        const auto now = std::chrono::steady_clock::now();
-        if (std::chrono::duration<double>(now - last).count() < every) return true;
-        last = now;
-      }
-      RunCheckpoint c;
-      c.outputs = {{"cap_force.csv", syncedSize(cap, cap_path)},
-                   {"shape.csv", syncedSize(shape, shape_path)}};
-      c.state = sim.state();
-      c.growth = st;
-      c.wall_seconds = wallSoFar();
-      c.cpu_seconds = from.cpu_seconds + threadCpuSeconds() - cpu0;
-      c.restarts = restarts;
-      c.code_versions = from.code_versions;
-      try {
-        writeCheckpoint(ckpt, identity, c);
-      } catch (const ConfigError& e) {
-        if (sig) throw;
-        std::fprintf(stderr, "%s[grow] warning: %s; the run goes on\n", open_line ? "\n" : "",
-                     e.what());
-        open_line = false;
-      }
-      return sig == 0;
-    };
-  }
-  GrowthSummary summary;
+  // Between two steps: a checkpoint every `every` wall seconds or on a stop
+  // signal; false when a signal came (the run stops there).
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  const auto checkpointBetweenSteps = [&](const GrowthStats& st) {
+    const int sig = g_signal;
+    if (sig == 0) {
+      if (every <= 0) return true;
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_checkpoint).count() < every) return true;
+      last_checkpoint = now;
+    }
+    RunCheckpoint c;
+    c.outputs = {{"cap_force.csv", syncedSize(cap, cap_path)},
+                 {"shape.csv", syncedSize(shape, shape_path)}};
+    c.state = sim.state();
+    c.growth = st;
+    c.wall_seconds = wallSoFar();
+    c.cpu_seconds = from.cpu_seconds + threadCpuSeconds() - cpu0;
+    c.restarts = restarts;
+    c.code_versions = from.code_versions;
+    try {
+      writeCheckpoint(ckpt, identity, c);
+    } catch (const ConfigError& e) {
+      if (sig) throw;
+      std::fprintf(stderr, "%s[grow] warning: %s; the run goes on\n", open_line ? "\n" : "",
+                   e.what());
+      open_line = false;
+    }
+    return sig == 0;
+  };
+  // The run's loop: the stepper reports, this driver answers the growth
+  // requests in-process and writes what each step says is due.
+  GrowthRun growth(sim, resumed ? &from.growth : nullptr);
+  const GrowthRules rules(sim.scene().root);
   try {
-    summary = runGrowth(sim, obs, progress, control);
+    for (;;) {
+      StepEvents e = sim.step();
+      if (e.growth) e = sim.answerGrowth(rules.decide(*e.growth));
+      if (e.new_element) writeShape(sim.stepCount(), sim.root());
+      if (e.record_due) writeCap(sim.capForce());
+      growth.afterStep(e);
+      if (growth.progressDue()) progress(growth.progress());
+      if (!growth.stopReason().empty()) break;
+      if (checkpointing && !checkpointBetweenSteps(growth.stats())) break;
+    }
   } catch (const SimulationError&) {
     if (open_line) std::fprintf(stderr, "\n");
     cap.flush();
@@ -305,6 +315,7 @@ int grow(const Args& args) {
     std::fprintf(stderr, "[grow] what was recorded so far is in %s/\n", out.c_str());
     throw;
   }
+  const GrowthSummary summary = growth.summary();
   const double cpu = from.cpu_seconds + threadCpuSeconds() - cpu0;
   if (open_line) std::fprintf(stderr, "\n");
   if (summary.stop_reason == "interrupted") {
@@ -318,7 +329,7 @@ int grow(const Args& args) {
                  1e3 * sim.capForce().depth, ckpt.c_str(), kExitCheckpointed);
     return kExitCheckpointed;
   }
-  obs.on_new_element(sim.stepCount(), sim.root());
+  writeShape(sim.stepCount(), sim.root());
   if (snapshots) snapshots->write(sim);  // the end (exact only on a multiple of N)
   writeFinalState(sim, out);
   const double wall = wallSoFar();

@@ -8,77 +8,87 @@
 
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth_limits.h"
+#include "rhizodem/core/growth_rules.h"
 
 namespace rhizodem {
 
-GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
-                        const std::function<void(const GrowthProgress&)>& progress,
-                        const GrowthControl& control) {
-  if (!sim.hasRoot()) throw ConfigError("runGrowth: the simulation has no root (call addRoot)");
+void addRoot(Simulation& sim, bool rigid, std::optional<Eigen::Vector2d> seed) {
+  const GrowthRequest start = sim.plantRoot(rigid, seed);
+  sim.answerGrowth(GrowthRules(sim.scene().root).decide(start));
+}
+
+StepEvents stepWithRules(Simulation& sim) {
+  const StepEvents e = sim.step();
+  if (!e.growth) return e;
+  return sim.answerGrowth(GrowthRules(sim.scene().root).decide(*e.growth));
+}
+
+GrowthRun::GrowthRun(const Simulation& sim, const GrowthStats* resume) : sim_(sim) {
+  if (!sim.hasRoot() || sim.openGrowthRequest())
+    throw ConfigError("GrowthRun: the simulation has no planted root (plantRoot, answered)");
   const RootOptions& o = sim.scene().root;
-  const Root& root = sim.root();
+  growth_rate_ = sim.root().growthRate();
+  max_time_ = growthTimeLimit(o, growth_rate_);
+  floor_y_ = o.floor_margin_d * sim.particles().meanDiameter();
+  st_.start_step = sim.stepCount();
+  if (resume) {
+    st_ = *resume;
+    if (st_.start_step < 0 || st_.start_step > sim.stepCount() || st_.samples < 0)
+      throw ConfigError("runGrowth: the statistics to resume from (start step " +
+                        std::to_string(st_.start_step) + ", " + std::to_string(st_.samples) +
+                        " records) do not fit a run at step " + std::to_string(sim.stepCount()));
+  }
+  step0_ = sim.stepCount();
+  t0_ = std::chrono::steady_clock::now();
+}
+
+void GrowthRun::afterStep(const StepEvents& e) {
+  if (!e.stepped) return;
+  const CapForce& c = sim_.capForce();
+  if (e.record_due && c.depth > 0) {
+    ++st_.samples;
+    const double d = c.axial - st_.mean;
+    st_.mean += d / st_.samples;
+    st_.m2 += d * (c.axial - st_.mean);
+    st_.max = st_.samples == 1 ? c.axial : std::max(st_.max, c.axial);
+  }
+  const RootOptions& o = sim_.scene().root;
+  const double elapsed = sim_.time() - st_.start_step * sim_.dt();
+  if (c.depth >= o.max_depth) stop_ = "depth";
+  else if (c.tip.y() - sim_.root().radius() <= floor_y_) stop_ = "floor";
+  else if (elapsed >= max_time_) stop_ = "max_time";
+}
+
+bool GrowthRun::progressDue() const {
+  return sim_.stepCount() % std::max(1, sim_.scene().diagnostics.interval) == 0 || !stop_.empty();
+}
+
+GrowthProgress GrowthRun::progress() const {
+  GrowthProgress p;
+  p.cap = sim_.capForce();
+  p.mean_f = st_.mean;
+  p.fraction = std::clamp(p.cap.depth / sim_.scene().root.max_depth, 0.0, 1.0);
+  p.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  p.steps_per_second = (sim_.stepCount() - step0_) / std::max(p.wall_seconds, 1e-9);
+  return p;
+}
+
+GrowthSummary GrowthRun::summary() const {
+  const Simulation& sim = sim_;
   GrowthSummary s;
+  s.stop_reason = stop_.empty() ? "interrupted" : stop_;
   s.tg = sim.relaxationTime();
   s.mean_d = sim.particles().meanDiameter();
   s.mg = sim.particles().meanMass() * sim.scene().gravity;
-  s.growth_rate = root.growthRate();
-  const double max_time = growthTimeLimit(o, s.growth_rate);
-  const double floor_y = o.floor_margin_d * s.mean_d;
-  GrowthStats st;
-  st.start_step = sim.stepCount();
-  if (control.resume) {
-    st = *control.resume;
-    if (st.start_step < 0 || st.start_step > sim.stepCount() || st.samples < 0)
-      throw ConfigError("runGrowth: the statistics to resume from (start step " +
-                        std::to_string(st.start_step) + ", " + std::to_string(st.samples) +
-                        " records) do not fit a run at step " + std::to_string(sim.stepCount()));
-  }
-  const std::int64_t start = st.start_step;
-  const int interval = std::max(1, sim.scene().diagnostics.interval);
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::int64_t step0 = sim.stepCount();
-  RootObserver obs = user;
-  obs.on_cap = [&](const CapForce& c) {
-    if (user.on_cap) user.on_cap(c);
-    if (c.depth <= 0) return;
-    ++st.samples;
-    const double d = c.axial - st.mean;
-    st.mean += d / st.samples;
-    st.m2 += d * (c.axial - st.mean);
-    st.max = st.samples == 1 ? c.axial : std::max(st.max, c.axial);
-  };
-  sim.setRootObserver(obs);
-  for (;;) {
-    sim.step();
-    const CapForce& c = sim.capForce();
-    const double elapsed = sim.time() - start * sim.dt();
-    if (c.depth >= o.max_depth) s.stop_reason = "depth";
-    else if (c.tip.y() - root.radius() <= floor_y) s.stop_reason = "floor";
-    else if (elapsed >= max_time) s.stop_reason = "max_time";
-    if (progress && (sim.stepCount() % interval == 0 || !s.stop_reason.empty())) {
-      GrowthProgress p;
-      p.cap = c;
-      p.mean_f = st.mean;
-      p.fraction = std::clamp(c.depth / o.max_depth, 0.0, 1.0);
-      p.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      p.steps_per_second = (sim.stepCount() - step0) / std::max(p.wall_seconds, 1e-9);
-      progress(p);
-    }
-    if (!s.stop_reason.empty()) break;
-    if (control.between_steps && !control.between_steps(st)) {
-      s.stop_reason = "interrupted";
-      break;
-    }
-  }
-  sim.setRootObserver({});
-  s.steps = sim.stepCount() - start;
+  s.growth_rate = growth_rate_;
+  s.steps = sim.stepCount() - st_.start_step;
   s.time = s.steps * sim.dt();
   s.depth = sim.capForce().depth;
-  s.elements = root.elements();
-  s.samples = st.samples;
-  s.max_f = st.max;
-  s.mean_f = st.mean;
-  s.std_f = s.samples > 1 ? std::sqrt(st.m2 / (s.samples - 1)) : 0.0;
+  s.elements = sim.root().elements();
+  s.samples = st_.samples;
+  s.max_f = st_.max;
+  s.mean_f = st_.mean;
+  s.std_f = s.samples > 1 ? std::sqrt(st_.m2 / (s.samples - 1)) : 0.0;
   if (const EnergyLedger* e = sim.energyLedger(); e && e->started()) {
     s.energy = true;
     s.energy_root_work = e->rootWork();
@@ -88,6 +98,22 @@ GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
     s.energy_residual = e->residual();
   }
   return s;
+}
+
+GrowthSummary runGrowth(Simulation& sim, const RootObserver& observer,
+                        const std::function<void(const GrowthProgress&)>& progress,
+                        const GrowthStats* resume) {
+  GrowthRun run(sim, resume);
+  const GrowthRules rules(sim.scene().root);
+  while (run.stopReason().empty()) {
+    StepEvents e = sim.step();
+    if (e.growth) e = sim.answerGrowth(rules.decide(*e.growth));
+    if (e.new_element && observer.on_new_element) observer.on_new_element(sim.stepCount(), sim.root());
+    if (e.record_due && observer.on_cap) observer.on_cap(sim.capForce());
+    run.afterStep(e);
+    if (progress && run.progressDue()) progress(run.progress());
+  }
+  return run.summary();
 }
 
 std::string formatGrowthSummary(const GrowthSummary& s) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 #include <sstream>
+#include <stdexcept>
 
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
@@ -54,6 +55,22 @@ Simulation::Simulation(const Scene& scene, Particles particles, double box_width
   if (e.has(Effect::Gravity)) gravity_ = Eigen::Vector2d(0.0, -scene_.gravity);
   nl_.configure(scene_.neighbor.skin, coef_.debond, box_width_);
   computeForces();
+}
+
+Simulation::Simulation(const Scene& scene, Particles particles, double box_width, SavedSoil saved,
+                       const std::string& what)
+    : Simulation(scene, std::move(particles), box_width) {
+  // The delegated constructor computed forces with empty histories; the
+  // saved ones replace them so that the run continues exactly.
+  const Eigen::Index n = static_cast<Eigen::Index>(p_.size());
+  if (saved.f.cols() != n || saved.torque.size() != n)
+    throw ConfigError(what + ": the saved forces are not one per particle");
+  if (saved.step < 0) throw ConfigError(what + ": negative step count " + std::to_string(saved.step));
+  p_.f = std::move(saved.f);
+  p_.torque = std::move(saved.torque);
+  if (!nl_.restoreHistories(saved.pairs, saved.walls))
+    throw ConfigError(what + ": a pair history names particles that are not neighbors (corrupt sample)");
+  step_ = saved.step;
 }
 
 void Simulation::stateChanged() {
@@ -199,14 +216,57 @@ bool Simulation::updateNeighbors() {
   return rebuild;
 }
 
-void Simulation::step() {
+StepEvents Simulation::step() {
+  if (awaiting_)
+    throw std::logic_error("Simulation::step: the growth request of step " +
+                           std::to_string(awaiting_->step) + " is not answered (answerGrowth)");
   if (scene_.diagnostics.energy && !ledger_.started()) ledger_.start(energyNow());
   recording_ = record_every_ > 0 && (step_ + 1) % record_every_ == 0;
   if (recording_) recorded_ = RecordedContacts();
   if (root_ && policy_.respa)
-    advanceRespa();
+    moveRespa();
   else
-    advance();
+    moveStage();
+  if (new_element_) return awaitGrowth(GrowthRequest::Kind::Mature);
+  return endStep();
+}
+
+StepEvents Simulation::answerGrowth(const GrowthCommand& c) {
+  if (!awaiting_) throw std::logic_error("Simulation::answerGrowth: no growth request is open");
+  if (c.step != awaiting_->step)
+    throw ConfigError("growth command for step " + std::to_string(c.step) +
+                      " answers the request of step " + std::to_string(awaiting_->step));
+  const GrowthRequest::Kind kind = awaiting_->kind;
+  awaiting_.reset();
+  if (kind == GrowthRequest::Kind::Start) {
+    finishPlanting(c);
+    return {};
+  }
+  const auto t0 = Clock::now();
+  root_->mature(c);
+  times_.root += since(t0);
+  return endStep();
+}
+
+StepEvents Simulation::awaitGrowth(GrowthRequest::Kind kind) {
+  awaiting_ = growthRequest(*root_, kind);
+  StepEvents e;
+  e.growth = awaiting_;
+  return e;
+}
+
+GrowthRequest Simulation::growthRequest(const Root& root, GrowthRequest::Kind kind) const {
+  GrowthRequest r = root.request(kind, step_);
+  r.mean_diameter = p_.meanDiameter();
+  r.relaxation_time = relaxationTime();
+  return r;
+}
+
+StepEvents Simulation::endStep() {
+  if (root_ && policy_.respa)
+    settleRespa();
+  else
+    settleStage();
   ++step_;
   if (recording_) recorded_.step = step_;
   recording_ = false;
@@ -216,16 +276,19 @@ void Simulation::step() {
     ledger_.add(energyNow(), dt_);
     times_.energy += threadCpu() - c0;
   }
+  StepEvents e;
+  e.stepped = true;
   if (root_) {
     // The forces were computed at the new positions: they belong to the new step.
     cap_.step = step_;
     cap_.time = time();
-    if (new_element_ && root_observer_.on_new_element) root_observer_.on_new_element(step_, *root_);
-    if (root_observer_.on_cap && step_ % scene_.root.record_interval == 0) root_observer_.on_cap(cap_);
+    e.new_element = new_element_;
+    e.record_due = step_ % scene_.root.record_interval == 0;
   }
+  return e;
 }
 
-void Simulation::advance() {
+void Simulation::moveStage() {
   auto t0 = Clock::now();
   integrateFirstHalf();
   times_.integrate += since(t0);
@@ -235,8 +298,10 @@ void Simulation::advance() {
     rootMotionStage();
     times_.root += since(t0);
   }
+}
 
-  t0 = Clock::now();
+void Simulation::settleStage() {
+  auto t0 = Clock::now();
   updateNeighbors();
   times_.neighbors += since(t0);
 
@@ -295,7 +360,9 @@ void Simulation::failNonFinite() const {
 void Simulation::run(std::int64_t steps) {
   const int interval = std::max(1, scene_.diagnostics.interval);
   for (std::int64_t k = 0; k < steps; ++k) {
-    step();
+    if (step().growth)
+      throw std::logic_error("Simulation::run: the root asks for its growth rules; a root run "
+                             "needs a driver that answers them (runGrowth, growth.h)");
     if (step_ % interval == 0) {
       const Diagnostics d = diagnostics();
       if (!std::isfinite(d.kinetic_energy)) failNonFinite();
@@ -305,6 +372,9 @@ void Simulation::run(std::int64_t steps) {
 }
 
 Simulation::State Simulation::state() const {
+  if (awaiting_)
+    throw std::logic_error("Simulation::state: a step is paused for the growth request of step " +
+                           std::to_string(awaiting_->step) + " (a state is taken between steps)");
   State s;
   s.step = step_;
   s.x = p_.x;

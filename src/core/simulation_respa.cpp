@@ -52,7 +52,7 @@ void Simulation::driftListed(double h) {
   }
 }
 
-void Simulation::advanceRespa() {
+void Simulation::moveRespa() {
   const double h = dt_ / policy_.contact_substeps;
   fast_ids_ = coupling_.particles();
   const std::vector<int>& listed = fast_ids_;
@@ -76,7 +76,7 @@ void Simulation::advanceRespa() {
   t0 = Clock::now();
   // The meristem grows with the sub-steps, so that its length keeps time with
   // the positions the fast forces see; an element that matures in them is
-  // split off after the last one.
+  // split off after the last one (the step pauses there for the growth rules).
   new_element_ = false;
   const int n = policy_.contact_substeps;
   for (int s = 0; s < n; ++s) {
@@ -88,10 +88,13 @@ void Simulation::advanceRespa() {
     rootFastForces();
     kickFast(0.5 * h);
   }
-  if (new_element_) root_->mature(askGrowthRules(GrowthRequest::Kind::Mature));
   times_.root += since(t0);
+}
 
-  t0 = Clock::now();
+void Simulation::settleRespa() {
+  const double h = dt_ / policy_.contact_substeps;
+  const std::vector<int>& listed = fast_ids_;
+  auto t0 = Clock::now();
   updateNeighbors();
   times_.neighbors += since(t0);
 

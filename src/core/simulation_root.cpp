@@ -2,6 +2,7 @@
 // the soil step, growth, and the cap force (docs/MODEL.md §6.6, §7, §8.1).
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/growth_limits.h"
@@ -35,7 +36,8 @@ double seedRestingHeight(const Particles& p, double x, double r) {
 
 }  // namespace
 
-void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
+Root Simulation::seededRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at,
+                            double& surface) const {
   if (!scene_.effects.has(Effect::Root))
     throw ConfigError("effects: a root needs effect 'root'; got [" + scene_.effects.describe() + "]");
   const RootOptions& o = scene_.root;
@@ -57,44 +59,57 @@ void Simulation::addRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at) {
       seed_at ? *seed_at
               : Eigen::Vector2d(o.seed_x * box_width_,
                                 seedRestingHeight(p_, o.seed_x * box_width_, rr));
-  surface_ = seed.y() - rr;
-  root_.emplace(o, rigid, seed, coef_.kn, 0.0);
-  root_->apply(askGrowthRules(GrowthRequest::Kind::Start));
+  surface = seed.y() - rr;
+  return Root(o, rigid, seed, coef_.kn, 0.0);
+}
 
+StepPolicy Simulation::rootStepPolicy(const Root& root) const {
+  const RootOptions& o = scene_.root;
   const StableStep contact = rootContactStep(
-      rigid ? INFINITY : root_->minMass(), p_.minMass(), coef_.kn, scene_.contact.alpha_n,
+      root.rigid() ? INFINITY : root.minMass(), p_.minMass(), coef_.kn, scene_.contact.alpha_n,
       scene_.effects.has(Effect::Damping), scene_.effects.has(Effect::Friction));
-  policy_ = chooseStepPolicy(stable_, contact, root_->jointStep(), o.substeps,
-                             o.contact_substeps, scene_.time);
+  const StepPolicy policy = chooseStepPolicy(stable_, contact, root.jointStep(), o.substeps,
+                                             o.contact_substeps, scene_.time);
+  checkGrowthLimits({o, root.rigid(), root.growthRate(), policy.dt, r_min_});
+  return policy;
+}
+
+GrowthRequest Simulation::plantRoot(bool rigid, std::optional<Eigen::Vector2d> seed) {
+  if (awaiting_)
+    throw std::logic_error("Simulation::plantRoot: the growth request of step " +
+                           std::to_string(awaiting_->step) + " is not answered (answerGrowth)");
+  root_ = seededRoot(rigid, seed, surface_);
+  return *awaitGrowth(GrowthRequest::Kind::Start).growth;
+}
+
+void Simulation::checkRoot(bool rigid, std::optional<Eigen::Vector2d> seed) const {
+  double surface = 0;
+  Root root = seededRoot(rigid, seed, surface);
+  root.apply(GrowthRules(scene_.root).decide(growthRequest(root, GrowthRequest::Kind::Start)));
+  rootStepPolicy(root);
+}
+
+void Simulation::finishPlanting(const GrowthCommand& c) {
+  root_->apply(c);
+  const RootOptions& o = scene_.root;
+  policy_ = rootStepPolicy(*root_);
   stable_ = policy_.outer;
   joint_ = policy_.inner;
   dt_ = policy_.dt;
   substeps_ = policy_.substeps;
   coef_.dt = dt_;
-  checkGrowthLimits({o, rigid, root_->growthRate(), dt_, r_min_});
-  coupling_.configure(coef_, scene_.effects, d_gap / 2, o.mu_cap, o.mu_mature,
+  coupling_.configure(coef_, scene_.effects, o.diameter / o.gap_ratio / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
   if (policy_.respa) coupling_.setStep(dt_ / policy_.contact_substeps);
   coupling_.build(*root_, p_);
   computeForces();
 }
 
+// Up to the point where the meristem may need its growth rules (step).
 void Simulation::rootMotionStage() {
   root_->kickSlow(0.5 * dt_);
   if (!root_->rigid()) root_->integrateJoints(dt_, substeps_);
   new_element_ = root_->elongate(dt_);
-  if (new_element_) root_->mature(askGrowthRules(GrowthRequest::Kind::Mature));
-}
-
-GrowthCommand Simulation::askGrowthRules(GrowthRequest::Kind kind) const {
-  GrowthRequest r = root_->request(kind, step_);
-  r.mean_diameter = p_.meanDiameter();
-  r.relaxation_time = relaxationTime();
-  GrowthCommand c = growth_controller_ ? growth_controller_(r) : GrowthRules(scene_.root).decide(r);
-  if (c.step != r.step)
-    throw ConfigError("growth command for step " + std::to_string(c.step) +
-                      " answers the request of step " + std::to_string(r.step));
-  return c;
 }
 
 void Simulation::updateCapForce() {

@@ -217,16 +217,13 @@ Simulation loadSample(const std::string& path, SampleInfo* info) {
                       "', found '" + line + "'): the file is corrupt");
 
   scene.time.dt = si.dt;
-  Simulation sim(scene, p, si.box_width);
-  // The constructor recomputed forces with empty histories; restore the
-  // saved forces and histories so the run continues exactly.
-  Particles& q = sim.mutableParticles();
-  q.f = saved_f;
-  q.torque = saved_torque;
-  if (!sim.mutableNeighbors().restoreHistories(pairs, walls))
-    throw ConfigError("sample file '" + path +
-                      "': a pair history names particles that are not neighbors (corrupt sample)");
-  sim.setStepCount(si.step);
+  Simulation::SavedSoil saved;
+  saved.f = std::move(saved_f);
+  saved.torque = std::move(saved_torque);
+  saved.pairs = std::move(pairs);
+  saved.walls = std::move(walls);
+  saved.step = si.step;
+  Simulation sim(scene, p, si.box_width, std::move(saved), "sample file '" + path + "'");
   if (info) *info = si;
   return sim;
 }

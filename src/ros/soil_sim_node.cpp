@@ -25,8 +25,6 @@
 namespace rhizodem {
 namespace {
 
-struct Interrupted {};
-
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -82,8 +80,7 @@ SoilSimNode::SoilSimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
   }
   try {
     sim_->adoptRunScene(run_scene);
-    Simulation probe = *sim_;  // plants the root once here, so a bad root fails before advertising
-    probe.addRoot(run_scene.kind == SceneKind::Penetrometer);
+    sim_->checkRoot(run_scene.kind == SceneKind::Penetrometer);  // a bad root fails before advertising
   } catch (const ConfigError& e) {
     throw ParamError("parameter " + pnh_.resolveName("scene") + " = '" + opt_.experiment.path +
                      "' with sample '" + opt_.sample + "': " + e.what());
@@ -162,7 +159,7 @@ bool SoilSimNode::waitForPeers() {
   }
 }
 
-GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
+std::optional<GrowthCommand> SoilSimNode::awaitCommand(const GrowthRequest& r) {
   const double t0 = wallNow();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -178,7 +175,7 @@ GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
   const double deadline = wallNow() + opt_.command_timeout;
   double next_retry = wallNow() + opt_.request_retry;
   while (!command_) {
-    if (stop_ || !ros::ok()) throw Interrupted{};
+    if (stopping()) return std::nullopt;
     if (wallNow() > next_retry) {
       ROS_WARN("soil_sim: no growth command yet for step %ld; sending the request again",
                static_cast<long>(r.step));
@@ -200,6 +197,8 @@ GrowthCommand SoilSimNode::askRootGrowth(const GrowthRequest& r) {
   graph_seconds_ += wallNow() - t0;
   return c;
 }
+
+bool SoilSimNode::stopping() const { return stop_ || !ros::ok(); }
 
 void SoilSimNode::onCommand(const RootGrowthCommand::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -227,7 +226,6 @@ void SoilSimNode::publishSnapshot(std::int64_t step, bool everything) {
 }
 
 void SoilSimNode::onCap(const CapForce& c) {
-  if (stop_ || !ros::ok()) throw Interrupted{};
   const double t0 = wallNow();
   const ros::Time t = simTime(c.step, sim_->dt());
   if (c.step % opt_.clock_interval == 0) {
@@ -259,58 +257,85 @@ void SoilSimNode::progress(const GrowthProgress& p) {
 void SoilSimNode::run() {
   std::string status = "failed", reason, summary;
   try {
-    if (!waitForPeers()) throw Interrupted{};
-    Simulation& sim = *sim_;
-    sim.setGrowthController([this](const GrowthRequest& r) { return askRootGrowth(r); });
-    // The published contacts carry the parts of their step's force pass
-    // (recording only reads: the run is the batch run's bit for bit).
-    sim.setContactRecordInterval(opt_.contacts_interval);
-    sim.addRoot(opt_.experiment.scene.kind == SceneKind::Penetrometer);
-    std::ostringstream info;
-    info << "# the run as soil_sim planted it\nsample: '" << opt_.sample << "'\nscene_file: '"
-         << opt_.experiment.path << "'\n";
-    for (const auto& [key, v] : opt_.experiment.overrides) info << "# override " << key << ": " << v << "\n";
-    info << "dt: " << sim.dt() << "\nsubsteps: " << sim.rootSubsteps()
-         << "\ntime_unsafe: " << sim.scene().time.unsafe
-         << "\ncode_version: " << codeVersion() << "\n" << sim.stepPolicy().yaml()
-         << sceneToYaml(sim.scene());
-    std_msgs::String scene_msg;
-    scene_msg.data = info.str();
-    scene_.publish(scene_msg);
-    ROS_INFO("soil_sim: %zu disks, u_g %.4g m/s, K_b %.3g N m; growing to %.1f mm\n%s",
-             sim.particles().size(), sim.root().growthRate(), sim.root().options().kb,
-             1e3 * sim.scene().root.max_depth, sim.stepPolicy().describe().c_str());
-    publishSnapshot(sim.stepCount(), true);
-    RootObserver obs;
-    obs.on_cap = [this](const CapForce& c) { onCap(c); };
-    obs.on_new_element = [this](std::int64_t step, const Root& r) {
-      put(root_state_, toMsg(r, step, simTime(step, sim_->dt())), n_root_);
-    };
-    const double t0 = wallNow(), cpu0 = threadCpuSeconds();
-    const GrowthSummary s =
-        runGrowth(sim, obs, [this](const GrowthProgress& p) { progress(p); });
-    publishSnapshot(sim.stepCount(), true);
-    std::ostringstream text;
-    text << formatGrowthSummary(s) << "dt: " << sim.dt() << "  # s\nsubsteps: " << sim.rootSubsteps()
-         << "\ntime_unsafe: " << sim.scene().time.unsafe
-         << "\nparticles: " << sim.particles().size() << "\nbox_width: " << sim.boxWidth()
-         << "  # m\ncode_version: " << codeVersion() << "\n" << sim.stepPolicy().yaml();
-    summary = text.str();
-    status = "done";
-    reason = s.stop_reason;
-    wall_seconds_ = wallNow() - t0;
-    cpu_seconds_ = threadCpuSeconds() - cpu0;
-    ROS_INFO("soil_sim: run done (%s) after %ld steps in %.1f s wall: <F> = %.4g <m>g",
-             reason.c_str(), static_cast<long>(s.steps), wall_seconds_, s.mean_f / mg_);
-  } catch (const Interrupted&) {
-    status = "interrupted";
-    reason = "shutdown before the run ended";
+    if (grow(summary)) {
+      status = "done";
+      reason = stop_reason_;
+    } else {
+      status = "interrupted";
+      reason = "shutdown before the run ended";
+    }
   } catch (const std::exception& e) {
     reason = e.what();
     failed_ = true;
     ROS_ERROR("soil_sim: %s", e.what());
   }
   finish(status, reason, summary);
+}
+
+bool SoilSimNode::plant() {
+  Simulation& sim = *sim_;
+  // The published contacts carry the parts of their step's force pass
+  // (recording only reads: the run is the batch run's bit for bit).
+  sim.setContactRecordInterval(opt_.contacts_interval);
+  const GrowthRequest start = sim.plantRoot(opt_.experiment.scene.kind == SceneKind::Penetrometer);
+  const std::optional<GrowthCommand> c = awaitCommand(start);
+  if (!c) return false;
+  sim.answerGrowth(*c);
+  std::ostringstream info;
+  info << "# the run as soil_sim planted it\nsample: '" << opt_.sample << "'\nscene_file: '"
+       << opt_.experiment.path << "'\n";
+  for (const auto& [key, v] : opt_.experiment.overrides) info << "# override " << key << ": " << v << "\n";
+  info << "dt: " << sim.dt() << "\nsubsteps: " << sim.rootSubsteps()
+       << "\ntime_unsafe: " << sim.scene().time.unsafe
+       << "\ncode_version: " << codeVersion() << "\n" << sim.stepPolicy().yaml()
+       << sceneToYaml(sim.scene());
+  std_msgs::String scene_msg;
+  scene_msg.data = info.str();
+  scene_.publish(scene_msg);
+  ROS_INFO("soil_sim: %zu disks, u_g %.4g m/s, K_b %.3g N m; growing to %.1f mm\n%s",
+           sim.particles().size(), sim.root().growthRate(), sim.root().options().kb,
+           1e3 * sim.scene().root.max_depth, sim.stepPolicy().describe().c_str());
+  publishSnapshot(sim.stepCount(), true);
+  return true;
+}
+
+bool SoilSimNode::grow(std::string& summary) {
+  if (!waitForPeers() || !plant()) return false;
+  Simulation& sim = *sim_;
+  const double t0 = wallNow(), cpu0 = threadCpuSeconds();
+  // The run's loop: the stepper reports, root_growth answers the growth
+  // requests between the step's two parts, and this node publishes what
+  // each step says is due.
+  GrowthRun growth(sim);
+  for (;;) {
+    if (stopping()) return false;
+    StepEvents e = sim.step();
+    if (e.growth) {
+      const std::optional<GrowthCommand> c = awaitCommand(*e.growth);
+      if (!c) return false;
+      e = sim.answerGrowth(*c);
+    }
+    if (e.new_element)
+      put(root_state_, toMsg(sim.root(), sim.stepCount(), simTime(sim.stepCount(), sim.dt())), n_root_);
+    if (e.record_due) onCap(sim.capForce());
+    growth.afterStep(e);
+    if (growth.progressDue()) progress(growth.progress());
+    if (!growth.stopReason().empty()) break;
+  }
+  const GrowthSummary s = growth.summary();
+  publishSnapshot(sim.stepCount(), true);
+  std::ostringstream text;
+  text << formatGrowthSummary(s) << "dt: " << sim.dt() << "  # s\nsubsteps: " << sim.rootSubsteps()
+       << "\ntime_unsafe: " << sim.scene().time.unsafe
+       << "\nparticles: " << sim.particles().size() << "\nbox_width: " << sim.boxWidth()
+       << "  # m\ncode_version: " << codeVersion() << "\n" << sim.stepPolicy().yaml();
+  summary = text.str();
+  stop_reason_ = s.stop_reason;
+  wall_seconds_ = wallNow() - t0;
+  cpu_seconds_ = threadCpuSeconds() - cpu0;
+  ROS_INFO("soil_sim: run done (%s) after %ld steps in %.1f s wall: <F> = %.4g <m>g",
+           s.stop_reason.c_str(), static_cast<long>(s.steps), wall_seconds_, s.mean_f / mg_);
+  return true;
 }
 
 void SoilSimNode::finish(const std::string& status, const std::string& reason,

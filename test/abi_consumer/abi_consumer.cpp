@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     const rhizodem::Scene run = rhizodem::loadScene(argv[1], overrides);
     rhizodem::Simulation sim = rhizodem::loadSample(argv[2]);
     sim.adoptRunScene(run);
-    sim.addRoot(run.kind == rhizodem::SceneKind::Penetrometer);
+    addRoot(sim, run.kind == rhizodem::SceneKind::Penetrometer);
 
     std::FILE* out = std::fopen(argv[3], "w");
     if (!out) throw std::runtime_error(std::string("cannot write ") + argv[3]);

@@ -2,7 +2,9 @@
 // the cap force (docs/MODEL.md §7.6, §8.2).
 #pragma once
 
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "rhizodem/core/simulation.h"
@@ -36,7 +38,7 @@ struct GrowthProgress {
   double steps_per_second = 0;
 };
 
-// The growth loop's running statistics of the axial cap force over the
+// The growth run's running statistics of the axial cap force over the
 // records with the tip below the surface (Welford's mean and M2), and the
 // step the run started at: what a checkpoint keeps of the loop.
 struct GrowthStats {
@@ -45,24 +47,63 @@ struct GrowthStats {
   double mean = 0, m2 = 0, max = 0;  // [N], [N²], [N]
 };
 
-// How a driver takes part in the loop without a call out of a step: a
-// restarted run gives the statistics it saved, and `between_steps` (if set)
-// is called after every step that did not end the run, with the statistics
-// up to that step; returning false ends the run there (stop_reason
-// "interrupted": the state is then that of a run that goes on, e.g. to be
-// checkpointed).
-struct GrowthControl {
-  const GrowthStats* resume = nullptr;
-  std::function<bool(const GrowthStats&)> between_steps;
+// The in-process answer to the root's growth requests, for drivers that need
+// no other (the batch run, tests, tools): the scene's own GrowthRules.
+// addRoot plants the root (Simulation::plantRoot) and answers its Start
+// request; stepWithRules takes one whole step, answering a Mature request.
+void addRoot(Simulation& sim, bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt);
+StepEvents stepWithRules(Simulation& sim);
+
+// One root run's protocol (docs/MODEL.md §8.2) as the driver sees it, apart
+// from the stepper: it reads the simulation after every completed step and
+// keeps the cap force's statistics and the stop rules. A driver's loop:
+//
+//   GrowthRun run(sim);                         // the root planted and answered
+//   while (run.stopReason().empty()) {
+//     StepEvents e = sim.step();
+//     if (e.growth) e = sim.answerGrowth(rules.decide(*e.growth));  // or a ROS round trip
+//     run.afterStep(e);                         // statistics, stop rules
+//     …records (e.record_due), shape (e.new_element), checkpoints…
+//   }
+//   GrowthSummary s = run.summary();            // "interrupted" if stopped before a rule said so
+class GrowthRun {
+ public:
+  // `resume`: the statistics a checkpoint saved (ConfigError if they do not
+  // fit the simulation's step). ConfigError without a planted root.
+  explicit GrowthRun(const Simulation& sim, const GrowthStats* resume = nullptr);
+  // After a completed step (e.stepped): adds a record (e.record_due, the tip
+  // below the surface) to the statistics and applies the stop rules.
+  void afterStep(const StepEvents& e);
+  // "depth", "floor", "max_time" once a rule says stop; "" until then.
+  const std::string& stopReason() const { return stop_; }
+  const GrowthStats& stats() const { return st_; }
+  // Whether the progress is due after this step (every diagnostics.interval
+  // steps, and at the stop).
+  bool progressDue() const;
+  GrowthProgress progress() const;
+  GrowthSummary summary() const;
+
+ private:
+  const Simulation& sim_;
+  GrowthStats st_;
+  std::string stop_;
+  double growth_rate_ = 0, max_time_ = 0, floor_y_ = 0;
+  std::int64_t step0_ = 0;
+  std::chrono::steady_clock::time_point t0_;
 };
 
-// Runs until the tip is root.max_depth below the surface, or within
-// root.floor_margin_d ⟨d⟩ of the floor, or root.max_time passed (stop_reason
-// says which). The observer sees every cap-force record (root.record_interval)
-// and every new element; the progress callback about every diagnostics interval.
-GrowthSummary runGrowth(Simulation& sim, const RootObserver& user,
+// What runGrowth reports to whoever listens (a test, a tool).
+struct RootObserver {
+  std::function<void(const CapForce&)> on_cap;               // every record_interval steps
+  std::function<void(std::int64_t step, const Root&)> on_new_element;  // the root's shape
+};
+
+// The whole loop above, answered in-process (GrowthRules of the scene), to
+// the stop: the observer sees every cap-force record and every new element,
+// the progress callback about every diagnostics interval.
+GrowthSummary runGrowth(Simulation& sim, const RootObserver& observer,
                         const std::function<void(const GrowthProgress&)>& progress,
-                        const GrowthControl& control = {});
+                        const GrowthStats* resume = nullptr);
 
 std::string formatGrowthSummary(const GrowthSummary& s);
 

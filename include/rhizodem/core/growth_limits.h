@@ -1,5 +1,5 @@
 // Root options that only make sense together with the run's δt and growth
-// rate u_g, checked when the root is planted (Simulation::addRoot), before
+// rate u_g, checked when the root is planted (Simulation::plantRoot and its answer), before
 // the first step: a refusal names the key, its value and the bound it breaks.
 #pragma once
 

@@ -1,13 +1,13 @@
 // The meristem's growth rules (docs/MODEL.md §7.4), apart from the mechanics: how
 // fast it elongates, the stiffness of every joint, and the remodeling of the
-// rest angles when an element matures. The mechanics (Root, Simulation) ask
-// at the start and whenever the meristem reaches ℓ_g, and apply the answer.
-// The batch run answers in-process; the ROS graph answers from the
-// root_growth node — with the same numbers, so both give the same run.
+// rest angles when an element matures. The stepper (Simulation) reports a
+// request when the root is planted and whenever the meristem reaches ℓ_g;
+// the driver answers it and the stepper applies the answer. The batch run
+// answers in-process; the ROS graph answers from the root_growth node — with
+// the same numbers, so both give the same run.
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "rhizodem/core/scene.h"
@@ -29,8 +29,6 @@ struct GrowthCommand {
   std::vector<double> rest;        // α⁰ of joint k (index 0 unused), one per joint after the command
   std::vector<double> stiffness;   // torsional K of joint k [N·m/rad] (index 0 unused)
 };
-
-using GrowthController = std::function<GrowthCommand(const GrowthRequest&)>;
 
 class GrowthRules {
  public:

@@ -1,6 +1,8 @@
 // The DEM world and its step: a short fixed sequence of named, timed stages
-// (integrate½ → neighbors → forces → integrate½), Box2D/LAMMPS style.
-// The integer step counter is the clock: t = step · δt.
+// (integrate½ → root motion → neighbors → forces → integrate½), Box2D/LAMMPS
+// style. The integer step counter is the clock: t = step · δt. The stepper
+// never calls out: a step reports what happened (StepEvents) and the driver
+// acts on it before the next call (docs/DESIGN.md).
 #pragma once
 
 #include <cstdint>
@@ -29,10 +31,17 @@ struct StageTimes {
   double total() const { return integrate + neighbors + forces + root; }
 };
 
-// What the root stage reports to whoever listens (batch writer, ROS node, test).
-struct RootObserver {
-  std::function<void(const CapForce&)> on_cap;               // every record_interval steps
-  std::function<void(std::int64_t step, const Root&)> on_new_element;  // the root's shape
+// What one call of the stepper (step, answerGrowth) reports. The driver acts
+// on it before its next call.
+struct StepEvents {
+  // The step is paused where the root needs its growth rules (the meristem
+  // reached ℓ_g in it; or, from plantRoot, the root was just planted): the
+  // driver answers with answerGrowth(rules.decide(*growth)), which finishes
+  // the step; step() is refused until then.
+  std::optional<GrowthRequest> growth;
+  bool stepped = false;      // a step was completed: stepCount() is its number
+  bool new_element = false;  // an element matured in it (the root's shape changed)
+  bool record_due = false;   // its step is a multiple of root.record_interval: capForce() is a record
 };
 
 // Totals over the run of what the force passes did (see ForceStats).
@@ -45,11 +54,37 @@ class Simulation {
   // Takes the particles with their masses set; validates the scene's time
   // step against the stable bound (ConfigError if too large).
   Simulation(const Scene& scene, Particles particles, double box_width);
+  // What a saved soil sample (sample_file.h) holds beyond the particles: the
+  // last forces and torques (velocity Verlet kicks with them), every
+  // contact's tangential spring, and the step counter.
+  struct SavedSoil {
+    Eigen::Matrix2Xd f;
+    Eigen::VectorXd torque;
+    std::vector<PairHistory> pairs, walls;
+    std::int64_t step = 0;
+  };
+  // Builds as above, then continues `saved` bit for bit. ConfigError naming
+  // `what` (e.g. the sample file) if it does not fit: arrays of another
+  // size, or a history of two particles that are not neighbors.
+  Simulation(const Scene& scene, Particles particles, double box_width, SavedSoil saved,
+             const std::string& what);
 
-  // One velocity-Verlet step. Throws SimulationError (step, body, quantity)
-  // on a non-finite state or an overlap above the configured bound.
-  void step();
-  // `steps` steps; the observer (if any) sees diagnostics every interval.
+  // One velocity-Verlet step, or (with a root) its first part up to the
+  // point where the meristem reached ℓ_g: then events.growth is the request
+  // and answerGrowth finishes the step. Throws SimulationError (step, body,
+  // quantity) on a non-finite state or an overlap above the configured bound;
+  // std::logic_error while a growth request is open.
+  StepEvents step();
+  // Answers the open growth request: a Start command finishes planting the
+  // root (δt, sub-steps, forces; events.stepped false), a Mature command the
+  // paused step. ConfigError if the command answers another step or does not
+  // fit the root (Root::apply, Root::mature); std::logic_error if no request
+  // is open.
+  StepEvents answerGrowth(const GrowthCommand& c);
+  // The open growth request, if any.
+  const std::optional<GrowthRequest>& openGrowthRequest() const { return awaiting_; }
+  // `steps` steps of a run without a root (std::logic_error if one asks for
+  // growth rules); the observer (if any) sees diagnostics every interval.
   void run(std::int64_t steps);
 
   Diagnostics diagnostics() const;
@@ -63,10 +98,8 @@ class Simulation {
   Particles& mutableParticles() { return p_; }
   void stateChanged();
   const NeighborList& neighbors() const { return nl_; }
-  NeighborList& mutableNeighbors() { return nl_; }
 
   std::int64_t stepCount() const { return step_; }
-  void setStepCount(std::int64_t s) { step_ = s; }
   double dt() const { return dt_; }
   double time() const { return static_cast<double>(step_) * dt_; }
   double boxWidth() const { return box_width_; }
@@ -113,10 +146,15 @@ class Simulation {
   // Plants the scene's root (a penetrometer bar if `rigid`) with its seed
   // resting on the sample's surface at root.seed_x of the box width (or at
   // `seed` if given); depths are measured from the bottom of the seed.
-  // Re-chooses δt for the root contacts and the joint sub-steps for the
-  // joint springs (ConfigError if a user-given δt or sub-step count is above
-  // its bound).
-  void addRoot(bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt);
+  // Returns the Start request; its answer (answerGrowth) re-chooses δt for
+  // the root contacts and the joint sub-steps for the joint springs
+  // (ConfigError if a user-given δt or sub-step count is above its bound).
+  // addRoot (growth.h) plants and answers with the scene's GrowthRules.
+  GrowthRequest plantRoot(bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt);
+  // Throws the ConfigError that plantRoot and the answer of the scene's own
+  // GrowthRules would, and changes nothing (a node checks its root before it
+  // advertises).
+  void checkRoot(bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt) const;
   bool hasRoot() const { return root_.has_value(); }
   const Root& root() const { return *root_; }
   Root& mutableRoot() { return *root_; }
@@ -132,10 +170,6 @@ class Simulation {
   // the bound and body behind each.
   const StepPolicy& stepPolicy() const { return policy_; }
   double surfaceAtPlanting() const { return surface_; }
-  void setRootObserver(RootObserver obs) { root_observer_ = std::move(obs); }
-  // Who answers the root's growth requests (default: GrowthRules of the
-  // scene's root options, in-process). Set it before addRoot.
-  void setGrowthController(GrowthController c) { growth_controller_ = std::move(c); }
 
   // Everything a step reads that earlier steps wrote (a checkpoint): the
   // step counter, the particles' motion and last forces (velocity Verlet
@@ -173,12 +207,23 @@ class Simulation {
   void restoreState(State s, const std::string& what);
 
  private:
-  void advance();
+  // The two parts of a step, either side of the one point where the root may
+  // need its growth rules (after the meristem's elongation, before the forces
+  // that see the new element), then its bookkeeping.
+  void moveStage();
+  void settleStage();
+  StepEvents endStep();
+  StepEvents awaitGrowth(GrowthRequest::Kind kind);
+  void finishPlanting(const GrowthCommand& c);
+  Root seededRoot(bool rigid, std::optional<Eigen::Vector2d> seed, double& surface) const;
+  StepPolicy rootStepPolicy(const Root& root) const;
+  GrowthRequest growthRequest(const Root& root, GrowthRequest::Kind kind) const;
   void integrateFirstHalf();
   void integrateSecondHalf();
   // time.root_respa: the step with the root's contacts and joints sub-stepped
-  // (simulation_respa.cpp).
-  void advanceRespa();
+  // (simulation_respa.cpp), in the same two parts.
+  void moveRespa();
+  void settleRespa();
   void rootFastForces();
   void recordRootContacts();  // before the root's force pass, when recording_
   void kickFast(double h);
@@ -191,7 +236,6 @@ class Simulation {
   void checkStability() const;
   void checkRootStability() const;
   void checkJoints() const;
-  GrowthCommand askGrowthRules(GrowthRequest::Kind kind) const;
   [[noreturn]] void failNonFinite() const;
   EnergySnapshot energyNow() const;
 
@@ -215,8 +259,7 @@ class Simulation {
   RootCoupling coupling_;
   RootForceStats root_stats_;
   CapForce cap_;
-  RootObserver root_observer_;
-  GrowthController growth_controller_;
+  std::optional<GrowthRequest> awaiting_;  // the open growth request
   int substeps_ = 0;
   StableStep joint_;
   StepPolicy policy_;

@@ -1,10 +1,10 @@
 // Checkpoints of a root run: the whole dynamic state of a grow (or
 // penetrometer) run between two steps, so that a run restarted from it gives
 // the same bits as the uninterrupted one. A restart builds the Simulation as
-// the run did (loadSample, adoptRunScene, addRoot), reads the checkpoint
-// against that fresh simulation's identity, then restores its state
-// (Simulation::restoreState) and the growth loop's statistics (runGrowth with
-// GrowthControl::resume).
+// the run did (loadSample, adoptRunScene, plantRoot and its answer), reads
+// the checkpoint against that fresh simulation's identity, then restores its
+// state (Simulation::restoreState) and the growth run's statistics
+// (GrowthRun with `resume`).
 //
 // File (binary, little-endian, README "The checkpoint file"):
 //   "RHZDCKPT"  magic (8 bytes)

@@ -3,9 +3,10 @@
 // root and runs it to its stop depth in a worker thread; publishes /clock
 // from its step counter, the cap force every root.record_interval steps,
 // particle states, contact forces, the root state and diagnostics at their
-// decimation. It asks root_growth (growth_request → growth_command) at the
-// start and at each new element, and waits for the answer, so the run is the
-// batch run whatever the scheduling.
+// decimation. When the stepper reports a growth request (the root planted,
+// an element matured) the node's loop sends it to root_growth
+// (growth_request → growth_command) and waits for the answer before it
+// finishes the step, so the run is the batch run whatever the scheduling.
 #pragma once
 
 #include <ros/ros.h>
@@ -46,9 +47,17 @@ class SoilSimNode {
   bool failed() const { return failed_; }
 
  private:
+  // The worker thread: grow, then finish with its status.
   void run();
+  // Plants the root and runs it to its stop; false if the node is shutting
+  // down first (the run is then "interrupted").
+  bool grow(std::string& summary);
+  bool plant();
   bool waitForPeers();
-  GrowthCommand askRootGrowth(const GrowthRequest& r);
+  bool stopping() const;
+  // Sends the request to root_growth and waits for its command; nullopt if
+  // the node shuts down first, SimulationError after ~command_timeout.
+  std::optional<GrowthCommand> awaitCommand(const GrowthRequest& r);
   void onCommand(const RootGrowthCommand::ConstPtr& m);
   void onCap(const CapForce& c);
   void publishSnapshot(std::int64_t step, bool everything);
@@ -70,6 +79,7 @@ class SoilSimNode {
   std::int64_t n_cap_ = 0, n_root_ = 0, n_particles_ = 0, n_contacts_ = 0, n_diag_ = 0;
   double last_progress_ = -1e300;
   double wall_seconds_ = 0, cpu_seconds_ = 0;
+  std::string stop_reason_;
   double graph_seconds_ = 0;  // publishing and waiting for root_growth, inside the loop
 
   std::mutex mutex_;
