@@ -261,7 +261,7 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
     if (gap < s.min_gap) {
       s.min_gap = gap;
       s.worst_body = static_cast<int>(b);
-      s.worst_other = i;
+      s.worst_other = BodyId::particle(i);
     }
     const Eigen::Vector2d n = d / dist;  // from the root to the particle
     const Eigen::Vector2d c = q + rr * n;  // contact point on the root surface
@@ -302,7 +302,7 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
   ForceStats law_stats;
   const auto push = [&](std::size_t b, const Eigen::Vector2d& pt, const Eigen::Vector2d& n,
                         double gap, double inv_m_other, const Eigen::Vector2d& v_other,
-                        int other) {
+                        BodyId other) {
     RootBody& body = root.bodies[b];
     if (gap < s.min_gap) {
       s.min_gap = gap;
@@ -328,7 +328,7 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
       const Eigen::Vector2d normals[3] = {{0, 1}, {1, 0}, {-1, 0}};
       for (int wall = 0; wall < 3; ++wall)
         if (gaps[wall] < 0.0) {
-          push(b, pt, normals[wall], gaps[wall], 0.0, Eigen::Vector2d::Zero(), -1 - wall);
+          push(b, pt, normals[wall], gaps[wall], 0.0, Eigen::Vector2d::Zero(), BodyId::wall(wall));
           ++s.wall_contacts;
         }
     }
@@ -351,7 +351,7 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
       const Eigen::Vector2d n = (pi - pj) / dist;  // from j to i
       const Eigen::Vector2d cj = pj + rr * n;
       const Eigen::Vector2d f =
-          push(i, pi, n, gap, bj.inv_mass, bj.pointVelocity(cj), -100 - static_cast<int>(j));
+          push(i, pi, n, gap, bj.inv_mass, bj.pointVelocity(cj), BodyId::rootBody(static_cast<int>(j)));
       root.bodies[j].f_slow -= f;
       root.bodies[j].t_slow -= cross(cj - bj.c, f);
       ++s.self_contacts;

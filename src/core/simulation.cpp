@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rhizodem/core/body_id.h"
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/packing.h"
@@ -320,14 +321,7 @@ void Simulation::checkStability() const {
   if (overlap > scene_.diagnostics.max_overlap) {
     std::ostringstream os;
     os << "unstable run: at step " << step_ << " (t = " << time() << " s) the overlap of particle "
-       << last_.worst_i << " with ";
-    if (last_.worst_j >= 0)
-      os << "particle " << last_.worst_j;
-    else
-      os << (last_.worst_j == -1 - kFloor ? "the floor"
-                                          : last_.worst_j == -1 - kLeftWall ? "the left wall"
-                                                                             : "the right wall");
-    os << " is " << overlap << " R_min, above diagnostics.max_overlap = "
+       << last_.worst_i << " with " << BodyId::fromKernelCode(last_.worst_j).describe() << " is " << overlap << " R_min, above diagnostics.max_overlap = "
        << scene_.diagnostics.max_overlap
        << " (K_n too soft for the load, or δt too large: δt = " << dt_
        << " s, stable bound " << stable_.bound << " s)";

@@ -142,15 +142,7 @@ void Simulation::checkRootStability() const {
   if (overlap > scene_.diagnostics.max_overlap) {
     std::ostringstream os;
     os << "unstable run: at step " << step_ << " (t = " << time() << " s) root body "
-       << root_stats_.worst_body << " overlaps ";
-    const int o = root_stats_.worst_other;
-    if (o >= 0)
-      os << "particle " << o;
-    else if (o <= -100)
-      os << "root body " << (-100 - o);
-    else
-      os << (o == -1 - kFloor ? "the floor" : o == -1 - kLeftWall ? "the left wall" : "the right wall");
-    os << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
+       << root_stats_.worst_body << " overlaps " << root_stats_.worst_other.describe() << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
        << scene_.diagnostics.max_overlap << " (the root pushes harder than K_n can hold: lower "
        << "root.kb or the growth rate, or raise contact.kn)";
     throw SimulationError(os.str());

@@ -275,7 +275,7 @@ void putState(Writer& w, const Simulation::State& s) {
     w.pod(t.wall_contacts);
     w.pod(t.min_gap);
     w.pod<std::int32_t>(t.worst_body);
-    w.pod<std::int32_t>(t.worst_other);
+    w.pod<std::int32_t>(t.worst_other.code());
     const CapForce& c = s.cap;
     w.pod(c.step);
     w.pod(c.time);
@@ -362,7 +362,7 @@ Simulation::State getState(Reader& r) {
     t.wall_contacts = r.pod<std::int64_t>("root force statistics");
     t.min_gap = r.pod<double>("root force statistics");
     t.worst_body = r.pod<std::int32_t>("root force statistics");
-    t.worst_other = r.pod<std::int32_t>("root force statistics");
+    t.worst_other = BodyId::fromCode(r.pod<std::int32_t>("root force statistics"));
     CapForce& c = s.cap;
     c.step = r.pod<std::int64_t>("cap force");
     c.time = r.pod<double>("cap force");

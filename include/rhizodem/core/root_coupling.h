@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rhizodem/core/body_id.h"
 #include "rhizodem/core/contact_law.h"
 #include "rhizodem/core/contact_record.h"
 #include "rhizodem/core/effects.h"
@@ -27,7 +28,8 @@ struct RootForceStats {
   std::int64_t self_contacts = 0;
   std::int64_t wall_contacts = 0;
   double min_gap = 0;                  // most negative gap seen [m]
-  int worst_body = -1, worst_other = -1;  // other: particle index, −1 − wall, or −100 − body
+  int worst_body = -1;  // the root body of the most negative gap
+  BodyId worst_other;   // what it overlaps: a particle, a wall or another root body
 };
 
 class RootCoupling {
