@@ -16,8 +16,7 @@ namespace {
 // not, sticking or slipping): with tens of thousands of contacts the branch
 // predictor cannot learn those outcomes (docs/PERFORMANCE.md: ~2x at N = 24000).
 template <bool Damp, bool Fric, bool Coh>
-void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients& c,
-                       ForceStats& s) {
+void scalarPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, ForceStats& s) {
   double* __restrict f = p.f.data();
   double* __restrict tq = p.torque.data();
   const double* __restrict x = p.x.data();
@@ -92,7 +91,140 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
     s.worst_i = pi[worst];
     s.worst_j = pj[worst];
   }
+  s.min_gap = min_gap;
+}
 
+// The same law for damping with friction (every bench and root scene), in
+// blocks of the flat list and two passes per block. The first evaluates every
+// entry, touching or not, with selects instead of branches, so that the
+// compiler vectorizes it (the square root and division of 4 entries at once);
+// its results go to a small buffer. The second adds them to the bodies in
+// entry order, as the scalar loop does, so the sums are the same: an entry
+// that does not touch adds −0.0, which changes no value. The products are
+// fused exactly where the compiler fuses them in scalarPairs (std::fma below):
+// a vectorized loop would otherwise fuse other ones and change the last bits.
+constexpr std::size_t kBlock = 256;
+
+struct PairBlock {
+  double fx[kBlock], fy[kBlock], ft[kBlock], gap[kBlock];
+};
+
+template <bool Coh>
+void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficients& c,
+                   std::size_t k0, std::size_t len, PairBlock& out, std::int64_t& contacts,
+                   std::int64_t& sliding) {
+  const double* __restrict x = p.x.data();
+  const double* __restrict v = p.v.data();
+  const double* __restrict w = p.omega.data();
+  const double* __restrict r = p.radius.data();
+  const int* __restrict pi = nl.pair_i.data() + k0;
+  const int* __restrict pj = nl.nb.data() + k0;
+  const double* __restrict sm = nl.sqrt_meff.data() + k0;
+  double* __restrict hist = nl.hist.data() + k0;
+  double* __restrict ofx = out.fx;
+  double* __restrict ofy = out.fy;
+  double* __restrict oft = out.ft;
+  double* __restrict ogap = out.gap;
+  const double reach_extra = Coh ? c.debond : 0.0;
+  std::int64_t touching = 0, slipping = 0;
+  // The springs written here are not the positions read (restrict is lost
+  // when this function is inlined).
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < len; ++k) {
+    const int i = pi[k], j = pj[k];
+    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+    const double sum_r = r[i] + r[j];
+    const double reach = sum_r + reach_extra;
+    const double d2 = std::fma(dx, dx, dy * dy);
+    const bool touch = d2 < reach * reach;
+    const double d = std::sqrt(d2);
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
+    const double gap = d - sum_r;
+    const double overlap = std::max(-gap, 0.0);
+    const double dvx = v[2 * i] - v[2 * j], dvy = v[2 * i + 1] - v[2 * j + 1];
+    const double smk = sm[k];
+    const double vn = std::fma(dvx, nx, dvy * ny);
+    const double damp_n = overlap > 0.0 ? c.damp_n * smk : 0.0;
+    double fn = std::fma(-damp_n, std::min(vn, 0.0), c.kn * overlap);
+    const double spin = std::fma(r[i], w[i], r[j] * w[j]);
+    const double vt = std::fma(-dvx, ny, dvy * nx) - spin;
+    double h = std::fma(vt, c.dt, hist[k]);
+    const double trial = std::fma(-c.kt, h, -(c.damp_t * smk * vt));
+    const double lim = c.mu * fn;
+    const double ft = std::clamp(trial, -lim, lim);
+    const bool slide = std::fabs(trial) >= lim;
+    h = slide ? -ft * c.inv_kt : h;
+    hist[k] = touch ? h : 0.0;
+    slipping += touch & slide;
+    if constexpr (Coh) fn -= c.fc;
+    const double fx = std::fma(fn, nx, -(ft * ny)), fy = std::fma(fn, ny, ft * nx);
+    ofx[k] = touch ? fx : -0.0;
+    ofy[k] = touch ? fy : -0.0;
+    oft[k] = touch ? ft : 0.0;
+    ogap[k] = touch ? gap : HUGE_VAL;
+    touching += touch;
+  }
+  contacts += touching;
+  sliding += slipping;
+}
+
+template <bool Coh>
+void vectorPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, ForceStats& s) {
+  double* __restrict f = p.f.data();
+  double* __restrict tq = p.torque.data();
+  const double* __restrict r = p.radius.data();
+  const int* __restrict pi = nl.pair_i.data();
+  const int* __restrict pj = nl.nb.data();
+  const std::size_t m = nl.nb.size();
+  double min_gap = s.min_gap;
+  std::size_t worst = m;
+  std::int64_t contacts = 0, sliding = 0;
+  PairBlock b;
+  for (std::size_t k0 = 0; k0 < m; k0 += kBlock) {
+    const std::size_t len = std::min(kBlock, m - k0);
+    evaluatePairs<Coh>(p, nl, c, k0, len, b, contacts, sliding);
+    for (std::size_t e = 0; e < len; ++e) {
+      const std::size_t k = k0 + e;
+      const int i = pi[k], j = pj[k];
+      const double fx = b.fx[e], fy = b.fy[e];
+      f[2 * i] += fx;
+      f[2 * i + 1] += fy;
+      f[2 * j] -= fx;
+      f[2 * j + 1] -= fy;
+      tq[i] = std::fma(-r[i], b.ft[e], tq[i]);
+      tq[j] = std::fma(-r[j], b.ft[e], tq[j]);
+      if (b.gap[e] < min_gap) {  // rare: a new largest overlap
+        min_gap = b.gap[e];
+        worst = k;
+      }
+    }
+  }
+  s.pair_contacts += contacts;
+  s.sliding += sliding;
+  s.friction_evals += contacts;
+  if constexpr (Coh) s.cohesion_evals += contacts;
+  if (worst < m) {
+    s.worst_i = pi[worst];
+    s.worst_j = pj[worst];
+  }
+  s.min_gap = min_gap;
+}
+
+template <bool Damp, bool Fric, bool Coh>
+void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients& c,
+                       ForceStats& s) {
+  if constexpr (Damp && Fric)
+    vectorPairs<Coh>(p, nl, c, s);
+  else
+    scalarPairs<Damp, Fric, Coh>(p, nl, c, s);
+  double* __restrict f = p.f.data();
+  double* __restrict tq = p.torque.data();
+  const double* __restrict x = p.x.data();
+  const double* __restrict v = p.v.data();
+  const double* __restrict w = p.omega.data();
+  const double* __restrict r = p.radius.data();
+  double min_gap = s.min_gap;
   const double* __restrict im = p.inv_mass.data();
   // Walls: infinite mass, frictional, cohesionless.
   for (const WallCandidate& wc : nl.walls) {
