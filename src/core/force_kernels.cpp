@@ -10,8 +10,9 @@
 namespace rhizodem {
 namespace {
 
-// Particle pairs: one flat loop over the neighbor list (no row ends to
-// mispredict), skipping pairs that do not touch, and branch-free in what
+// Particle pairs for the effect sets without both damping and friction (the
+// law of docs/MODEL.md §3): one flat loop over the neighbor list (no row ends
+// to mispredict), skipping pairs that do not touch, and branch-free in what
 // flips at random from step to step in a packing at rest (approaching or
 // not, sticking or slipping): with tens of thousands of contacts the branch
 // predictor cannot learn those outcomes (docs/PERFORMANCE.md: ~2x at N = 24000).
@@ -94,9 +95,9 @@ void scalarPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
   s.min_gap = min_gap;
 }
 
-// The same law for damping with friction (every bench and root scene), in
-// blocks of the flat list and two passes per block. The first evaluates every
-// entry, touching or not, with selects instead of branches, so that the
+// The same law (docs/MODEL.md §3.1-3.5, §3.7) for damping with friction
+// (every bench and root scene), in blocks of the flat list and two passes per
+// block. The first evaluates every entry, touching or not, with selects instead of branches, so that the
 // compiler vectorizes it (the square root and division of 4 entries at once);
 // its results go to a small buffer. The second adds them to the bodies in
 // entry order, as the scalar loop does, so the sums are the same: an entry
