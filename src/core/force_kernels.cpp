@@ -1,5 +1,8 @@
 // Contact force kernels, one instantiation per combination of the optional
 // contact effects (damping, friction, cohesion).
+// Every kernel reads the committed spring histories (NeighborList::hist,
+// wall_hist) and writes the advanced ones to the trial buffers (hist_trial,
+// wall_hist_trial); the step commits them (NeighborList::commitHistories).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -27,7 +30,8 @@ void scalarPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
   const int* __restrict pi = nl.pair_i.data();
   const int* __restrict pj = nl.nb.data();
   const double* __restrict sm = nl.sqrt_meff.data();
-  double* __restrict hist = nl.hist.data();
+  const double* __restrict hist = nl.hist.data();
+  double* __restrict trial_hist = nl.hist_trial.data();
   const double reach_extra = Coh ? c.debond : 0.0;
   const std::size_t m = nl.nb.size();
   double min_gap = s.min_gap;
@@ -41,7 +45,7 @@ void scalarPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
     const double reach = sum_r + reach_extra;
     const double d2 = dx * dx + dy * dy;
     if (!(d2 < reach * reach)) {
-      if constexpr (Fric) hist[k] = 0.0;
+      if constexpr (Fric) trial_hist[k] = 0.0;
       continue;
     }
     const double d = std::sqrt(d2);
@@ -69,7 +73,7 @@ void scalarPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
       ft = std::clamp(trial, -lim, lim);
       const bool slide = std::fabs(trial) >= lim;
       h = slide ? -ft * c.inv_kt : h;
-      hist[k] = h;
+      trial_hist[k] = h;
       sliding += slide;
     }
     if constexpr (Coh) fn -= c.fc;
@@ -121,7 +125,8 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
   const int* __restrict pi = nl.pair_i.data() + k0;
   const int* __restrict pj = nl.nb.data() + k0;
   const double* __restrict sm = nl.sqrt_meff.data() + k0;
-  double* __restrict hist = nl.hist.data() + k0;
+  const double* __restrict hist = nl.hist.data() + k0;
+  double* __restrict trial_hist = nl.hist_trial.data() + k0;
   double* __restrict ofx = out.fx;
   double* __restrict ofy = out.fy;
   double* __restrict oft = out.ft;
@@ -156,7 +161,7 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
     const double ft = std::clamp(trial, -lim, lim);
     const bool slide = std::fabs(trial) >= lim;
     h = slide ? -ft * c.inv_kt : h;
-    hist[k] = touch ? h : 0.0;
+    trial_hist[k] = touch ? h : 0.0;
     slipping += touch & slide;
     if constexpr (Coh) fn -= c.fc;
     const double fx = std::fma(fn, nx, -(ft * ny)), fy = std::fma(fn, ny, ft * nx);
@@ -236,9 +241,9 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
       case kLeftWall: nx = 1; ny = 0; gap = x[2 * i] - r[i]; break;
       default: nx = -1; ny = 0; gap = c.box_width - x[2 * i] - r[i]; break;
     }
-    double& h = nl.wall_hist[3 * i + wc.wall];
+    const std::size_t e = 3 * static_cast<std::size_t>(i) + wc.wall;
     if (gap >= 0.0) {
-      h = 0.0;
+      nl.wall_hist_trial[e] = 0.0;
       continue;
     }
     if (gap < min_gap) {
@@ -246,9 +251,10 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
       s.worst_i = i;
       s.worst_j = -1 - wc.wall;
     }
-    double fn, ft;
+    double fn, ft, h = nl.wall_hist[e];
     detail::contactForce<Damp, Fric, false>(gap, nx, ny, v[2 * i], v[2 * i + 1], r[i], 0.0, w[i], 0.0,
                                     im[i], c.mu_wall, 0.0, c, h, fn, ft, s);
+    nl.wall_hist_trial[e] = h;
     f[2 * i] += fn * nx - ft * ny;
     f[2 * i + 1] += fn * ny + ft * nx;
     if constexpr (Fric) tq[i] -= r[i] * ft;

@@ -23,7 +23,13 @@ void NeighborList::reset() {
   hist.clear();
   walls.clear();
   wall_hist.clear();
+  resetTrialHistories();
   x_ref_.resize(2, 0);
+}
+
+void NeighborList::resetTrialHistories() {
+  hist_trial = hist;
+  wall_hist_trial = wall_hist;
 }
 
 bool NeighborList::needsRebuild(const Particles& p, std::int64_t step) const {
@@ -150,6 +156,7 @@ void NeighborList::build(const Particles& p) {
     if (box_width_ - p.x(0, i) < reach) walls.push_back({i, kRightWall});
   }
 
+  resetTrialHistories();
   x_ref_ = p.x;
   ++builds;
 }
@@ -184,6 +191,7 @@ bool NeighborList::restoreHistories(const std::vector<PairHistory>& pairs,
     all = all && found;
   }
   for (const PairHistory& h : walls) wall_hist[3 * h.i + h.j] = h.h;
+  resetTrialHistories();
   return all;
 }
 
@@ -224,6 +232,7 @@ void NeighborList::setState(State s, std::size_t n, const std::string& what) {
   builds = s.builds;
   dangerous_builds = s.dangerous_builds;
   x_ref_ = std::move(s.x_ref);
+  resetTrialHistories();
 }
 
 std::vector<std::pair<int, int>> NeighborList::bruteForcePairs(const Particles& p, double reach) {

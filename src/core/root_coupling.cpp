@@ -50,6 +50,7 @@ void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, do
   part_.clear();
   listed_.clear();
   hist_.clear();
+  hist_trial_.clear();
   ref_a_.clear();
   ref_b_.clear();
 }
@@ -108,6 +109,7 @@ void RootCoupling::build(const Root& root, const Particles& p) {
       hist_.push_back(h);
     }
   }
+  hist_trial_ = hist_;
 }
 
 void RootCoupling::setState(State s, std::size_t bodies, std::size_t particles,
@@ -130,6 +132,7 @@ void RootCoupling::setState(State s, std::size_t bodies, std::size_t particles,
   part_ = std::move(s.part);
   listed_ = std::move(s.listed);
   hist_ = std::move(s.hist);
+  hist_trial_ = hist_;
   ref_a_ = std::move(s.ref_a);
   ref_b_ = std::move(s.ref_b);
 }
@@ -255,7 +258,7 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
     const double dist = d.norm();
     const double gap = dist - rp - rr;
     if (gap >= 0.0) {
-      if constexpr (Fric) hist_[k] = 0.0;
+      if constexpr (Fric) hist_trial_[k] = 0.0;
       continue;
     }
     if (gap < s.min_gap) {
@@ -267,11 +270,11 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
     const Eigen::Vector2d c = q + rr * n;  // contact point on the root surface
     const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t);
     const double mu = b == cap ? mu_cap_ : mu_mature_;
-    double fn, ft, dummy = 0.0;
-    double& h = Fric ? hist_[k] : dummy;
+    double fn, ft, h = Fric ? hist_[k] : 0.0;
     detail::contactForce<Damp, Fric, false>(gap, n.x(), n.y(), dv.x(), dv.y(), rp, 0.0,
                                             p.omega[i], 0.0, p.inv_mass[i] + body.inv_mass, mu,
                                             0.0, coef_, h, fn, ft, law_stats);
+    if constexpr (Fric) hist_trial_[k] = h;
     const Eigen::Vector2d f = fn * n + ft * perp(n);  // on the particle
     f_out.col(i) += f;
     if constexpr (Fric) torque[i] -= rp * ft;

@@ -117,18 +117,19 @@ double Simulation::relaxationTime() const {
 
 void Simulation::computeForces() {
   updateNeighbors();
-  // A force pass advances the tangential springs by δ̇_t·δt; outside a step it
-  // must not, so the springs are put back as they were.
-  const std::vector<double> hist = nl_.hist, wall_hist = nl_.wall_hist;
-  const std::vector<double> root_hist = root_ ? coupling_.histories() : std::vector<double>();
+  // A force pass advances the tangential springs by δ̇_t·δt in the trial
+  // histories only; outside a step nothing commits them, so only the steps
+  // change the springs.
   recording_ = record_every_ > 0;
   if (recording_) recorded_ = RecordedContacts();
   forceStage();
   if (recording_) recorded_.step = step_;
   recording_ = false;
-  nl_.hist = hist;
-  nl_.wall_hist = wall_hist;
-  if (root_) coupling_.histories() = root_hist;
+}
+
+void Simulation::commitHistories() {
+  nl_.commitHistories();
+  if (root_) coupling_.commitHistories();
 }
 
 void Simulation::forceStage() {
@@ -308,6 +309,7 @@ void Simulation::settleStage() {
 
   t0 = Clock::now();
   forceStage();
+  commitHistories();  // the step's forces are final
   times_.forces += since(t0);
 
   t0 = Clock::now();

@@ -86,6 +86,7 @@ void Simulation::moveRespa() {
     new_element_ = root_->elongate(h) || new_element_;
     if (s + 1 == n) break;  // the last fast forces come after the slow ones
     rootFastForces();
+    coupling_.commitHistories();  // the next sub-step's springs start from these
     kickFast(0.5 * h);
   }
   times_.root += since(t0);
@@ -123,6 +124,7 @@ void Simulation::settleRespa() {
   }
   rootFastForces();
   updateCapForce();
+  commitHistories();  // the step's forces are final
   times_.forces += since(t0);
 
   t0 = Clock::now();

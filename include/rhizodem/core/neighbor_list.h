@@ -4,7 +4,9 @@
 // sum order depends only on which pairs touch, not on when the list was built:
 // that is what makes save → load → continue bitwise exact.
 // The tangential spring history of each pair lives beside its entry and is
-// carried over on rebuild.
+// carried over on rebuild. A force pass reads the committed histories and
+// writes the advanced ones into trial buffers; a step commits them once its
+// forces are final, so a pass outside a step changes no spring.
 #pragma once
 
 #include <cstdint>
@@ -49,6 +51,15 @@ class NeighborList {
   bool restoreHistories(const std::vector<PairHistory>& pairs,
                         const std::vector<PairHistory>& walls);
 
+  // Makes the last force pass's trial histories the committed ones (a swap).
+  // The trial buffers equal the committed ones after build, restoreHistories
+  // and setState, and a pass writes every entry that can change: a commit
+  // without a pass in between changes nothing.
+  void commitHistories() {
+    hist.swap(hist_trial);
+    wall_hist.swap(wall_hist_trial);
+  }
+
   // Changes the skin; the next build carries the histories over.
   void setSkin(double skin) { skin_ = skin; }
 
@@ -57,7 +68,8 @@ class NeighborList {
 
   // Everything a step reads or carries over (a checkpoint): the list, its
   // histories, the build counters and the reference positions of the
-  // rebuild test. The cell grid is scratch of build() and is not in it.
+  // rebuild test. The cell grid is scratch of build() and is not in it, nor
+  // are the trial histories: a state is taken between steps.
   struct State {
     std::vector<int> row_start, nb, pair_i;
     std::vector<double> sqrt_meff, hist;
@@ -76,8 +88,10 @@ class NeighborList {
   std::vector<int> pair_i;      // i of each entry (the flat form of row_start)
   std::vector<double> sqrt_meff;  // √(m_i m_j / (m_i + m_j)) of each entry (0 if both fixed)
   std::vector<double> hist;     // tangential spring elongation per entry [m]
+  std::vector<double> hist_trial;  // the same as the force pass advanced it
   std::vector<WallCandidate> walls;  // (particle, wall) pairs within reach
   std::vector<double> wall_hist;     // 3 per particle [m]
+  std::vector<double> wall_hist_trial;
 
   std::int64_t builds = 0;
   std::int64_t dangerous_builds = 0;  // a new pair was already touching
@@ -90,6 +104,8 @@ class NeighborList {
  private:
   double skin_ = 0.0;
   double reach_extra_ = 0.0;
+  void resetTrialHistories();
+
   double box_width_ = 0.0;
   Eigen::Matrix2Xd x_ref_;
   std::vector<int> cell_start_, cell_items_, cell_of_;

@@ -59,7 +59,11 @@ class RootCoupling {
   void report(const Root& root, const Particles& p, bool pass,
               std::vector<ContactRecord>& out) const;
 
-  std::vector<double>& histories() { return hist_; }
+  // forces() reads the committed friction histories and writes the advanced
+  // ones to a trial buffer; this makes them the committed ones (a swap). The
+  // trial buffer equals the committed one after build and setState, so a
+  // commit without a pass in between changes nothing.
+  void commitHistories() { hist_.swap(hist_trial_); }
   // The particles on the pair list (sorted, each once): all that can touch
   // the root before the list is rebuilt.
   const std::vector<int>& particles() const { return listed_; }
@@ -68,8 +72,8 @@ class RootCoupling {
   void setStep(double dt) { coef_.dt = dt; }
 
   // The pair list with its friction histories, the listed particles and the
-  // root points at the last build (a checkpoint); the coefficients and
-  // kernels come from configure().
+  // root points at the last build (a checkpoint; the committed histories
+  // only); the coefficients and kernels come from configure().
   struct State {
     std::vector<int> body, part, listed;
     std::vector<double> hist;
@@ -101,7 +105,7 @@ class RootCoupling {
   bool self_contact_ = false;
   bool damping_ = false, friction_ = false;  // the effects, for report()
   std::vector<int> body_, part_, listed_;
-  std::vector<double> hist_;
+  std::vector<double> hist_, hist_trial_;
   std::vector<Eigen::Vector2d> ref_a_, ref_b_;
 };
 

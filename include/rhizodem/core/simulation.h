@@ -230,6 +230,9 @@ class Simulation {
   void driftListed(double h);
   bool updateNeighbors();
   void forceStage();
+  // Makes the last force pass's trial spring histories (soil and root) the
+  // committed ones: a step does, computeForces() does not.
+  void commitHistories();
   void soilForces();
   void rootMotionStage();
   void updateCapForce();
