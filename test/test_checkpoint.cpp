@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -211,6 +212,36 @@ TEST(Checkpoint, RestartGivesTheSameBitsWithTheRootOnTheSoilsStep) { restoreExac
 TEST(Checkpoint, RestartKeepsTheEnergyBudget) {
   restoreExactly({1, 1});
   restoreExactly({0, 1});
+}
+
+// A force pass outside a step (computeForces) writes only the trial springs:
+// the committed ones, which a checkpoint holds, are those of the last step.
+void passOutsideAStepKeepsTheSprings(int respa) {
+  SCOPED_TRACE(::testing::Message() << "root_respa " << respa);
+  Options opt;
+  opt.respa = respa;
+  Simulation a = planted(opt);
+  const auto nonZero = [](const std::vector<double>& h) {
+    return std::count_if(h.begin(), h.end(), [](double v) { return v != 0.0; });
+  };
+  // Until a disk holds a spring on a mature element (the cap is frictionless).
+  while (a.stepCount() < 1500 || nonZero(a.rootCoupling().state().hist) == 0) {
+    ASSERT_LT(a.stepCount(), 100000) << "no disk loads a mature element's spring";
+    stepWithRules(a);
+  }
+  const NeighborList::State soil = a.neighbors().state();
+  const RootCoupling::State root = a.rootCoupling().state();
+  ASSERT_GT(nonZero(soil.hist), 0);
+  a.computeForces();
+  a.computeForces();
+  EXPECT_EQ(a.neighbors().hist, soil.hist);
+  EXPECT_EQ(a.neighbors().wall_hist, soil.wall_hist);
+  EXPECT_EQ(a.rootCoupling().state().hist, root.hist);
+}
+
+TEST(Checkpoint, AForcePassOutsideAStepKeepsTheSprings) {
+  passOutsideAStepKeepsTheSprings(1);
+  passOutsideAStepKeepsTheSprings(0);
 }
 
 // A growth run stopped by its driver between two steps, checkpointed, and

@@ -96,6 +96,26 @@ TEST(NeighborList, HistoriesSurviveARebuild) {
   EXPECT_EQ(nl.dangerous_builds, 0);
 }
 
+// The trial histories follow a rebuild's remap: a commit with no force pass
+// after the rebuild keeps every committed spring.
+TEST(NeighborList, TrialHistoriesFollowARebuild) {
+  Particles p = randomDisks(200, 1e-3, 2e-3, 0.04, 0.04, 11);
+  NeighborList nl;
+  nl.configure(4e-4, 0.0, 0.04);
+  nl.build(p);
+  std::vector<PairHistory> pairs, walls;
+  for (const auto& [i, j] : listed(nl)) pairs.push_back({i, j, 1e-9 * (i + 1) + 1e-12 * j});
+  for (int i = 0; i < 200; i += 7) walls.push_back({i, i % 3, -1e-9 * (i + 1)});
+  ASSERT_TRUE(nl.restoreHistories(pairs, walls));
+  p.x(0, 17) += 0.3e-3;
+  nl.build(p);
+  const auto hist = nl.hist, wall_hist = nl.wall_hist;
+  nl.commitHistories();
+  EXPECT_EQ(nl.hist, hist);
+  EXPECT_EQ(nl.wall_hist, wall_hist);
+  EXPECT_GT(nl.pairHistories().size(), pairs.size() / 2) << "the rebuild kept the springs";
+}
+
 TEST(NeighborList, WallCandidatesAreTheDisksNearFloorAndWalls) {
   Particles p;
   p.resize(4);
