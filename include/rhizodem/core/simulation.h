@@ -121,7 +121,8 @@ class Simulation {
   // Removes particle i (last one takes its index); forces are recomputed.
   void removeParticle(std::size_t i);
   // Recomputes forces from the current state (after set-up); leaves the
-  // contact springs (friction histories) unchanged.
+  // contact springs (friction histories) unchanged: the pass writes its
+  // springs to the trial buffers, and only a step commits them.
   void computeForces();
 
   // Contact records (contact_report.h): the force pass of every step that is
