@@ -21,6 +21,29 @@ Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::
   return v;
 }
 
+// Two non-adjacent root bodies: closest points pi, pj of their axes, the unit
+// normal from j to i and the gap of the two capsules of radius rr. False when
+// they do not overlap (or their axes meet, where the normal is undefined).
+struct SelfOverlap {
+  Eigen::Vector2d pi, pj, n;
+  double gap;
+};
+
+bool selfOverlap(const RootBody& bi, const RootBody& bj, double rr, SelfOverlap& o) {
+  const double reach = 2 * rr + 0.5 * (bi.length + bj.length);
+  if ((bi.c - bj.c).squaredNorm() >= reach * reach) return false;
+  double si, tj;
+  const Eigen::Vector2d ai = bi.start(), ei = bi.end(), aj = bj.start(), ej = bj.end();
+  closestSegmentSegment(ai, ei, aj, ej, si, tj);
+  o.pi = ai + si * (ei - ai);
+  o.pj = aj + tj * (ej - aj);
+  const double dist = (o.pi - o.pj).norm();
+  o.gap = dist - 2 * rr;
+  if (o.gap >= 0.0 || dist == 0.0) return false;
+  o.n = (o.pi - o.pj) / dist;
+  return true;
+}
+
 }  // namespace
 
 void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, double gap_shrink,
@@ -219,16 +242,10 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
     for (std::size_t j = i + 2; j < root.bodies.size(); ++j) {
       const RootBody& bi = root.bodies[i];
       const RootBody& bj = root.bodies[j];
-      const double reach = 2 * rr + 0.5 * (bi.length + bj.length);
-      if ((bi.c - bj.c).squaredNorm() >= reach * reach) continue;
-      double si, tj;
-      const Eigen::Vector2d ai = bi.start(), ei = bi.end(), aj = bj.start(), ej = bj.end();
-      closestSegmentSegment(ai, ei, aj, ej, si, tj);
-      const Eigen::Vector2d pi = ai + si * (ei - ai), pj = aj + tj * (ej - aj);
-      const double dist = (pi - pj).norm();
-      const double gap = dist - 2 * rr;
-      if (gap >= 0.0 || dist == 0.0) continue;
-      const Eigen::Vector2d n = (pi - pj) / dist;
+      SelfOverlap o;
+      if (!selfOverlap(bi, bj, rr, o)) continue;
+      const Eigen::Vector2d &pi = o.pi, &pj = o.pj, &n = o.n;
+      const double gap = o.gap;
       const Eigen::Vector2d dv = bi.pointVelocity(pi - rr * n) - bj.pointVelocity(pj + rr * n);
       const double sqrt_meff = damping_ ? 1.0 / std::sqrt(bi.inv_mass + bj.inv_mass) : 0.0;
       const detail::ContactParts f =
@@ -340,21 +357,12 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
   // Non-adjacent bodies (the seed included), frictionless.
   for (std::size_t i = 0; i < root.bodies.size(); ++i)
     for (std::size_t j = i + 2; j < root.bodies.size(); ++j) {
-      const RootBody& bi = root.bodies[i];
       const RootBody& bj = root.bodies[j];
-      const double reach = 2 * rr + 0.5 * (bi.length + bj.length);
-      if ((bi.c - bj.c).squaredNorm() >= reach * reach) continue;
-      double si, tj;
-      const Eigen::Vector2d ai = bi.start(), ei = bi.end(), aj = bj.start(), ej = bj.end();
-      closestSegmentSegment(ai, ei, aj, ej, si, tj);
-      const Eigen::Vector2d pi = ai + si * (ei - ai), pj = aj + tj * (ej - aj);
-      const double dist = (pi - pj).norm();
-      const double gap = dist - 2 * rr;
-      if (gap >= 0.0 || dist == 0.0) continue;
-      const Eigen::Vector2d n = (pi - pj) / dist;  // from j to i
-      const Eigen::Vector2d cj = pj + rr * n;
+      SelfOverlap o;
+      if (!selfOverlap(root.bodies[i], bj, rr, o)) continue;
+      const Eigen::Vector2d cj = o.pj + rr * o.n;
       const Eigen::Vector2d f =
-          push(i, pi, n, gap, bj.inv_mass, bj.pointVelocity(cj), BodyId::rootBody(static_cast<int>(j)));
+          push(i, o.pi, o.n, o.gap, bj.inv_mass, bj.pointVelocity(cj), BodyId::rootBody(static_cast<int>(j)));
       root.bodies[j].f_slow -= f;
       root.bodies[j].t_slow -= cross(cj - bj.c, f);
       ++s.self_contacts;
