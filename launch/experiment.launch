@@ -17,6 +17,8 @@
   <arg name="bag" default="$(env HOME)/rhizodem_run.bag" doc="bag to write (must end in .bag)"/>
   <arg name="overwrite" default="false" doc="replace an existing bag"/>
   <arg name="record" default="true" doc="run the recorder (soil_sim waits for it)"/>
+  <arg name="wait_for_recorder" default="$(arg record)"
+       doc="soil_sim waits until a recorder subscribes to all its topics (set true with record:=false when a recorder is started apart from this launch)"/>
   <arg name="rviz" default="false" doc="show the run live in rviz (markers node + rviz)"/>
   <arg name="nodelets" default="true" doc="one process (true) or three (false)"/>
   <arg name="particles_interval" default="20000" doc="steps between particle states"/>
@@ -51,7 +53,7 @@
     <param name="root_state_interval" value="$(arg root_state_interval)"/>
     <param name="clock_interval" value="$(arg clock_interval)"/>
     <param name="progress_period" value="$(arg progress_period)"/>
-    <param name="wait_for_recorder" value="$(arg record)"/>
+    <param name="wait_for_recorder" value="$(arg wait_for_recorder)"/>
   </node>
 
   <node name="root_growth" output="screen" clear_params="true"

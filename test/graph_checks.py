@@ -177,7 +177,8 @@ class GraphChecks(unittest.TestCase):
         rec = subprocess.Popen([exe("recorder"), "_bag:=" + bag], env=env,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         graph = subprocess.Popen(
-            ["roslaunch", PKG, "experiment.launch", "record:=false", "nodelets:=false",
+            ["roslaunch", PKG, "experiment.launch", "record:=false", "wait_for_recorder:=true",
+             "nodelets:=false",
              "required:=false", "particles_interval:=2000", "contacts_interval:=2000",
              "sample:=" + self.sample, "scene:=" + self.scene],
             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
