@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """docs/STUDY.md: the study's experiments, from the analysis of their real sweeps.
 
-usage: study_doc.py [--doc FILE] [--full-spec SPEC [--full-dir DIR]] NAME=DIR [NAME=DIR ...]
+usage: study_doc.py [--doc FILE] [--keep-others] [--full-spec SPEC [--full-dir DIR]] NAME=DIR [NAME=DIR ...]
 
 For every NAME=DIR (a sweep output directory; NAME one of pdf, kb, soil) this runs
 `scripts/analyze.py DIR --report docs/study/NAME.md --figures docs/figures/study/NAME`,
@@ -10,6 +10,10 @@ done and failed, depths, seeds, K_b values, samples, code versions, core-hours m
 here) and its main numbers, all read from DIR/results.json and the run directories. With
 --full-spec, the cluster-size sweep's `--dry-run` estimate is quoted too. Nothing here
 is typed in by hand: rerun this script after the sweeps to refresh the page.
+
+--keep-others refreshes only the named experiments: the sections of the other experiments
+(and the determinism section, which compares sweeps) are kept from the existing FILE as
+they are, each marked with the command, date and machine that made it.
 """
 import argparse
 import datetime
@@ -201,10 +205,43 @@ def full_estimate(spec, out_dir):
     return lines
 
 
+def old_sections(doc):
+    """(provenance, {title: lines}) of an existing page: its 'Made by' sentence (up to 'from
+    the real sweeps') and the lines of each '## ' section."""
+    try:
+        with open(doc) as f:
+            lines = f.read().splitlines()
+    except OSError:
+        fail("--keep-others: no existing page %s to keep sections from" % doc)
+    made = next((l for l in lines if l.startswith("Made by ") or l.startswith("Kept from ")), "")
+    made = made.split(" from the real sweeps")[0]
+    sections, title = {}, None
+    for l in lines:
+        if l.startswith("## "):
+            title = l[3:]
+            sections[title] = []
+        elif title is not None:
+            sections[title].append(l)
+    return made, sections
+
+
+def kept_section(title, lines, made):
+    """An old section, marked with what made it (its own mark if it has one)."""
+    body = list(lines)
+    while body and not body[0].strip():
+        body.pop(0)
+    if not (body and body[0].startswith("Kept from the page ")):
+        body = ["Kept from the page %s (not refreshed with the sections above)." %
+                (made[:1].lower() + made[1:]), ""] + body
+    return ["## " + title, ""] + body
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("sweeps", nargs="+", metavar="NAME=DIR")
     ap.add_argument("--doc", default=os.path.join(REPO, "docs", "STUDY.md"))
+    ap.add_argument("--keep-others", action="store_true",
+                    help="keep the other experiments' sections of the existing page")
     ap.add_argument("--full-spec", metavar="SPEC")
     ap.add_argument("--full-dir", metavar="DIR", default="/tmp/study_doc_dry",
                     help="output directory of the cluster sweep's dry run (its samples, if prepared there, "
@@ -225,10 +262,18 @@ def main():
            "x = F/⟨F⟩ is fitted by k x^−α below the mean and k e^{β(1−x)} above it (continuity of slope "
            "at the mean predicts β² = (1−α)(2−α)); ⟨F⟩(K_b) by F0 + (H − F0)(1 − e^{−a′K_b}), H being "
            "the hardness a rigid penetrometer measures; the collapse by ⟨F⟩/H = 1 − (1 − F0/H) "
-           "e^{−a K_b/(H⟨d⟩)}." % (" ".join(a.sweeps), datetime.date.today().isoformat(), machine.cpu_model(),
+           "e^{−a K_b/(H⟨d⟩)}." % (" ".join((["--keep-others"] if a.keep_others else []) + a.sweeps), datetime.date.today().isoformat(), machine.cpu_model(),
                                     os.cpu_count()), ""]
+    made, old = old_sections(a.doc) if a.keep_others else ("", {})
+    named = {name for name, _ in parts}
     done = []
-    for name, d in parts:
+    dirs = dict(parts)
+    for name, title in TITLES.items():
+        if name not in named:
+            if a.keep_others and title in old:
+                out += kept_section(title, old[title], made)
+            continue
+        d = dirs[name]
         res, report, figs = analyze(name, d)
         done.append((name, res))
         facts = run_facts(d)
@@ -246,7 +291,10 @@ def main():
             out.append("![%s](%s)" % (os.path.basename(png), rel))
         out.append("")
     n, comparable, same = shared_runs(done)
-    if n:
+    det = "Determinism across sweeps and engines"
+    if a.keep_others and det in old and len(named) < len(TITLES):
+        out += kept_section(det, old[det], made)
+    elif n:
         out += ["## Determinism across sweeps and engines", "",
                 "%d runs were made by two of the sweeps above (the same sample and overrides, run by different "
                 "engines and builds); %d of them ran with the same time steps (δt and sub-steps), and %d of "

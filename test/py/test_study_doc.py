@@ -1,0 +1,69 @@
+"""scripts/study_doc.py --keep-others: the sections of the experiments not refreshed are
+kept from the existing page as they are, marked with what made them."""
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.environ.get("RHIZODEM_SOURCE_DIR", "../.."), "scripts"))
+import study_doc  # noqa: E402
+
+PAGE = """# The study
+
+Made by `scripts/study_doc.py pdf=runs/pdf kb=runs/kb` on 2026-12-15 (AMD EPYC, 2 cores) from the real sweeps below; every number.
+
+## Experiment 1: the cap-force signal and its pdf
+
+- sweep `pdf_kb_s`: 20 runs
+| a | b |
+
+## Experiment 2: ⟨F⟩(K_b) at s = 0.86 and the penetrometer's H
+
+Kept from the page made by `x` on 2026-12-01 (Intel, 2 cores) (not refreshed with the sections above).
+
+- sweep `kb_s086`: 35 runs
+"""
+
+
+class KeepOthers(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.doc = os.path.join(self.tmp.name, "STUDY.md")
+        with open(self.doc, "w") as f:
+            f.write(PAGE)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_sections_and_provenance_are_read(self):
+        made, sections = study_doc.old_sections(self.doc)
+        self.assertEqual(made, "Made by `scripts/study_doc.py pdf=runs/pdf kb=runs/kb` on 2026-12-15 "
+                               "(AMD EPYC, 2 cores)")
+        self.assertEqual(list(sections), [study_doc.TITLES["pdf"], study_doc.TITLES["kb"]])
+        self.assertIn("| a | b |", sections[study_doc.TITLES["pdf"]])
+
+    def test_a_kept_section_names_the_page_that_made_it(self):
+        made, sections = study_doc.old_sections(self.doc)
+        title = study_doc.TITLES["pdf"]
+        lines = study_doc.kept_section(title, sections[title], made)
+        self.assertEqual(lines[0], "## " + title)
+        self.assertEqual(lines[2], "Kept from the page made by `scripts/study_doc.py pdf=runs/pdf "
+                                   "kb=runs/kb` on 2026-12-15 (AMD EPYC, 2 cores) (not refreshed with "
+                                   "the sections above).")
+        self.assertEqual(lines[4:], sections[title][1:])
+
+    def test_an_already_kept_section_keeps_its_own_mark(self):
+        made, sections = study_doc.old_sections(self.doc)
+        title = study_doc.TITLES["kb"]
+        lines = study_doc.kept_section(title, sections[title], made)
+        self.assertEqual(sum(l.startswith("Kept from the page") for l in lines), 1)
+        self.assertIn("2026-12-01 (Intel, 2 cores)", lines[2])
+
+    def test_a_missing_page_is_a_clear_error(self):
+        with self.assertRaises(SystemExit) as e:
+            study_doc.old_sections(os.path.join(self.tmp.name, "none.md"))
+        self.assertIn("none.md", str(e.exception))
+
+
+if __name__ == "__main__":
+    unittest.main()
