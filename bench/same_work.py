@@ -8,9 +8,9 @@ For each case and size, the medians over the reps of each code are compared:
   |B_rhizodem - B_LAMMPS| <= max(BUILDS_ABS, BUILDS_REL * max(B_rhizodem, B_LAMMPS));
 - kinetic energy per particle at the end, against the case's energy scale E
   (static: <m> g <d>; sediment: 1/2 <m> (g S dt)^2, the free fall of the window):
-  |KE_rhizodem - KE_LAMMPS| <= KE_REL * E. When rhizodem's KE is not in its
-  output (bench-run does not print it), a static bed is checked from LAMMPS
-  alone, KE_LAMMPS <= KE_REL * E (it stayed at rest); a sediment run is not.
+  |KE_rhizodem - KE_LAMMPS| <= KE_REL * E. bench-run prints its KE; for
+  results made before it did (no rhizodem KE), a static bed is checked from
+  LAMMPS alone, KE_LAMMPS <= KE_REL * E (it stayed at rest); a sediment run is not.
 
 A value that is missing (a run that printed no diagnostics) fails its check.
 The tolerances are justified in bench/README.md ("Same work").
@@ -69,7 +69,7 @@ def check(checks):
                 out.append(_pair(q, case, n, ke_rz, ke_lm, KE_REL * scale, 0.0, rule))
             elif case == "static":
                 tol = KE_REL * scale
-                out.append(_result(q + " (LAMMPS alone: rhizodem does not print its KE)", case, n,
+                out.append(_result(q + " (LAMMPS alone: no KE in rhizodem's results)", case, n,
                                    None, ke_lm, tol, ke_lm is not None and ke_lm <= tol,
                                    "LAMMPS's KE <= " + rule))
     return out

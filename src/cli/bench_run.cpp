@@ -140,14 +140,19 @@ int benchRun(const Args& args) {
   const double cpu = threadCpuSeconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const StageTimes& st = sim->stageTimes();
-  const double n = static_cast<double>(sim->particles().size());
+  const Particles& p = sim->particles();
+  const double n = static_cast<double>(p.size());
+  // Translational only, as LAMMPS's `compute ke` of the bench deck (bench/same_work.py).
+  double ke = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ke += 0.5 * p.mass[i] * p.v.col(static_cast<Eigen::Index>(i)).squaredNorm();
   std::printf(
       "{\"n\": %.0f, \"steps\": %ld, \"dt\": %.6g, \"seconds\": %.6f, "
       "\"ns_per_particle_step\": %.3f, \"integrate_s\": %.6f, \"neighbors_s\": %.6f, "
       "\"forces_s\": %.6f, \"contacts\": %lld, \"neighbor_builds\": %lld, "
       "\"effects\": \"%s\", \"root_elements\": %d, \"root_contacts\": %lld, "
       "\"substeps\": %d, \"root_s\": %.6f, \"cpu_seconds\": %.6f, "
-      "\"cpu_ns_per_particle_step\": %.3f}\n",
+      "\"cpu_ns_per_particle_step\": %.3f, \"kinetic_energy\": %.9g}\n",
       n, steps, sim->dt(), wall, wall / (steps * n) * 1e9, st.integrate - before.integrate,
       st.neighbors - before.neighbors, st.forces - before.forces,
       static_cast<long long>(sim->lastForceStats().pair_contacts),
@@ -155,7 +160,7 @@ int benchRun(const Args& args) {
       sim->scene().effects.describe().c_str(), sim->hasRoot() ? sim->root().elements() : 0,
       static_cast<long long>(sim->hasRoot() ? sim->lastRootStats().particle_contacts : 0),
       sim->hasRoot() ? sim->rootSubsteps() : 0, st.root - before.root, cpu,
-      cpu / (steps * n) * 1e9);
+      cpu / (steps * n) * 1e9, ke);
   return 0;
 }
 
