@@ -20,12 +20,13 @@ import argparse
 import datetime
 import json
 import os
-import platform
 import statistics
 import subprocess
 import sys
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(REPO, "scripts"))
+from study.machine import cpu_model  # noqa: E402
 CLI = os.path.join(REPO, ".ws", "devel", "lib", "rhizodem", "rhizodem_cli")
 SAMPLE = os.path.join(REPO, "config", "samples", "reference.sample")
 GROW = os.path.join(REPO, "config", "grow_default.yaml")
@@ -38,17 +39,6 @@ VARIANTS = [
     ("+ root_self_contact", DEFAULT + ["root_self_contact"]),
     ("+ root_gravity", DEFAULT + ["root_gravity"]),
 ]
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def run(cli, effects, steps, depth):

@@ -1,6 +1,9 @@
 """The root run against an older build (`run_bench.py --root-vs COMMIT`).
 
-Makes (or reuses) a git worktree of COMMIT at bench/out/old_<sha>, builds its
+Makes (or reuses) a git worktree of COMMIT at CACHE/old_<sha>, outside the package's
+tree (CACHE: $RHIZODEM_BENCH_CACHE, else ~/.cache/rhizodem/bench: a second package.xml and
+launch files inside this one would make `roslaunch rhizodem ...` find every launch file
+twice and refuse), builds its
 rhizodem_cli with catkin_make in Release (the CMake arguments of
 `scripts/rhizodem build`, only the rhizodem_cli target), then times a short
 default root run with the old and the current build alternately, rep by rep:
@@ -30,6 +33,14 @@ def git(repo, *args):
     if r.returncode != 0:
         sys.exit(f"run_bench: git {' '.join(args)} failed: {r.stderr.strip()}")
     return r.stdout.strip()
+
+
+def cache_dir():
+    """Where the old commits' worktrees and builds live (outside the package's tree)."""
+    base = os.environ.get("RHIZODEM_BENCH_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "rhizodem", "bench")
+    os.makedirs(base, exist_ok=True)
+    return base
 
 
 def worktree(repo, commit, out, say):
@@ -104,7 +115,7 @@ def grow(cli, src, depth, run_dir, env, log_path):
 
 def compare(repo, commit, new_cli, tree_dir, out, reps, depth, env, old_env, say):
     """Alternating old/new root runs; the summary dict for results.json. The
-    worktree and its build live in tree_dir (bench/out, whatever --out is)."""
+    worktree and its build live in tree_dir (cache_dir(), whatever --out is)."""
     sha, path = worktree(repo, commit, tree_dir, say)
     logs = os.path.join(out, "logs")
     old_cli = build(path, old_env, say, os.path.join(logs, f"build_old_{sha[:7]}.log"))

@@ -780,7 +780,7 @@ def main():
 
     root = None
     if root_vs:
-        root = root_vs_old.compare(REPO, root_vs, cli, os.path.join(HERE, "out"), out,
+        root = root_vs_old.compare(REPO, root_vs, cli, root_vs_old.cache_dir(), out,
                                    a.root_reps, a.root_depth, child_env(rhizodem=True),
                                    child_env(), say)
         say(f"root-vs  median ns/particle-step (CPU): {root['short']} {root['old_ns']:.1f}, "
