@@ -140,25 +140,47 @@ def main(argv):
         estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))
         return 0
     plan_mod.write_plan(spec, plan, out_dir)
-    unprepared = prepare_samples(plan, out_dir, a.jobs)
-    to_run = [i for i in plan_mod.pending(plan, out_dir)
-            if plan["runs"][i]["sample"] not in unprepared]
+    waiting = {s["name"] for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])}
     n = len(plan["runs"])
+    pending = plan_mod.pending(plan, out_dir)
     print("[sweep] %s: %d runs, %d done already, %d to run (engine %s%s)" % (
-        spec.name, n, n - len(plan_mod.pending(plan, out_dir)), len(to_run), engine,
+        spec.name, n, n - len(pending), len(pending), engine,
         ", %d jobs" % a.jobs if engine != "slurm" else ""), flush=True)
-    for i in to_run:  # a failed run's old status would count in the progress line
+    for i in pending:  # a failed run's old status would count in the progress line
         stale = os.path.join(plan_mod.run_dir(out_dir, plan["runs"][i]), "status")
         if os.path.exists(stale):
             os.remove(stale)
-    if to_run:
-        if engine == "local":
-            engines.run_local(plan, out_dir, to_run, a.jobs)
-        elif engine == "parallel":
-            engines.run_parallel(plan, out_dir, to_run, a.jobs)
-        elif not engines.run_slurm(plan, out_dir, to_run, a.throttle, a.wait):
-            return 0
+    ready = [i for i in pending if plan["runs"][i]["sample"] not in waiting]
+    if waiting and ready and engine != "slurm" and a.jobs > 1:
+        # The runs of the samples at hand do not wait for the others' preparation: they
+        # share the jobs with it, and the prepared samples' runs follow.
+        prep_jobs = min(len(waiting), a.jobs // 2)
+        print("[sweep] %d runs start while %d sample(s) are prepared (%d of the %d jobs)" % (
+            len(ready), len(waiting), prep_jobs, a.jobs), flush=True)
+        with concurrent.futures.ThreadPoolExecutor(max_workers=1) as bg:
+            prepared = bg.submit(prepare_samples, plan, out_dir, prep_jobs)
+            run_engine(engine, plan, out_dir, ready, a.jobs - prep_jobs, a)
+            unprepared = prepared.result()
+        rest = [i for i in pending if plan["runs"][i]["sample"] in waiting - unprepared]
+    else:
+        unprepared = prepare_samples(plan, out_dir, a.jobs)
+        rest = [i for i in pending if plan["runs"][i]["sample"] not in unprepared]
+    if rest and not run_engine(engine, plan, out_dir, rest, a.jobs, a):
+        return 0
     return 1 if progress.report(plan, out_dir) else 0
+
+
+def run_engine(engine, plan, out_dir, indices, jobs, a):
+    """Run these runs through the engine; False when Slurm took them without --wait."""
+    if not indices:
+        return True
+    if engine == "local":
+        engines.run_local(plan, out_dir, indices, jobs)
+    elif engine == "parallel":
+        engines.run_parallel(plan, out_dir, indices, jobs)
+    else:
+        return engines.run_slurm(plan, out_dir, indices, a.throttle, a.wait)
+    return True
 
 
 if __name__ == "__main__":

@@ -115,6 +115,20 @@ class SweepRunTest(unittest.TestCase):
         self.assertNotIn("preparing sample", p.stdout)
         self.assertIn("2 runs, 1 done already, 1 to run", p.stdout)
 
+    def test_runs_of_a_sample_at_hand_do_not_wait_for_a_preparation(self):
+        spec = self.write_spec("mix", "samples:\n  given: %s\n  made: {prepare: config/small_sample.yaml}\n"
+                                      "axes: {root.seed_x: [0.4, 0.6]}\n" % self.sample)
+        out = os.path.join(self.tmp, "mix")
+        p = self.sweep(spec, out, "--engine", "local", "--jobs", "2")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("2 runs start while 1 sample(s) are prepared (1 of the 2 jobs)", p.stdout)
+        for r in ("given__x0.4", "given__x0.6", "made__x0.4", "made__x0.6"):
+            self.assertEqual(self.status(out, r), "done")
+        # The prepared sample is the one the preparation makes: its runs are those of a sweep
+        # that prepares it first.
+        with open(os.path.join(out, "runs", "made__x0.4", "run.yaml")) as f:
+            self.assertEqual(yaml.safe_load(f)["sample_file"], os.path.join(out, "samples", "made.sample"))
+
     def test_dry_run_lists_runs_and_estimates(self):
         spec = self.write_spec("dry", "samples: {small: %s}\naxes: {root.kb: [1, 3]}\n" % self.sample)
         out = os.path.join(self.tmp, "dry")
