@@ -31,6 +31,7 @@ find_package(yaml-cpp REQUIRED)
 # ---------------------------------------------------------------------------
 # The physics core: ROS-free, links Eigen only (checked below).
 add_library(rhizodem_core
+  src/core/cell_grid.cpp
   src/core/contact_report.cpp
   src/core/effects.cpp
   src/core/eigen_abi.cpp

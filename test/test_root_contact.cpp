@@ -7,6 +7,8 @@
 
 #include "rhizodem/core/growth.h"
 #include "rhizodem/core/geometry.h"
+#include "rhizodem/core/neighbor_list.h"
+#include "rhizodem/core/root_coupling.h"
 #include "root_fixture.h"
 
 namespace rhizodem {
@@ -134,6 +136,76 @@ TEST(Penetrometer, ResistsMoreThanASoftRootInTheSameSample) {
   EXPECT_NEAR(bar.root().meristem().alpha, -M_PI / 2, 0.0) << "and never turns";
   EXPECT_GT(hb.mean_f, 0.0);
   EXPECT_GT(hb.mean_f, sb.mean_f) << "hardness H = the bar's mean force exceeds the soft root's";
+}
+
+// The pair list looked up in the soil's cell grid is the scan of every
+// particle against every body (docs/MODEL.md §6.4), in (particle, body)
+// order, also after the particles moved since the grid was binned.
+TEST(RootPairList, EqualsTheScanOfEveryParticleAgainstEveryBody) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double w = 0.04, h = 0.03, skin = 4e-4, shrink = 0.3e-3;
+  Particles p;
+  p.resize(2000);
+  for (int i = 0; i < 2000; ++i) {
+    p.x(0, i) = w * u(rng);
+    p.x(1, i) = h * u(rng);
+    p.setDisk(static_cast<std::size_t>(i), 0.5e-3 + 1e-3 * u(rng), 2600);
+  }
+  NeighborList soil;
+  soil.configure(skin, 0.0, w);
+  soil.build(p);
+  for (int i = 0; i < 2000; ++i) {  // moves of up to half a skin, as between rebuilds
+    const double a = 2 * M_PI * u(rng), d = 0.5 * skin * u(rng);
+    p.x.col(i) += d * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  RootOptions o;
+  Root root(o, false, Eigen::Vector2d(0.5 * w, 0.9 * h), 1e6, 0.01);
+  RootBody proto = root.bodies[1];
+  Eigen::Vector2d tip = root.bodies[0].c;
+  for (int k = 0; k < 12; ++k) {  // a wavy root, partly above the disks' grid
+    RootBody b = proto;
+    b.alpha = -M_PI / 2 + 0.8 * std::sin(k);
+    b.length = k == 11 ? 0.4e-3 : o.element_length;
+    b.c = tip + 0.5 * b.length * b.axis();
+    tip = b.c + 0.5 * b.length * b.axis();
+    root.bodies.push_back(b);
+  }
+  root.bodies[2].c.y() += 0.2 * h;
+  ContactCoefficients coef;
+  coef.kn = 1e6;
+  coef.dt = 1e-6;
+  coef.box_width = w;
+  RootCoupling c;
+  c.configure(coef, EffectSet().with(Effect::Elastic).with(Effect::Root), shrink, 0.0, 0.4, skin,
+              Eigen::Vector2d(0.0, -9.81));
+  c.build(root, p, soil);
+  const RootCoupling::State got = c.state();
+
+  std::vector<int> part, body;
+  const double rr = root.radius();
+  Eigen::Vector2d lo = root.bodies[0].c, hi = lo;
+  for (const RootBody& b : root.bodies) {
+    lo = lo.cwiseMin(b.start()).cwiseMin(b.end());
+    hi = hi.cwiseMax(b.start()).cwiseMax(b.end());
+  }
+  lo.array() -= rr + p.maxRadius() + skin;
+  hi.array() += rr + p.maxRadius() + skin;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d x = p.x.col(i);
+    if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+    const double reach = p.radius[i] - shrink + rr + skin;
+    for (std::size_t b = 0; b < root.bodies.size(); ++b) {
+      const Eigen::Vector2d a = root.bodies[b].start(), e = root.bodies[b].end();
+      const Eigen::Vector2d q = a + closestOnSegment(a, e, x) * (e - a);
+      if ((x - q).squaredNorm() >= reach * reach) continue;
+      part.push_back(i);
+      body.push_back(static_cast<int>(b));
+    }
+  }
+  EXPECT_GT(part.size(), 50u);
+  EXPECT_EQ(got.part, part);
+  EXPECT_EQ(got.body, body);
 }
 
 }  // namespace

@@ -39,7 +39,10 @@ RootForceStats foldedForces(EffectSet effects, Root& r) {
   coef.box_width = 1.0;
   c.configure(coef, effects, 0.3e-3, 0.0, 0.4, 4e-4, Eigen::Vector2d(0.0, -9.81));
   Particles none;
-  c.build(r, none);
+  NeighborList soil;
+  soil.configure(4e-4, 0.0, 1.0);
+  soil.build(none);
+  c.build(r, none, soil);
   return c.forces(r, none);
 }
 

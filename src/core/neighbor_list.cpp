@@ -25,11 +25,25 @@ void NeighborList::reset() {
   wall_hist.clear();
   resetTrialHistories();
   x_ref_.resize(2, 0);
+  grid_.clear();
 }
 
 void NeighborList::resetTrialHistories() {
   hist_trial = hist;
   wall_hist_trial = wall_hist;
+}
+
+double NeighborList::maxDisplacement(const Particles& p) const {
+  const Eigen::Index n = p.x.cols();
+  if (x_ref_.cols() != n) return 0.0;
+  const double* x = p.x.data();
+  const double* r = x_ref_.data();
+  double d2 = 0.0;
+  for (Eigen::Index i = 0; i < 2 * n; i += 2) {
+    const double dx = x[i] - r[i], dy = x[i + 1] - r[i + 1];
+    d2 = std::max(d2, dx * dx + dy * dy);
+  }
+  return std::sqrt(d2);
 }
 
 bool NeighborList::needsRebuild(const Particles& p, std::int64_t step) const {
@@ -59,37 +73,10 @@ void NeighborList::build(const Particles& p) {
   const int n = static_cast<int>(p.size());
   const double rmax = n ? p.maxRadius() : 0.0;
   const double cut_extra = skin_ + reach_extra_;
-  const double cell = std::max(2.0 * rmax + cut_extra, 1e-12);
 
-  // Bin particles (counting sort) on a grid covering their bounding box.
-  double xmin = 0, xmax = box_width_, ymin = 0, ymax = 0;
-  if (n) {
-    xmin = std::min(0.0, p.x.row(0).minCoeff());
-    xmax = std::max(box_width_, p.x.row(0).maxCoeff());
-    ymin = p.x.row(1).minCoeff();
-    ymax = p.x.row(1).maxCoeff();
-  }
-  // Cells are at least `cell` wide; a far-flung particle widens them rather
-  // than making the grid huge (the search stays exact either way).
-  constexpr double kMaxCellsPerAxis = 2048;
-  const double cw = std::max(cell, (xmax - xmin) / kMaxCellsPerAxis);
-  const double ch = std::max(cell, (ymax - ymin) / kMaxCellsPerAxis);
-  const int ncx = std::max(1, static_cast<int>((xmax - xmin) / cw) + 1);
-  const int ncy = std::max(1, static_cast<int>((ymax - ymin) / ch) + 1);
-  cell_start_.assign(static_cast<std::size_t>(ncx) * ncy + 1, 0);
-  cell_of_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const int cx = std::min(ncx - 1, static_cast<int>((p.x(0, i) - xmin) / cw));
-    const int cy = std::min(ncy - 1, static_cast<int>((p.x(1, i) - ymin) / ch));
-    cell_of_[i] = cy * ncx + cx;
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_items_.resize(n);
-  {
-    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (int i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = i;
-  }
+  cell_ = std::max(2.0 * rmax + cut_extra, 1e-12);
+  grid_.bin(p.x, cell_, box_width_);
+  const int ncx = grid_.cols(), ncy = grid_.rows();
 
   std::vector<int> old_start, old_nb;
   std::vector<double> old_hist;
@@ -104,13 +91,13 @@ void NeighborList::build(const Particles& p) {
   sqrt_meff.clear();
   hist.clear();
   for (int i = 0; i < n; ++i) {
-    const int cx = cell_of_[i] % ncx, cy = cell_of_[i] / ncx;
+    const int cx = grid_.cellOf(i) % ncx, cy = grid_.cellOf(i) / ncx;
     const std::size_t row_begin = nb.size();
     for (int yy = std::max(0, cy - 1); yy <= std::min(ncy - 1, cy + 1); ++yy) {
       for (int xx = std::max(0, cx - 1); xx <= std::min(ncx - 1, cx + 1); ++xx) {
         const int c = yy * ncx + xx;
-        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const int j = cell_items_[k];
+        for (const int* k = grid_.begin(c); k != grid_.end(c); ++k) {
+          const int j = *k;
           if (j <= i) continue;
           const double dx = p.x(0, i) - p.x(0, j), dy = p.x(1, i) - p.x(1, j);
           const double rc = p.radius[i] + p.radius[j] + cut_extra;
@@ -232,6 +219,10 @@ void NeighborList::setState(State s, std::size_t n, const std::string& what) {
   builds = s.builds;
   dangerous_builds = s.dangerous_builds;
   x_ref_ = std::move(s.x_ref);
+  if (x_ref_.cols() == static_cast<Eigen::Index>(n) && cell_ > 0.0)
+    grid_.bin(x_ref_, cell_, box_width_);
+  else
+    grid_.clear();
   resetTrialHistories();
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "contact_force.h"
 #include "rhizodem/core/errors.h"
@@ -12,13 +14,19 @@ namespace rhizodem {
 namespace {
 
 // Velocity of the root material at parameter t of body b: rigid motion plus,
-// on the meristem, the growth field (base fixed, free end at u_g).
+// on the meristem (of axis `cap_axis`), the growth field (base fixed, free
+// end at u_g; docs/MODEL.md §6.4).
 Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::Vector2d& p,
-                                  double t) {
+                                  double t, const Eigen::Vector2d& cap_axis) {
   const RootBody& body = root.bodies[b];
   Eigen::Vector2d v = body.pointVelocity(p);
-  if (b == root.meristemIndex()) v += t * root.growthRate() * body.axis();
+  if (b == root.meristemIndex()) v += t * root.growthRate() * cap_axis;
   return v;
+}
+
+Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::Vector2d& p,
+                                  double t) {
+  return rootPointVelocity(root, b, p, t, root.bodies[b].axis());
 }
 
 // Two non-adjacent root bodies: closest points pi, pj of their axes, the unit
@@ -78,17 +86,24 @@ void RootCoupling::configure(const ContactCoefficients& c, EffectSet effects, do
   ref_b_.clear();
 }
 
-void RootCoupling::update(const Root& root, const Particles& p, bool soil_rebuilt) {
+void RootCoupling::update(const Root& root, const Particles& p, const NeighborList& soil,
+                          bool soil_rebuilt) {
   bool rebuild = soil_rebuilt || ref_a_.size() != root.bodies.size();
   const double lim = 0.25 * skin_ * skin_;
   for (std::size_t b = 0; !rebuild && b < root.bodies.size(); ++b)
     rebuild = (root.bodies[b].start() - ref_a_[b]).squaredNorm() > lim ||
               (root.bodies[b].end() - ref_b_[b]).squaredNorm() > lim;
-  if (rebuild) build(root, p);
+  if (rebuild) build(root, p, soil);
 }
 
-void RootCoupling::build(const Root& root, const Particles& p) {
+void RootCoupling::build(const Root& root, const Particles& p, const NeighborList& soil) {
+  const CellGrid& grid = soil.grid();
+  if (grid.size() != p.size())
+    throw std::logic_error("RootCoupling::build: the soil's cell grid holds " +
+                           std::to_string(grid.size()) + " particles, not " +
+                           std::to_string(p.size()));
   const double rr = root.radius();
+  const double rmax = p.size() ? p.maxRadius() : 0.0;
   Eigen::Vector2d lo = root.bodies[0].c, hi = lo;
   ref_a_.clear();
   ref_b_.clear();
@@ -98,10 +113,41 @@ void RootCoupling::build(const Root& root, const Particles& p) {
     lo = lo.cwiseMin(ref_a_.back()).cwiseMin(ref_b_.back());
     hi = hi.cwiseMax(ref_a_.back()).cwiseMax(ref_b_.back());
   }
-  const double margin = rr + (p.size() ? p.maxRadius() : 0.0) + skin_;
+  const double margin = rr + rmax + skin_;
   lo.array() -= margin;
   hi.array() += margin;
 
+  // The pairs within reach of each body, from the cells around it: a
+  // particle is binned where it was at the soil list's last build, at most
+  // `drift` from where it is now. The look-up box is a little larger than
+  // reach + drift, so that rounding in the exact test cannot matter.
+  const double reach_max = rmax - shrink_ + rr + skin_;
+  const double pad = 1.000001 * (reach_max + soil.maxDisplacement(p));
+  found_.clear();
+  for (std::size_t b = 0; b < root.bodies.size(); ++b) {
+    const Eigen::Vector2d a = ref_a_[b], e = ref_b_[b];
+    int col0, col1, row0, row1;
+    grid.cellRange(a.cwiseMin(e).array() - pad, a.cwiseMax(e).array() + pad, col0, col1, row0,
+                   row1);
+    for (int row = row0; row <= row1; ++row)
+      for (int col = col0; col <= col1; ++col) {
+        const int c = row * grid.cols() + col;
+        for (const int* k = grid.begin(c); k != grid.end(c); ++k) {
+          const int i = *k;
+          const Eigen::Vector2d x = p.x.col(i);
+          if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+          const double reach = p.radius[i] - shrink_ + rr + skin_;
+          const double t = closestOnSegment(a, e, x);
+          const Eigen::Vector2d q = a + t * (e - a);
+          if ((x - q).squaredNorm() >= reach * reach) continue;
+          found_.push_back(static_cast<std::uint64_t>(i) << 32 | b);
+        }
+      }
+  }
+  std::sort(found_.begin(), found_.end());
+
+  // The new list in (particle, body) order, carrying the springs of pairs
+  // that were listed before (docs/MODEL.md §4.3).
   std::vector<int> old_body, old_part;
   std::vector<double> old_hist;
   old_body.swap(body_);
@@ -109,28 +155,17 @@ void RootCoupling::build(const Root& root, const Particles& p) {
   old_hist.swap(hist_);
   listed_.clear();
   std::size_t o = 0;  // merge cursor: both lists are sorted by (particle, body)
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d x = p.x.col(i);
-    if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
-    const double reach = p.radius[i] - shrink_ + rr + skin_;
-    for (std::size_t b = 0; b < root.bodies.size(); ++b) {
-      const double t = closestOnSegment(ref_a_[b], ref_b_[b], x);
-      const Eigen::Vector2d q = ref_a_[b] + t * (ref_b_[b] - ref_a_[b]);
-      if ((x - q).squaredNorm() >= reach * reach) continue;
-      double h = 0.0;
-      while (o < old_part.size() &&
-             (old_part[o] < static_cast<int>(i) ||
-              (old_part[o] == static_cast<int>(i) && old_body[o] < static_cast<int>(b))))
-        ++o;
-      if (o < old_part.size() && old_part[o] == static_cast<int>(i) &&
-          old_body[o] == static_cast<int>(b))
-        h = old_hist[o];
-      if (listed_.empty() || listed_.back() != static_cast<int>(i))
-        listed_.push_back(static_cast<int>(i));
-      part_.push_back(static_cast<int>(i));
-      body_.push_back(static_cast<int>(b));
-      hist_.push_back(h);
-    }
+  for (const std::uint64_t key : found_) {
+    const int i = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+    double h = 0.0;
+    while (o < old_part.size() &&
+           (old_part[o] < i || (old_part[o] == i && old_body[o] < b)))
+      ++o;
+    if (o < old_part.size() && old_part[o] == i && old_body[o] == b) h = old_hist[o];
+    if (listed_.empty() || listed_.back() != i) listed_.push_back(i);
+    part_.push_back(i);
+    body_.push_back(b);
+    hist_.push_back(h);
   }
   hist_trial_ = hist_;
 }
@@ -262,11 +297,19 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
   const double rr = root.radius();
   const std::size_t cap = root.meristemIndex();
   ForceStats law_stats;
+  // Each body's end points once for the pass, not once per pair.
+  body_start_.resize(root.bodies.size());
+  body_end_.resize(root.bodies.size());
+  for (std::size_t b = 0; b < root.bodies.size(); ++b) {
+    body_start_[b] = root.bodies[b].start();
+    body_end_[b] = root.bodies[b].end();
+  }
+  const Eigen::Vector2d cap_axis = root.meristem().axis();
   for (std::size_t k = 0; k < part_.size(); ++k) {
     const int i = part_[k];
     const std::size_t b = static_cast<std::size_t>(body_[k]);
     RootBody& body = root.bodies[b];
-    const Eigen::Vector2d a = body.start(), e = body.end();
+    const Eigen::Vector2d a = body_start_[b], e = body_end_[b];
     const Eigen::Vector2d x = p.x.col(i);
     const double t = closestOnSegment(a, e, x);
     const Eigen::Vector2d q = a + t * (e - a);
@@ -285,7 +328,7 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
     }
     const Eigen::Vector2d n = d / dist;  // from the root to the particle
     const Eigen::Vector2d c = q + rr * n;  // contact point on the root surface
-    const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t);
+    const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t, cap_axis);
     const double mu = b == cap ? mu_cap_ : mu_mature_;
     double fn, ft, h = Fric ? hist_[k] : 0.0;
     detail::contactForce<Damp, Fric, false>(gap, n.x(), n.y(), dv.x(), dv.y(), rp, 0.0,

@@ -214,7 +214,7 @@ void Simulation::integrateSecondHalf() {
 bool Simulation::updateNeighbors() {
   const bool rebuild = nl_.needsRebuild(p_, step_);
   if (rebuild) nl_.build(p_);
-  if (root_) coupling_.update(*root_, p_, rebuild);
+  if (root_) coupling_.update(*root_, p_, nl_, rebuild);
   return rebuild;
 }
 

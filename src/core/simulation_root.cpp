@@ -101,7 +101,7 @@ void Simulation::finishPlanting(const GrowthCommand& c) {
   coupling_.configure(coef_, scene_.effects, o.diameter / o.gap_ratio / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
   if (policy_.respa) coupling_.setStep(dt_ / policy_.contact_substeps);
-  coupling_.build(*root_, p_);
+  coupling_.build(*root_, p_, nl_);
   computeForces();
 }
 

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "rhizodem/core/cell_grid.h"
 #include "rhizodem/core/eigen_abi.h"
 #include "rhizodem/core/particles.h"
 
@@ -66,10 +67,19 @@ class NeighborList {
   // Forgets every list and history (after particles were added or removed).
   void reset();
 
+  // The particles binned at the reference positions of the rebuild test
+  // (the last build's, or those of setState): the root's pair list looks up
+  // its candidates here (RootCoupling::build, docs/MODEL.md §6.4).
+  const CellGrid& grid() const { return grid_; }
+  // The farthest any particle moved from its reference position [m]; 0 when
+  // the reference positions are not one per particle.
+  double maxDisplacement(const Particles& p) const;
+
   // Everything a step reads or carries over (a checkpoint): the list, its
   // histories, the build counters and the reference positions of the
-  // rebuild test. The cell grid is scratch of build() and is not in it, nor
-  // are the trial histories: a state is taken between steps.
+  // rebuild test. The cell grid follows from the reference positions and is
+  // not in it (setState bins them again), nor are the trial histories: a
+  // state is taken between steps.
   struct State {
     std::vector<int> row_start, nb, pair_i;
     std::vector<double> sqrt_meff, hist;
@@ -108,7 +118,8 @@ class NeighborList {
 
   double box_width_ = 0.0;
   Eigen::Matrix2Xd x_ref_;
-  std::vector<int> cell_start_, cell_items_, cell_of_;
+  double cell_ = 0.0;  // the smallest cell width of the last build [m]
+  CellGrid grid_;
 };
 
 }  // namespace rhizodem

@@ -16,6 +16,7 @@
 #include "rhizodem/core/contact_record.h"
 #include "rhizodem/core/effects.h"
 #include "rhizodem/core/eigen_abi.h"
+#include "rhizodem/core/neighbor_list.h"
 #include "rhizodem/core/particles.h"
 #include "rhizodem/core/root.h"
 
@@ -40,8 +41,10 @@ class RootCoupling {
 
   // Rebuilds the pair list when the soil list was rebuilt, a body appeared,
   // or a root point moved more than skin/2 since the last build.
-  void update(const Root& root, const Particles& p, bool soil_rebuilt);
-  void build(const Root& root, const Particles& p);
+  void update(const Root& root, const Particles& p, const NeighborList& soil, bool soil_rebuilt);
+  // The pairs within reach, looked up in the soil list's cell grid near each
+  // body (std::logic_error if that grid does not hold p's particles).
+  void build(const Root& root, const Particles& p, const NeighborList& soil);
 
   // Zeroes the root's slow forces, then adds gravity, particle, wall and
   // self contacts; particle forces/torques are accumulated into `p`.
@@ -107,6 +110,8 @@ class RootCoupling {
   std::vector<int> body_, part_, listed_;
   std::vector<double> hist_, hist_trial_;
   std::vector<Eigen::Vector2d> ref_a_, ref_b_;
+  std::vector<std::uint64_t> found_;  // scratch of build(): (particle, body) keys
+  std::vector<Eigen::Vector2d> body_start_, body_end_;  // scratch of a force pass
 };
 
 }  // namespace rhizodem
