@@ -158,36 +158,57 @@ bool Root::grow(double dt) {
   return true;
 }
 
+void Root::jointDashpots(std::vector<JointDashpot>& out) const {
+  const double zeta = opt_.joint_alpha;
+  out.resize(bodies.size());
+  for (std::size_t k = 1; k < bodies.size(); ++k) {
+    const RootBody& a = bodies[k - 1];
+    const RootBody& b = bodies[k];
+    const double inv_m = a.inv_mass + b.inv_mass;
+    const double inv_i = a.inv_inertia + b.inv_inertia;
+    const double kb = torsionalStiffness(k);
+    out[k].elongational = zeta > 0 ? 2 * zeta * std::sqrt(ke_ / inv_m) : 0.0;
+    out[k].torsional = zeta > 0 ? 2 * zeta * std::sqrt(kb / inv_i) : 0.0;
+  }
+}
+
 void Root::jointForces() {
+  jointDashpots(dashpots_);
+  jointForces(dashpots_);
+}
+
+void Root::jointForces(const std::vector<JointDashpot>& dashpots) {
   for (RootBody& b : bodies) {
     b.f_joint.setZero();
     b.t_joint = 0;
   }
   if (rigid_) return;
-  const double zeta = opt_.joint_alpha;
+  // Each body's axis once: body k's start is on joint k, its end on joint k + 1.
+  Eigen::Vector2d axis_a = bodies[0].axis();
   for (std::size_t k = 1; k < bodies.size(); ++k) {
     RootBody& a = bodies[k - 1];
     RootBody& b = bodies[k];
-    const Eigen::Vector2d p = a.end(), q = b.start();
-    const double inv_m = a.inv_mass + b.inv_mass;
-    const double ce = zeta > 0 ? 2 * zeta * std::sqrt(ke_ / inv_m) : 0.0;
+    const Eigen::Vector2d axis_b = b.axis();
+    const Eigen::Vector2d p = a.c + 0.5 * a.length * axis_a, q = b.c - 0.5 * b.length * axis_b;
+    const double ce = dashpots[k].elongational;
     const Eigen::Vector2d f = ke_ * (p - q) + ce * (a.pointVelocity(p) - b.pointVelocity(q));
     b.f_joint += f;
     b.t_joint += cross(q - b.c, f);
     a.f_joint -= f;
     a.t_joint -= cross(p - a.c, f);
     const double kb = torsionalStiffness(k);
-    const double inv_i = a.inv_inertia + b.inv_inertia;
-    const double cb = zeta > 0 ? 2 * zeta * std::sqrt(kb / inv_i) : 0.0;
+    const double cb = dashpots[k].torsional;
     const double moment = kb * (a.alpha - b.alpha - rest[k]) + cb * (a.w - b.w);
     a.t_joint -= moment;
     b.t_joint += moment;
+    axis_a = axis_b;
   }
 }
 
 void Root::integrateJoints(double dt, int n) {
   const double h = dt / n;
-  jointForces();
+  jointDashpots(dashpots_);
+  jointForces(dashpots_);
   for (int s = 0; s < n; ++s) {
     for (RootBody& b : bodies) {
       b.v += 0.5 * h * b.inv_mass * b.f_joint;
@@ -195,7 +216,7 @@ void Root::integrateJoints(double dt, int n) {
       b.c += h * b.v;
       b.alpha += h * b.w;
     }
-    jointForces();
+    jointForces(dashpots_);
     for (RootBody& b : bodies) {
       b.v += 0.5 * h * b.inv_mass * b.f_joint;
       b.w += 0.5 * h * b.inv_inertia * b.t_joint;

@@ -120,6 +120,14 @@ class Root {
   void setState(State s, const std::string& what);
 
  private:
+  // The dashpot coefficients 2ζ√(K/m⁻¹) of each joint's elongational and
+  // torsional springs (docs/MODEL.md §6.2). They change only with the masses
+  // and stiffnesses, so integrateJoints takes them once for its sub-steps.
+  struct JointDashpot {
+    double elongational = 0, torsional = 0;
+  };
+  void jointDashpots(std::vector<JointDashpot>& out) const;
+  void jointForces(const std::vector<JointDashpot>& dashpots);
   void setMassFromLength(RootBody& b, double length) const;
   // ConfigError unless `c` fits a root of `joints` joints (see apply).
   void check(const GrowthCommand& c, std::size_t joints) const;
@@ -132,6 +140,7 @@ class Root {
   double ke_;
   std::vector<double> stiffness_;  // K of joint k (index 0 unused)
   double excess_ = 0;  // length grown past ℓ_g, for the next meristem
+  std::vector<JointDashpot> dashpots_;  // scratch of integrateJoints
 };
 
 }  // namespace rhizodem
