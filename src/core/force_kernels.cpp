@@ -13,108 +13,29 @@
 namespace rhizodem {
 namespace {
 
-// Particle pairs for the effect sets without both damping and friction (the
-// law of docs/MODEL.md §3): one flat loop over the neighbor list (no row ends
-// to mispredict), skipping pairs that do not touch, and branch-free in what
-// flips at random from step to step in a packing at rest (approaching or
-// not, sticking or slipping): with tens of thousands of contacts the branch
-// predictor cannot learn those outcomes (docs/PERFORMANCE.md: ~2x at N = 24000).
-template <bool Damp, bool Fric, bool Coh>
-void scalarPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, ForceStats& s) {
-  double* __restrict f = p.f.data();
-  double* __restrict tq = p.torque.data();
-  const double* __restrict x = p.x.data();
-  const double* __restrict v = p.v.data();
-  const double* __restrict w = p.omega.data();
-  const double* __restrict r = p.radius.data();
-  const int* __restrict pi = nl.pair_i.data();
-  const int* __restrict pj = nl.nb.data();
-  const double* __restrict sm = nl.sqrt_meff.data();
-  const double* __restrict hist = nl.hist.data();
-  double* __restrict trial_hist = nl.hist_trial.data();
-  const double reach_extra = Coh ? c.debond : 0.0;
-  const std::size_t m = nl.nb.size();
-  double min_gap = s.min_gap;
-  std::size_t worst = m;
-  std::int64_t contacts = 0, sliding = 0;
-
-  for (std::size_t k = 0; k < m; ++k) {
-    const int i = pi[k], j = pj[k];
-    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-    const double sum_r = r[i] + r[j];
-    const double reach = sum_r + reach_extra;
-    const double d2 = dx * dx + dy * dy;
-    if (!(d2 < reach * reach)) {
-      if constexpr (Fric) trial_hist[k] = 0.0;
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    const double inv_d = 1.0 / d;
-    const double nx = dx * inv_d, ny = dy * inv_d;
-    const double gap = d - sum_r;
-    if (gap < min_gap) {  // rare: a new largest overlap
-      min_gap = gap;
-      worst = k;
-    }
-    const double overlap = std::max(-gap, 0.0);
-    const double dvx = v[2 * i] - v[2 * j], dvy = v[2 * i + 1] - v[2 * j + 1];
-    double fn = c.kn * overlap;
-    if constexpr (Damp) {
-      const double vn = dvx * nx + dvy * ny;
-      fn -= (overlap > 0.0 ? c.damp_n * sm[k] : 0.0) * std::min(vn, 0.0);
-    }
-    double ft = 0.0;
-    if constexpr (Fric) {
-      const double vt = -dvx * ny + dvy * nx - (r[i] * w[i] + r[j] * w[j]);
-      double h = hist[k] + vt * c.dt;
-      double trial = -c.kt * h;
-      if constexpr (Damp) trial -= c.damp_t * sm[k] * vt;
-      const double lim = c.mu * fn;
-      ft = std::clamp(trial, -lim, lim);
-      const bool slide = std::fabs(trial) >= lim;
-      h = slide ? -ft * c.inv_kt : h;
-      trial_hist[k] = h;
-      sliding += slide;
-    }
-    if constexpr (Coh) fn -= c.fc;
-    const double fx = fn * nx - ft * ny, fy = fn * ny + ft * nx;
-    f[2 * i] += fx;
-    f[2 * i + 1] += fy;
-    f[2 * j] -= fx;
-    f[2 * j + 1] -= fy;
-    if constexpr (Fric) {
-      tq[i] -= r[i] * ft;
-      tq[j] -= r[j] * ft;
-    }
-    ++contacts;
-  }
-  s.pair_contacts += contacts;
-  s.sliding += sliding;
-  if constexpr (Fric) s.friction_evals += contacts;
-  if constexpr (Coh) s.cohesion_evals += contacts;
-  if (worst < m) {
-    s.worst_i = pi[worst];
-    s.worst_j = pj[worst];
-  }
-  s.min_gap = min_gap;
-}
-
-// The same law (docs/MODEL.md §3.1-3.5, §3.7) for damping with friction
-// (every bench and root scene), in blocks of the flat list and two passes per
-// block. The first evaluates every entry, touching or not, with selects instead of branches, so that the
-// compiler vectorizes it (the square root and division of 4 entries at once);
-// its results go to a small buffer. The second adds them to the bodies in
-// entry order, as the scalar loop does, so the sums are the same: an entry
-// that does not touch adds −0.0, which changes no value. The products are
-// fused exactly where the compiler fuses them in scalarPairs (std::fma below):
-// a vectorized loop would otherwise fuse other ones and change the last bits.
+// Particle pairs (the law of docs/MODEL.md §3.1-3.5, §3.7), for every effect
+// set: one flat loop over the neighbor list (no row ends to mispredict), in
+// blocks of kBlock entries and two passes per block. The first evaluates every
+// entry, touching or not, with selects instead of branches: what flips at
+// random from step to step in a packing at rest (touching or not, approaching
+// or not, sticking or slipping) would defeat the branch predictor with tens of
+// thousands of contacts (docs/PERFORMANCE.md: ~2x at N = 24000), and without
+// branches the compiler vectorizes the pass (the square root and division of 4
+// entries at once). Its results go to a small buffer. The second adds them to
+// the bodies in entry order, so the sums are those of one loop that adds each
+// touching pair in turn: an entry that does not touch adds −0.0, which changes
+// no value. An effect that is off has no code in either pass: without damping
+// no dashpot (nor √m_eff), without friction no spin, tangential spring or
+// torque. The products are fused (std::fma below) exactly where the compiler
+// fused them in that one loop, written with branches (-ffp-contract=fast): a
+// vectorized loop would otherwise fuse other ones and change the last bits.
 constexpr std::size_t kBlock = 256;
 
 struct PairBlock {
   double fx[kBlock], fy[kBlock], ft[kBlock], gap[kBlock];
 };
 
-template <bool Coh>
+template <bool Damp, bool Fric, bool Coh>
 void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficients& c,
                    std::size_t k0, std::size_t len, PairBlock& out, std::int64_t& contacts,
                    std::int64_t& sliding) {
@@ -149,25 +70,38 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
     const double gap = d - sum_r;
     const double overlap = std::max(-gap, 0.0);
     const double dvx = v[2 * i] - v[2 * j], dvy = v[2 * i + 1] - v[2 * j + 1];
-    const double smk = sm[k];
-    const double vn = std::fma(dvx, nx, dvy * ny);
-    const double damp_n = overlap > 0.0 ? c.damp_n * smk : 0.0;
-    double fn = std::fma(-damp_n, std::min(vn, 0.0), c.kn * overlap);
-    const double spin = std::fma(r[i], w[i], r[j] * w[j]);
-    const double vt = std::fma(-dvx, ny, dvy * nx) - spin;
-    double h = std::fma(vt, c.dt, hist[k]);
-    const double trial = std::fma(-c.kt, h, -(c.damp_t * smk * vt));
-    const double lim = c.mu * fn;
-    const double ft = std::clamp(trial, -lim, lim);
-    const bool slide = std::fabs(trial) >= lim;
-    h = slide ? -ft * c.inv_kt : h;
-    trial_hist[k] = touch ? h : 0.0;
-    slipping += touch & slide;
-    if constexpr (Coh) fn -= c.fc;
-    const double fx = std::fma(fn, nx, -(ft * ny)), fy = std::fma(fn, ny, ft * nx);
+    double fn = c.kn * overlap;
+    if constexpr (Damp) {
+      const double vn = std::fma(dvx, nx, dvy * ny);
+      const double damp_n = overlap > 0.0 ? c.damp_n * sm[k] : 0.0;
+      fn = std::fma(-damp_n, std::min(vn, 0.0), c.kn * overlap);
+    }
+    double fx, fy;
+    if constexpr (Fric) {
+      const double spin = std::fma(r[i], w[i], r[j] * w[j]);
+      const double vt = std::fma(-dvx, ny, dvy * nx) - spin;
+      double h = std::fma(vt, c.dt, hist[k]);
+      double trial = -c.kt * h;
+      if constexpr (Damp) trial = std::fma(-c.kt, h, -(c.damp_t * sm[k] * vt));
+      const double lim = c.mu * fn;
+      const double ft = std::clamp(trial, -lim, lim);
+      const bool slide = std::fabs(trial) >= lim;
+      h = slide ? -ft * c.inv_kt : h;
+      trial_hist[k] = touch ? h : 0.0;
+      slipping += touch & slide;
+      if constexpr (Coh) fn -= c.fc;
+      fx = std::fma(fn, nx, -(ft * ny));
+      fy = std::fma(fn, ny, ft * nx);
+      oft[k] = touch ? ft : 0.0;
+    } else {
+      // Without damping and friction the spring's product feeds only the
+      // cohesion, and the compiler fused the two.
+      if constexpr (Coh) fn = Damp ? fn - c.fc : std::fma(c.kn, overlap, -c.fc);
+      fx = fn * nx;
+      fy = fn * ny;
+    }
     ofx[k] = touch ? fx : -0.0;
     ofy[k] = touch ? fy : -0.0;
-    oft[k] = touch ? ft : 0.0;
     ogap[k] = touch ? gap : HUGE_VAL;
     touching += touch;
   }
@@ -175,8 +109,8 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
   sliding += slipping;
 }
 
-template <bool Coh>
-void vectorPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, ForceStats& s) {
+template <bool Damp, bool Fric, bool Coh>
+void pairForces(Particles& p, NeighborList& nl, const ContactCoefficients& c, ForceStats& s) {
   double* __restrict f = p.f.data();
   double* __restrict tq = p.torque.data();
   const double* __restrict r = p.radius.data();
@@ -189,7 +123,7 @@ void vectorPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
   PairBlock b;
   for (std::size_t k0 = 0; k0 < m; k0 += kBlock) {
     const std::size_t len = std::min(kBlock, m - k0);
-    evaluatePairs<Coh>(p, nl, c, k0, len, b, contacts, sliding);
+    evaluatePairs<Damp, Fric, Coh>(p, nl, c, k0, len, b, contacts, sliding);
     for (std::size_t e = 0; e < len; ++e) {
       const std::size_t k = k0 + e;
       const int i = pi[k], j = pj[k];
@@ -198,8 +132,10 @@ void vectorPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
       f[2 * i + 1] += fy;
       f[2 * j] -= fx;
       f[2 * j + 1] -= fy;
-      tq[i] = std::fma(-r[i], b.ft[e], tq[i]);
-      tq[j] = std::fma(-r[j], b.ft[e], tq[j]);
+      if constexpr (Fric) {
+        tq[i] = std::fma(-r[i], b.ft[e], tq[i]);
+        tq[j] = std::fma(-r[j], b.ft[e], tq[j]);
+      }
       if (b.gap[e] < min_gap) {  // rare: a new largest overlap
         min_gap = b.gap[e];
         worst = k;
@@ -207,8 +143,10 @@ void vectorPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
     }
   }
   s.pair_contacts += contacts;
-  s.sliding += sliding;
-  s.friction_evals += contacts;
+  if constexpr (Fric) {
+    s.sliding += sliding;
+    s.friction_evals += contacts;
+  }
   if constexpr (Coh) s.cohesion_evals += contacts;
   if (worst < m) {
     s.worst_i = pi[worst];
@@ -220,10 +158,7 @@ void vectorPairs(Particles& p, NeighborList& nl, const ContactCoefficients& c, F
 template <bool Damp, bool Fric, bool Coh>
 void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients& c,
                        ForceStats& s) {
-  if constexpr (Damp && Fric)
-    vectorPairs<Coh>(p, nl, c, s);
-  else
-    scalarPairs<Damp, Fric, Coh>(p, nl, c, s);
+  pairForces<Damp, Fric, Coh>(p, nl, c, s);
   double* __restrict f = p.f.data();
   double* __restrict tq = p.torque.data();
   const double* __restrict x = p.x.data();
