@@ -73,8 +73,11 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
     double fn = c.kn * overlap;
     if constexpr (Damp) {
       const double vn = std::fma(dvx, nx, dvy * ny);
-      const double damp_n = overlap > 0.0 ? c.damp_n * sm[k] : 0.0;
-      fn = std::fma(-damp_n, std::min(vn, 0.0), c.kn * overlap);
+      // The approach speed while overlapping, as a product by the test's 0 or
+      // 1 (the same value, sign of zero included): with a select here GCC 12
+      // left the loop without friction unvectorized.
+      const double approach = std::min(vn, 0.0) * (overlap > 0.0);
+      fn = std::fma(-(c.damp_n * sm[k]), approach, c.kn * overlap);
     }
     double fx, fy;
     if constexpr (Fric) {
