@@ -395,7 +395,8 @@ TEST(Checkpoint, RefusesAnotherRunsOrABrokenFileNamingWhatDiffers) {
   std::filesystem::remove(bad);
 }
 
-// The root's worst overlap is kept as a typed id; the file keeps format 1's int32.
+// The worst overlaps (the soil kernel's and the root's) are kept as typed ids; the file keeps
+// format 1's int32.
 TEST(Checkpoint, BodyIdsKeepTheirKindThroughTheFilesCode) {
   for (const BodyId id : {BodyId::particle(0), BodyId::particle(1499), BodyId::wall(kFloor),
                           BodyId::wall(kLeftWall), BodyId::wall(kRightWall), BodyId::rootBody(0),
@@ -403,8 +404,8 @@ TEST(Checkpoint, BodyIdsKeepTheirKindThroughTheFilesCode) {
     EXPECT_EQ(BodyId::fromCode(id.code()), id) << id.describe();
   EXPECT_EQ(BodyId::wall(kRightWall).code(), -1 - kRightWall);
   EXPECT_EQ(BodyId::rootBody(3).code(), -103);
-  EXPECT_EQ(BodyId::fromKernelCode(-1 - kLeftWall).describe(), "the left wall");
-  EXPECT_EQ(BodyId::fromKernelCode(7).describe(), "particle 7");
+  EXPECT_EQ(BodyId::wall(kLeftWall).describe(), "the left wall");
+  EXPECT_EQ(BodyId::particle(7).describe(), "particle 7");
   EXPECT_EQ(BodyId::rootBody(3).describe(), "root body 3");
 }
 

@@ -153,7 +153,7 @@ void pairForces(Particles& p, NeighborList& nl, const ContactCoefficients& c, Fo
   if constexpr (Coh) s.cohesion_evals += contacts;
   if (worst < m) {
     s.worst_i = pi[worst];
-    s.worst_j = pj[worst];
+    s.worst_j = BodyId::particle(pj[worst]);
   }
   s.min_gap = min_gap;
 }
@@ -187,7 +187,7 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
     if (gap < min_gap) {
       min_gap = gap;
       s.worst_i = i;
-      s.worst_j = -1 - wc.wall;
+      s.worst_j = BodyId::wall(wc.wall);
     }
     double fn, ft, h = nl.wall_hist[e];
     detail::contactForce<Damp, Fric, false>(gap, nx, ny, v[2 * i], v[2 * i + 1], r[i], 0.0, w[i], 0.0,

@@ -323,7 +323,7 @@ void Simulation::checkStability() const {
   if (overlap > scene_.diagnostics.max_overlap) {
     std::ostringstream os;
     os << "unstable run: at step " << step_ << " (t = " << time() << " s) the overlap of particle "
-       << last_.worst_i << " with " << BodyId::fromKernelCode(last_.worst_j).describe() << " is " << overlap << " R_min, above diagnostics.max_overlap = "
+       << last_.worst_i << " with " << last_.worst_j.describe() << " is " << overlap << " R_min, above diagnostics.max_overlap = "
        << scene_.diagnostics.max_overlap
        << " (K_n too soft for the load, or δt too large: δt = " << dt_
        << " s, stable bound " << stable_.bound << " s)";

@@ -228,7 +228,7 @@ void putState(Writer& w, const Simulation::State& s) {
     w.pod(v);
   w.pod(s.last.min_gap);
   w.pod<std::int32_t>(s.last.worst_i);
-  w.pod<std::int32_t>(s.last.worst_j);
+  w.pod<std::int32_t>(s.last.worst_j.code());
   w.pod(s.counters.friction_evals);
   w.pod(s.counters.cohesion_evals);
   w.pod(s.counters.contact_evals);
@@ -312,7 +312,7 @@ Simulation::State getState(Reader& r) {
     *v = r.pod<std::int64_t>("force statistics");
   s.last.min_gap = r.pod<double>("force statistics");
   s.last.worst_i = r.pod<std::int32_t>("force statistics");
-  s.last.worst_j = r.pod<std::int32_t>("force statistics");
+  s.last.worst_j = BodyId::fromCode(r.pod<std::int32_t>("force statistics"));
   s.counters.friction_evals = r.pod<std::int64_t>("effect counters");
   s.counters.cohesion_evals = r.pod<std::int64_t>("effect counters");
   s.counters.contact_evals = r.pod<std::int64_t>("effect counters");

@@ -1,6 +1,5 @@
 // What a contact's other side is, as a type: a particle, a wall or a root
-// body. The soil kernels still report a wall as the int −1 − wall
-// (ForceStats::worst_j); fromKernelCode is the one place that reads it.
+// body (the soil kernels' worst overlap, ForceStats::worst_j, and the root's).
 #pragma once
 
 #include <cstdint>
@@ -18,9 +17,6 @@ struct BodyId {
   static BodyId particle(int i) { return {Kind::Particle, i}; }
   static BodyId wall(int w) { return {Kind::Wall, w}; }
   static BodyId rootBody(int b) { return {Kind::RootBody, b}; }
-  // ForceStats::worst_j: j ≥ 0 a particle, −1 − wall a wall.
-  static BodyId fromKernelCode(int j) { return j >= 0 ? particle(j) : wall(-1 - j); }
-
   // The checkpoint file's int32 (format 1): a particle its index, a wall
   // −1 − wall, a root body −100 − body, none INT32_MIN.
   std::int32_t code() const {

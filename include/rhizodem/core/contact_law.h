@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "rhizodem/core/body_id.h"
 #include "rhizodem/core/effects.h"
 #include "rhizodem/core/neighbor_list.h"
 #include "rhizodem/core/particles.h"
@@ -31,7 +32,8 @@ struct ForceStats {
   std::int64_t friction_evals = 0; // contacts that evaluated the friction law
   std::int64_t cohesion_evals = 0; // contacts that applied adhesion
   double min_gap = 0;              // most negative δ_n seen [m]
-  int worst_i = -1, worst_j = -1;  // its pair (worst_j = −1 − wall for a wall)
+  int worst_i = -1;                // its particle...
+  BodyId worst_j;                  // ...and what that particle overlaps (a particle or a wall)
 };
 
 using ForceKernel = void (*)(Particles&, NeighborList&, const ContactCoefficients&, ForceStats&);
