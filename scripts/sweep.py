@@ -28,6 +28,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import engines, estimate, plan as plan_mod, progress, run_one  # noqa: E402
@@ -89,9 +90,13 @@ def prepare_samples(plan, out_dir, jobs):
     def prep(s):
         log = s["file"][:-len(".sample")] + ".log"
         print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], s["prepare"], log), flush=True)
-        with open(log, "w") as f:
-            rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--quiet"],
-                                 stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        # --resume: a removal scene goes on from its last relaxation's checkpoint (FILE.ckpt);
+        # the log of an earlier attempt is kept above this one's.
+        with open(log, "a") as f:
+            f.write("[sweep] %s: prepare %s\n" % (time.strftime("%Y-%m-%d %H:%M:%S"), s["prepare"]))
+            f.flush()
+            rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume",
+                                  "--quiet"], stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         return s, rc, log
 
     failed = set()

@@ -15,14 +15,18 @@ def fmt_seconds(s):
 
 class Progress:
     """Counts the runs of this session (indices) from their status files; prints a line
-    `[sweep] progress: D/T done, F failed, R left, ETA ...` when a count changes, or
-    every `every` seconds."""
+    `[sweep] progress: D/T done, F failed, R left[, W wait for their sample], ETA ...` when
+    a count changes, or every `every` seconds. D counts the runs done before this session;
+    W the runs neither done nor in this session (those of samples still being prepared)."""
 
     def __init__(self, plan, out_dir, indices, every=30.0, stream=sys.stdout):
         self.plan, self.out_dir, self.stream, self.every = plan, out_dir, stream, every
         self.indices = list(indices)
         self.total = len(plan["runs"])
-        self.skipped = self.total - len(self.indices)  # done before this session
+        mine = set(self.indices)
+        others = [e for e in plan["runs"] if e["index"] not in mine]
+        self.skipped = sum(plan_mod.read_status(plan_mod.run_dir(out_dir, e)) == "done" for e in others)
+        self.waiting = len(others) - self.skipped
         self.t0 = time.monotonic()
         self.last_line, self.last_time = None, 0.0
 
@@ -46,8 +50,9 @@ class Progress:
             eta = "ETA %s" % fmt_seconds(elapsed / finished * left)
         else:
             eta = "ETA unknown (no run finished yet, %s elapsed)" % fmt_seconds(elapsed)
-        return "[sweep] progress: %d/%d done, %d failed, %d left, %s" % (
-            done + self.skipped, self.total, failed, left, eta), left
+        wait = ", %d wait for their sample" % self.waiting if self.waiting else ""
+        return "[sweep] progress: %d/%d done, %d failed, %d left%s, %s" % (
+            done + self.skipped, self.total, failed, left, wait, eta), left
 
     def poll(self):
         text, left = self.line()

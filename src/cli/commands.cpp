@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "rhizodem/core/lattice.h"
 #include "rhizodem/core/packing.h"
 #include "rhizodem/core/sedimentation.h"
+#include "rhizodem/io/checkpoint.h"
 #include "rhizodem/io/sample_file.h"
 #include "rhizodem/io/scene_yaml.h"
 #include "rhizodem/io/version.h"
@@ -62,8 +64,11 @@ void writeText(const std::string& path, const std::string& text) {
 
 std::string usage() {
   return "usage: rhizodem_cli <command> ...\n"
-         "  prepare SCENE.yaml -o FILE [--quiet]     prepare a sample (sediment or removal scene)\n"
-         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]\n"
+         "  prepare SCENE.yaml -o FILE [--resume] [--quiet]\n"
+         "                                           prepare a sample (sediment or removal scene);\n"
+         "                                           a removal scene checkpoints to FILE.ckpt after\n"
+         "                                           every relaxation, --resume goes on from it\n"
+         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]] [--quiet]\n"
          "                                           removal-relaxation: phi(N*) to CSV\n"
          "  summary FILE                             print a sample's summary\n"
          "  grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,root.max_depth=0.01] [--quiet]\n"
@@ -84,12 +89,18 @@ std::string usage() {
 }
 
 int prepare(const Args& args) {
-  const Parsed a = parse(args, {"out"}, {"quiet"}, 1, "prepare");
+  const Parsed a = parse(args, {"out"}, {"quiet", "resume"}, 1, "prepare");
   if (!a.has("out")) throw ConfigError("prepare: -o FILE is required");
   const Scene scene = loadScene(a.pos[0]);
   if (scene.kind == SceneKind::Removal) {
-    return removal({a.pos[0], "-o", a.get("out") + ".phi.csv", "--sample", a.get("out")});
+    Args r = {a.pos[0], "-o", a.get("out") + ".phi.csv", "--sample", a.get("out"),
+              "--checkpoint", a.get("out") + ".ckpt"};
+    if (a.has("resume")) r.push_back("--resume");
+    if (a.has("quiet")) r.push_back("--quiet");
+    return removal(r);
   }
+  if (a.has("resume"))
+    std::fprintf(stderr, "[prepare] --resume: a sediment scene has no checkpoint; preparing it\n");
   ProgressLine progress(a.has("quiet"));
   const auto t0 = std::chrono::steady_clock::now();
   std::fprintf(stderr, "[prepare] %s: %d disks, effects [%s]\n", a.pos[0].c_str(),
@@ -106,9 +117,21 @@ int prepare(const Args& args) {
   return 0;
 }
 
+namespace {
+
+void writeRow(std::ostream& csv, const RemovalRecord& r) {
+  csv << r.removed << "," << r.particles << "," << r.phi << "," << r.settle_time;
+  for (double l : r.layers) csv << "," << l;
+  csv << "\n" << std::flush;
+}
+
+}  // namespace
+
 int removal(const Args& args) {
-  const Parsed a = parse(args, {"out", "sample"}, {"quiet"}, 1, "removal");
+  const Parsed a = parse(args, {"out", "sample", "checkpoint"}, {"quiet", "resume"}, 1, "removal");
   if (!a.has("out")) throw ConfigError("removal: -o PHI.csv is required");
+  if (a.has("resume") && !a.has("checkpoint"))
+    throw ConfigError("removal: --resume needs --checkpoint CKPT (the file to go on from)");
   const Scene scene = loadScene(a.pos[0]);
   if (scene.kind != SceneKind::Removal)
     throw ConfigError(a.pos[0] + ": scene = " + sceneKindName(scene.kind) +
@@ -116,20 +139,44 @@ int removal(const Args& args) {
   Lattice lat = triangularLattice(scene.particles);
   Simulation sim(scene, std::move(lat.particles),
                  scene.box.width > 0 ? scene.box.width : lat.box_width);
+  const std::string ckpt = a.get("checkpoint");
+  const std::string identity = ckpt.empty() ? "" : runIdentity(sim);
+  RemovalCheckpoint from;
+  const bool resumed = a.has("resume") && std::filesystem::exists(ckpt);
+  if (resumed) {
+    from = readRemovalCheckpoint(ckpt, identity);
+    std::fprintf(stderr, "[removal] resuming after relaxation %d of %d from %s (written by %s)\n",
+                 from.point.done, scene.removal.removals, ckpt.c_str(), from.written_by.c_str());
+  } else if (a.has("resume")) {
+    std::fprintf(stderr, "[removal] --resume: no checkpoint %s, starting the protocol\n", ckpt.c_str());
+  }
+  // The rows up to the checkpoint come from it: the file holds each row once.
   std::ofstream csv(a.get("out"));
   if (!csv) throw ConfigError("cannot write '" + a.get("out") + "'");
   csv << "# removal-relaxation, scene " << a.pos[0] << ", code " << codeVersion() << "\n";
   csv << "removed,particles,phi,settle_time";
   for (int k = 0; k < scene.diagnostics.layers; ++k) csv << ",phi_layer" << k;
   csv << "\n";
+  if (resumed)
+    for (const RemovalRecord& r : from.point.rows) writeRow(csv, r);
   ProgressLine progress(a.has("quiet"));
-  removalRelaxation(sim, std::ref(progress), [&](const RemovalRecord& r) {
-    csv << r.removed << "," << r.particles << "," << r.phi << "," << r.settle_time;
-    for (double l : r.layers) csv << "," << l;
-    csv << "\n" << std::flush;
-  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto checkpoint = [&](const RemovalPoint& pt) {
+    RemovalCheckpoint c;
+    c.point = pt;
+    c.wall_seconds = from.wall_seconds +
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    c.restarts = resumed ? from.restarts + 1 : 0;
+    c.code_versions = from.code_versions;
+    writeRemovalCheckpoint(ckpt, identity, c);
+  };
+  removalRelaxation(sim, std::ref(progress), [&](const RemovalRecord& r) { writeRow(csv, r); },
+                    resumed ? &from.point : nullptr,
+                    ckpt.empty() ? std::function<void(const RemovalPoint&)>() : checkpoint,
+                    "checkpoint '" + ckpt + "'");
   progress.finish();
   if (a.has("sample")) saveSample(sim, a.get("sample"));
+  if (!ckpt.empty()) std::filesystem::remove(ckpt);  // the sample and the CSV hold the result
   std::printf("# phi(N*) written to %s\n%s", a.get("out").c_str(), sampleSummary(sim).c_str());
   return 0;
 }

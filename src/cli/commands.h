@@ -8,8 +8,8 @@ namespace rhizodem::cli {
 
 using Args = std::vector<std::string>;
 
-int prepare(const Args& args);   // prepare SCENE.yaml -o FILE [--quiet]
-int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE] [--quiet]
+int prepare(const Args& args);   // prepare SCENE.yaml -o FILE [--resume] [--quiet]
+int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]] [--quiet]
 int summary(const Args& args);   // summary FILE
 int benchRun(const Args& args);  // bench-run ... (see usage)
 int grow(const Args& args);      // grow SCENE.yaml --sample FILE -o OUTDIR [--set K=V,…] [--quiet]

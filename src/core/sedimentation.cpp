@@ -93,22 +93,50 @@ RemovalRecord measurePacking(const Simulation& sim, int removed) {
 
 std::vector<RemovalRecord> removalRelaxation(
     Simulation& sim, const ProgressFn& progress,
-    const std::function<void(const RemovalRecord&)>& row) {
+    const std::function<void(const RemovalRecord&)>& row, const RemovalPoint* from,
+    const std::function<void(const RemovalPoint&)>& reached, const std::string& what) {
   const Scene& scene = sim.scene();
   const double mu = scene.contact.mu, mu_wall = scene.contact.mu_wall;
   std::vector<RemovalRecord> out;
-  // Pour without friction anywhere (walls included: a frictional wall would
-  // spin disks up, and frictionless neighbours could never stop them).
-  sim.setFriction(scene.removal.pour_mu, scene.removal.pour_mu);
-  char phase[64];
-  std::snprintf(phase, sizeof phase, "pour (mu = %g)", scene.removal.pour_mu);
-  settle(sim, phase, progress);
-  sim.setFriction(mu, mu_wall);
-  settle(sim, "friction on", progress);
-  out.push_back(measurePacking(sim, 0));
-  if (row) row(out.back());
+  std::vector<std::uint64_t> removed;
   Rng rng(scene.particles.seed ^ 0x5EEDF00Dull);
-  for (int k = 1; k <= scene.removal.removals; ++k) {
+  if (from) {
+    const int n = scene.removal.removals;
+    if (from->done < 0 || from->done > n || from->removed.size() != std::size_t(from->done) ||
+        from->rows.size() != std::size_t(from->done) + 1)
+      throw ConfigError(what + ": a point after relaxation " + std::to_string(from->done) +
+                        " with " + std::to_string(from->removed.size()) + " removals and " +
+                        std::to_string(from->rows.size()) + " rows; this scene has removal.removals = " +
+                        std::to_string(n));
+    sim.setFriction(mu, mu_wall);
+    for (std::uint64_t i : from->removed) {
+      if (i >= sim.particles().size())
+        throw ConfigError(what + ": removes disk " + std::to_string(i) + " of " +
+                          std::to_string(sim.particles().size()));
+      sim.removeParticle(i);
+    }
+    sim.restoreState(from->state, what);
+    out = from->rows;
+    removed = from->removed;
+    rng = Rng(from->rng);
+  } else {
+    // Pour without friction anywhere (walls included: a frictional wall would
+    // spin disks up, and frictionless neighbours could never stop them).
+    sim.setFriction(scene.removal.pour_mu, scene.removal.pour_mu);
+    char phase[64];
+    std::snprintf(phase, sizeof phase, "pour (mu = %g)", scene.removal.pour_mu);
+    settle(sim, phase, progress);
+    sim.setFriction(mu, mu_wall);
+    settle(sim, "friction on", progress);
+    out.push_back(measurePacking(sim, 0));
+    if (row) row(out.back());
+  }
+  const auto point = [&] {
+    if (reached)
+      reached(RemovalPoint{static_cast<int>(removed.size()), removed, rng.state(), out, sim.state()});
+  };
+  if (!from) point();
+  for (int k = static_cast<int>(removed.size()) + 1; k <= scene.removal.removals; ++k) {
     // A random disk of the bulk: one whose centre is in the measurement window.
     const Particles& p = sim.particles();
     const Window w = measurementWindow(
@@ -120,13 +148,15 @@ std::vector<RemovalRecord> removalRelaxation(
     if (bulk.empty())
       throw SimulationError("removal " + std::to_string(k) +
                             ": no disk left inside the measurement window");
-    sim.removeParticle(bulk[rng.below(bulk.size())]);
+    removed.push_back(bulk[rng.below(bulk.size())]);
+    sim.removeParticle(removed.back());
     const SettleResult s = settle(sim, "relax " + std::to_string(k) + "/" +
                                            std::to_string(scene.removal.removals),
                                   progress);
     out.push_back(measurePacking(sim, k));
     out.back().settle_time = s.time;
     if (row) row(out.back());
+    point();
   }
   return out;
 }

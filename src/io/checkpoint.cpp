@@ -41,6 +41,7 @@ enum Tag : std::uint32_t {
   kTagRoot = 0x524f4f54,       // ROOT
   kTagLedger = 0x4c444752,     // LDGR
   kTagRun = 0x52554e53,        // RUNS
+  kTagRemoval = 0x52454d56,    // REMV
 };
 
 class Writer {
@@ -450,6 +451,105 @@ std::string readFile(const std::string& path) {
   return os.str();
 }
 
+// The header every checkpoint starts with: magic, format, byte order, the
+// writer's code version and the identity it must be resumed against.
+Writer header(const std::string& identity) {
+  Writer w;
+  w.bytes().append(kMagic, sizeof kMagic);
+  w.pod(kCheckpointFormat);
+  w.pod(kByteOrder);
+  w.str(codeVersion());
+  w.pod(fnv(identity.data(), identity.size()));
+  w.str(identity);
+  return w;
+}
+
+// The builds that ran a run so far, the writer's own last.
+void putVersions(Writer& w, std::vector<std::string> versions) {
+  if (versions.empty() || versions.back() != codeVersion()) versions.push_back(codeVersion());
+  w.pod<std::uint64_t>(versions.size());
+  for (const std::string& v : versions) w.str(v);
+}
+
+std::vector<std::string> getVersions(Reader& r) {
+  const std::uint64_t versions = r.pod<std::uint64_t>("code versions");
+  if (versions > 100000) r.fail("an impossible number of code versions");
+  std::vector<std::string> out;
+  for (std::uint64_t k = 0; k < versions; ++k) out.push_back(r.str("code versions"));
+  return out;
+}
+
+// Appends the checksum, then writes to path.tmp, flushes it to disk and
+// renames it over path.
+void writeAtomically(const std::string& path, Writer& w) {
+  const std::uint64_t sum = fnv(w.bytes().data(), w.bytes().size());
+  w.pod(sum);
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw ConfigError("cannot write checkpoint '" + tmp + "': " + std::strerror(errno));
+  const std::string& b = w.bytes();
+  std::size_t done = 0;
+  while (done < b.size()) {
+    const ssize_t k = ::write(fd, b.data() + done, b.size() - done);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw ConfigError("error writing checkpoint '" + tmp + "': " + why);
+    }
+    done += static_cast<std::size_t>(k);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw ConfigError("error writing checkpoint '" + tmp + "': " + std::strerror(errno));
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
+  // The rename itself reaches the disk with the directory.
+  const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/') + 1);
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+// Checks the file's magic, format, byte order, checksum and identity; returns
+// a Reader after the header and sets `version` to the writer's.
+Reader openChecked(const std::string& b, const std::string& path, const std::string& identity,
+                   std::string& version) {
+  const std::size_t head = sizeof kMagic + 8;
+  if (b.size() < head || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0)
+    throw ConfigError("checkpoint '" + path + "': not a rhizodem checkpoint (no 'RHZDCKPT' at its start)");
+  std::uint32_t format, order;
+  std::memcpy(&format, b.data() + sizeof kMagic, 4);
+  std::memcpy(&order, b.data() + sizeof kMagic + 4, 4);
+  if (order != kByteOrder)
+    throw ConfigError("checkpoint '" + path + "': written on a machine of another byte order");
+  if (format != kCheckpointFormat)
+    throw ConfigError("checkpoint '" + path + "': format version " + std::to_string(format) +
+                      ", this build reads version " + std::to_string(kCheckpointFormat) +
+                      "; remove it to start the run over");
+  if (b.size() < head + 8)
+    throw ConfigError("checkpoint '" + path + "': truncated (" + std::to_string(b.size()) + " bytes)");
+  std::uint64_t sum;
+  std::memcpy(&sum, b.data() + b.size() - 8, 8);
+  if (fnv(b.data(), b.size() - 8) != sum)
+    throw ConfigError("checkpoint '" + path + "': checksum mismatch over its " +
+                      std::to_string(b.size()) + " bytes (truncated or corrupt); remove it to "
+                      "start the run over");
+  Reader r(b, b.size() - 8, path);
+  r.skip(head);
+  version = r.str("code version");
+  const std::uint64_t id_hash = r.pod<std::uint64_t>("identity hash");
+  const std::string saved = r.str("identity");
+  if (fnv(saved.data(), saved.size()) != id_hash) r.fail("its identity does not match its hash");
+  if (id_hash != fnv(identity.data(), identity.size()) || saved != identity)
+    throw ConfigError("checkpoint '" + path + "' was written by another run (scene, overrides or "
+                      "sample): " + describeDifference(saved, identity) +
+                      "; resume with the scene and sample it was made for, or remove it to start "
+                      "the run over");
+  return r;
+}
+
 }  // namespace
 
 std::string runIdentity(const Simulation& sim) {
@@ -488,13 +588,7 @@ std::string runIdentity(const Simulation& sim) {
 }
 
 void writeCheckpoint(const std::string& path, const std::string& identity, const RunCheckpoint& c) {
-  Writer w;
-  w.bytes().append(kMagic, sizeof kMagic);
-  w.pod(kCheckpointFormat);
-  w.pod(kByteOrder);
-  w.str(codeVersion());
-  w.pod(fnv(identity.data(), identity.size()));
-  w.str(identity);
+  Writer w = header(identity);
   putState(w, c.state);
   w.pod<std::uint32_t>(kTagRun);
   w.pod(c.growth.start_step);
@@ -510,74 +604,14 @@ void writeCheckpoint(const std::string& path, const std::string& identity, const
   w.pod(c.wall_seconds);
   w.pod(c.cpu_seconds);
   w.pod(c.restarts);
-  std::vector<std::string> versions = c.code_versions;
-  if (versions.empty() || versions.back() != codeVersion()) versions.push_back(codeVersion());
-  w.pod<std::uint64_t>(versions.size());
-  for (const std::string& v : versions) w.str(v);
-  const std::uint64_t sum = fnv(w.bytes().data(), w.bytes().size());
-  w.pod(sum);
-
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw ConfigError("cannot write checkpoint '" + tmp + "': " + std::strerror(errno));
-  const std::string& b = w.bytes();
-  std::size_t done = 0;
-  while (done < b.size()) {
-    const ssize_t k = ::write(fd, b.data() + done, b.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      throw ConfigError("error writing checkpoint '" + tmp + "': " + why);
-    }
-    done += static_cast<std::size_t>(k);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw ConfigError("error writing checkpoint '" + tmp + "': " + std::strerror(errno));
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
-  // The rename itself reaches the disk with the directory.
-  const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/') + 1);
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  putVersions(w, c.code_versions);
+  writeAtomically(path, w);
 }
 
 RunCheckpoint readCheckpoint(const std::string& path, const std::string& identity) {
   const std::string b = readFile(path);
-  const std::size_t head = sizeof kMagic + 8;
-  if (b.size() < head || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0)
-    throw ConfigError("checkpoint '" + path + "': not a rhizodem checkpoint (no 'RHZDCKPT' at its start)");
-  std::uint32_t format, order;
-  std::memcpy(&format, b.data() + sizeof kMagic, 4);
-  std::memcpy(&order, b.data() + sizeof kMagic + 4, 4);
-  if (order != kByteOrder)
-    throw ConfigError("checkpoint '" + path + "': written on a machine of another byte order");
-  if (format != kCheckpointFormat)
-    throw ConfigError("checkpoint '" + path + "': format version " + std::to_string(format) +
-                      ", this build reads version " + std::to_string(kCheckpointFormat) +
-                      "; remove it to start the run over");
-  if (b.size() < head + 8)
-    throw ConfigError("checkpoint '" + path + "': truncated (" + std::to_string(b.size()) + " bytes)");
-  std::uint64_t sum;
-  std::memcpy(&sum, b.data() + b.size() - 8, 8);
-  if (fnv(b.data(), b.size() - 8) != sum)
-    throw ConfigError("checkpoint '" + path + "': checksum mismatch over its " +
-                      std::to_string(b.size()) + " bytes (truncated or corrupt); remove it to "
-                      "start the run over");
-  Reader r(b, b.size() - 8, path);
-  r.skip(head);
-  const std::string version = r.str("code version");
-  const std::uint64_t id_hash = r.pod<std::uint64_t>("identity hash");
-  const std::string saved = r.str("identity");
-  if (fnv(saved.data(), saved.size()) != id_hash) r.fail("its identity does not match its hash");
-  if (id_hash != fnv(identity.data(), identity.size()) || saved != identity)
-    throw ConfigError("checkpoint '" + path + "' was written by another run (scene, overrides or "
-                      "sample): " + describeDifference(saved, identity) +
-                      "; resume with the scene and sample it was made for, or remove it to start "
-                      "the run over");
+  std::string version;
+  Reader r = openChecked(b, path, identity, version);
   RunCheckpoint c;
   c.state = getState(r);
   r.tag(kTagRun, "run");
@@ -597,10 +631,57 @@ RunCheckpoint readCheckpoint(const std::string& path, const std::string& identit
   c.wall_seconds = r.pod<double>("run times");
   c.cpu_seconds = r.pod<double>("run times");
   c.restarts = r.pod<std::int32_t>("restarts");
-  const std::uint64_t versions = r.pod<std::uint64_t>("code versions");
-  if (versions > 100000) r.fail("an impossible number of code versions");
-  for (std::uint64_t k = 0; k < versions; ++k) c.code_versions.push_back(r.str("code versions"));
+  c.code_versions = getVersions(r);
   c.written_by = version;
+  if (!r.done()) r.fail(std::to_string(b.size() - 8 - r.pos()) + " bytes left over after the state");
+  return c;
+}
+
+void writeRemovalCheckpoint(const std::string& path, const std::string& identity,
+                            const RemovalCheckpoint& c) {
+  Writer w = header(identity);
+  putState(w, c.point.state);
+  w.pod<std::uint32_t>(kTagRemoval);
+  w.pod<std::int32_t>(c.point.done);
+  w.vec(c.point.removed);
+  w.pod(c.point.rng);
+  w.pod<std::uint64_t>(c.point.rows.size());
+  for (const RemovalRecord& row : c.point.rows) {
+    w.pod<std::int32_t>(row.removed);
+    w.pod<std::int32_t>(row.particles);
+    w.pod(row.phi);
+    w.pod(row.settle_time);
+    w.vec(row.layers);
+  }
+  w.pod(c.wall_seconds);
+  w.pod(c.restarts);
+  putVersions(w, c.code_versions);
+  writeAtomically(path, w);
+}
+
+RemovalCheckpoint readRemovalCheckpoint(const std::string& path, const std::string& identity) {
+  const std::string b = readFile(path);
+  RemovalCheckpoint c;
+  Reader r = openChecked(b, path, identity, c.written_by);
+  c.point.state = getState(r);
+  r.tag(kTagRemoval, "removal");
+  c.point.done = r.pod<std::int32_t>("relaxations done");
+  c.point.removed = r.vec<std::uint64_t>("removed disks");
+  c.point.rng = r.pod<std::uint64_t>("removal generator");
+  const std::uint64_t rows = r.pod<std::uint64_t>("rows");
+  if (rows > 1000001) r.fail("an impossible number of rows");
+  for (std::uint64_t k = 0; k < rows; ++k) {
+    RemovalRecord row;
+    row.removed = r.pod<std::int32_t>("rows");
+    row.particles = r.pod<std::int32_t>("rows");
+    row.phi = r.pod<double>("rows");
+    row.settle_time = r.pod<double>("rows");
+    row.layers = r.vec<double>("rows");
+    c.point.rows.push_back(std::move(row));
+  }
+  c.wall_seconds = r.pod<double>("run times");
+  c.restarts = r.pod<std::int32_t>("restarts");
+  c.code_versions = getVersions(r);
   if (!r.done()) r.fail(std::to_string(b.size() - 8 - r.pos()) + " bytes left over after the state");
   return c;
 }

@@ -17,6 +17,7 @@ class Rng {
   std::uint64_t next();
   double uniform();  // in [0, 1), 53 random bits
   std::size_t below(std::size_t n);  // in [0, n)
+  std::uint64_t state() const { return state_; }  // Rng(state()) goes on with the same draws
 
  private:
   std::uint64_t state_;

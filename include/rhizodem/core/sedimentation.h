@@ -40,11 +40,29 @@ struct RemovalRecord {
   double settle_time = 0;    // relaxation time after this removal [s]
 };
 
+// Where a removal–relaxation stands after relaxation `done` (0: poured and
+// settled with friction on): all it needs to go on with the same bits as
+// had it never stopped.
+struct RemovalPoint {
+  int done = 0;
+  std::vector<std::uint64_t> removed;  // the index relaxation k removed, k = 1 … done
+  std::uint64_t rng = 0;               // the removal draw's generator state
+  std::vector<RemovalRecord> rows;     // rows 0 … done
+  Simulation::State state;
+};
+
 // Pours with μ = pour_mu (particles and walls), settles, restores contact.mu
 // and contact.mu_wall, then removes one
 // random disk at a time and relaxes; records Φ(N*) (row 0 = before removal).
-std::vector<RemovalRecord> removalRelaxation(Simulation& sim, const ProgressFn& progress,
-                                             const std::function<void(const RemovalRecord&)>& row);
+// `reached`, when given, is called at row 0 and after every relaxation (a
+// checkpoint). With `from` (a point of this same scene, `sim` freshly built
+// from its lattice) the protocol goes on after relaxation from->done; `row`
+// is then called for the rows after it only. ConfigError naming `what` when
+// `from` cannot be a point of this run.
+std::vector<RemovalRecord> removalRelaxation(
+    Simulation& sim, const ProgressFn& progress,
+    const std::function<void(const RemovalRecord&)>& row, const RemovalPoint* from = nullptr,
+    const std::function<void(const RemovalPoint&)>& reached = {}, const std::string& what = "");
 
 RemovalRecord measurePacking(const Simulation& sim, int removed);
 

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "rhizodem/core/growth.h"
+#include "rhizodem/core/sedimentation.h"
 #include "rhizodem/core/simulation.h"
 
 namespace rhizodem {
@@ -70,5 +71,21 @@ void writeCheckpoint(const std::string& path, const std::string& identity, const
 // which): the restart is then exact only if that build computes the same
 // bits, which the caller must say.
 RunCheckpoint readCheckpoint(const std::string& path, const std::string& identity);
+
+// A removal–relaxation between two relaxations (`prepare` of a removal scene
+// writes one after each): the same header, then the state, a "REMV" section
+// with the point (relaxations done, the disks removed, the generator, the
+// rows) and the run's wall seconds, restarts and code versions. `identity`
+// is runIdentity of the simulation freshly built from the scene's lattice.
+struct RemovalCheckpoint {
+  RemovalPoint point;
+  double wall_seconds = 0;
+  std::int32_t restarts = 0;
+  std::vector<std::string> code_versions;
+  std::string written_by;  // set by readRemovalCheckpoint
+};
+void writeRemovalCheckpoint(const std::string& path, const std::string& identity,
+                            const RemovalCheckpoint& c);
+RemovalCheckpoint readRemovalCheckpoint(const std::string& path, const std::string& identity);
 
 }  // namespace rhizodem
