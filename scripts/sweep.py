@@ -91,12 +91,13 @@ def prepare_samples(plan, out_dir, jobs):
         log = s["file"][:-len(".sample")] + ".log"
         print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], s["prepare"], log), flush=True)
         # --resume: a removal scene goes on from its last relaxation's checkpoint (FILE.ckpt);
-        # the log of an earlier attempt is kept above this one's.
+        # the log of an earlier attempt is kept above this one's. Not --quiet: a long
+        # preparation's log shows its progress lines.
         with open(log, "a") as f:
             f.write("[sweep] %s: prepare %s\n" % (time.strftime("%Y-%m-%d %H:%M:%S"), s["prepare"]))
             f.flush()
-            rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume",
-                                  "--quiet"], stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+            rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume"],
+                                 stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         return s, rc, log
 
     failed = set()

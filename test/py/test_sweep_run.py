@@ -122,6 +122,9 @@ class SweepRunTest(unittest.TestCase):
         p = self.sweep(spec, out, "--engine", "local", "--jobs", "2")
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
         self.assertIn("2 runs start while 1 sample(s) are prepared (1 of the 2 jobs)", p.stdout)
+        # The runs waiting for the preparation are neither done nor left in the first batch.
+        self.assertIn("progress: 0/4 done, 0 failed, 2 left, 2 wait for their sample", p.stdout)
+        self.assertIn("progress: 4/4 done, 0 failed, 0 left, finished", p.stdout)
         for r in ("given__x0.4", "given__x0.6", "made__x0.4", "made__x0.6"):
             self.assertEqual(self.status(out, r), "done")
         # The prepared sample is the one the preparation makes: its runs are those of a sweep
