@@ -107,7 +107,9 @@ TEST(RemovalCheckpoint, RefusesAnotherScenesCheckpointNamingTheKey) {
   const std::string path = tempPath("refuse.ckpt");
   Simulation sim = fromLattice(scene);
   const std::string identity = runIdentity(sim);
-  writeRemovalCheckpoint(path, identity, {RemovalPoint{0, {}, 7, {RemovalRecord{}}, sim.state()}});
+  RemovalCheckpoint saved;
+  saved.point = RemovalPoint{0, {}, 7, {RemovalRecord{}}, sim.state()};
+  writeRemovalCheckpoint(path, identity, saved);
   const std::string other = runIdentity(fromLattice(removalScene(3)));
   try {
     readRemovalCheckpoint(path, other);

@@ -23,53 +23,53 @@ double since(Clock::time_point t0) {
 }  // namespace
 
 void Simulation::rootFastForces() {
-  if (fast_f_.cols() != static_cast<Eigen::Index>(p_.size())) {
-    fast_f_ = Eigen::Matrix2Xd::Zero(2, p_.size());
-    fast_t_ = Eigen::VectorXd::Zero(p_.size());
+  if (w_.fast_f.cols() != static_cast<Eigen::Index>(w_.particles.size())) {
+    w_.fast_f = Eigen::Matrix2Xd::Zero(2, w_.particles.size());
+    w_.fast_t = Eigen::VectorXd::Zero(w_.particles.size());
   }
-  for (int i : coupling_.particles()) {
-    fast_f_.col(i).setZero();
-    fast_t_[i] = 0.0;
+  for (int i : w_.root_contacts.particles()) {
+    w_.fast_f.col(i).setZero();
+    w_.fast_t[i] = 0.0;
   }
   // Recording, each sub-step's pass overwrites the last: the one after the
   // soil's pass is the step's (the cap force's).
   if (recording_) recordRootContacts();
-  root_stats_ = coupling_.forces(*root_, p_, fast_f_, fast_t_);
+  w_.root_stats = w_.root_contacts.forces(*w_.root, w_.particles, w_.fast_f, w_.fast_t);
 }
 
 void Simulation::kickFast(double h) {
-  root_->kickSlow(h);
-  for (int i : coupling_.particles()) {
-    p_.v.col(i) += h * p_.inv_mass[i] * fast_f_.col(i);
-    p_.omega[i] += h * p_.inv_inertia[i] * fast_t_[i];
+  w_.root->kickSlow(h);
+  for (int i : w_.root_contacts.particles()) {
+    w_.particles.v.col(i) += h * w_.particles.inv_mass[i] * w_.fast_f.col(i);
+    w_.particles.omega[i] += h * w_.particles.inv_inertia[i] * w_.fast_t[i];
   }
 }
 
 void Simulation::driftListed(double h) {
-  for (int i : coupling_.particles()) {
-    p_.x.col(i) += h * p_.v.col(i);
-    p_.theta[i] += h * p_.omega[i];
+  for (int i : w_.root_contacts.particles()) {
+    w_.particles.x.col(i) += h * w_.particles.v.col(i);
+    w_.particles.theta[i] += h * w_.particles.omega[i];
   }
 }
 
 void Simulation::moveRespa() {
   const double h = dt_ / policy_.contact_substeps;
-  fast_ids_ = coupling_.particles();
+  fast_ids_ = w_.root_contacts.particles();
   const std::vector<int>& listed = fast_ids_;
   auto t0 = Clock::now();
   // Slow half kick of every particle and the drift of the unlisted ones: the
   // listed particles are put back, they drift in the sub-steps.
   fast_save_.resize(3 * listed.size());
   for (std::size_t k = 0; k < listed.size(); ++k) {
-    fast_save_[3 * k] = p_.x(0, listed[k]);
-    fast_save_[3 * k + 1] = p_.x(1, listed[k]);
-    fast_save_[3 * k + 2] = p_.theta[listed[k]];
+    fast_save_[3 * k] = w_.particles.x(0, listed[k]);
+    fast_save_[3 * k + 1] = w_.particles.x(1, listed[k]);
+    fast_save_[3 * k + 2] = w_.particles.theta[listed[k]];
   }
   integrateFirstHalf();
   for (std::size_t k = 0; k < listed.size(); ++k) {
-    p_.x(0, listed[k]) = fast_save_[3 * k];
-    p_.x(1, listed[k]) = fast_save_[3 * k + 1];
-    p_.theta[listed[k]] = fast_save_[3 * k + 2];
+    w_.particles.x(0, listed[k]) = fast_save_[3 * k];
+    w_.particles.x(1, listed[k]) = fast_save_[3 * k + 1];
+    w_.particles.theta[listed[k]] = fast_save_[3 * k + 2];
   }
   times_.integrate += since(t0);
 
@@ -77,16 +77,16 @@ void Simulation::moveRespa() {
   // The meristem grows with the sub-steps, so that its length keeps time with
   // the positions the fast forces see; an element that matures in them is
   // split off after the last one (the step pauses there for the growth rules).
-  new_element_ = false;
+  w_.new_element = false;
   const int n = policy_.contact_substeps;
   for (int s = 0; s < n; ++s) {
     kickFast(0.5 * h);
     driftListed(h);
-    if (!root_->rigid()) root_->integrateJoints(h, policy_.joint_substeps);
-    new_element_ = root_->elongate(h) || new_element_;
+    if (!w_.root->rigid()) w_.root->integrateJoints(h, policy_.joint_substeps);
+    w_.new_element = w_.root->elongate(h) || w_.new_element;
     if (s + 1 == n) break;  // the last fast forces come after the slow ones
     rootFastForces();
-    coupling_.commitHistories();  // the next sub-step's springs start from these
+    w_.root_contacts.commitHistories();  // the next sub-step's springs start from these
     kickFast(0.5 * h);
   }
   times_.root += since(t0);
@@ -108,19 +108,19 @@ void Simulation::settleRespa() {
   for (std::size_t k = 0; k < listed.size(); ++k) {
     const int i = listed[k];
     double* v = &fast_save_[3 * listed.size() + 3 * k];
-    v[0] = p_.v(0, i);
-    v[1] = p_.v(1, i);
-    v[2] = p_.omega[i];
-    p_.v(0, i) = (p_.x(0, i) - fast_save_[3 * k]) / dt_;
-    p_.v(1, i) = (p_.x(1, i) - fast_save_[3 * k + 1]) / dt_;
-    p_.omega[i] = (p_.theta[i] - fast_save_[3 * k + 2]) / dt_;
+    v[0] = w_.particles.v(0, i);
+    v[1] = w_.particles.v(1, i);
+    v[2] = w_.particles.omega[i];
+    w_.particles.v(0, i) = (w_.particles.x(0, i) - fast_save_[3 * k]) / dt_;
+    w_.particles.v(1, i) = (w_.particles.x(1, i) - fast_save_[3 * k + 1]) / dt_;
+    w_.particles.omega[i] = (w_.particles.theta[i] - fast_save_[3 * k + 2]) / dt_;
   }
   soilForces();
   for (std::size_t k = 0; k < listed.size(); ++k) {
     const double* v = &fast_save_[3 * listed.size() + 3 * k];
-    p_.v(0, listed[k]) = v[0];
-    p_.v(1, listed[k]) = v[1];
-    p_.omega[listed[k]] = v[2];
+    w_.particles.v(0, listed[k]) = v[0];
+    w_.particles.v(1, listed[k]) = v[1];
+    w_.particles.omega[listed[k]] = v[2];
   }
   rootFastForces();
   updateCapForce();

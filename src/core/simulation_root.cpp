@@ -16,10 +16,10 @@ void Simulation::adoptRunScene(const Scene& run_scene) {
   validateEffects(scene_.effects, "effects");
   dt_ = chooseTimeStep(stable_, scene_.time);
   coef_.dt = dt_;
-  nl_.setSkin(scene_.neighbor.skin);
-  nl_.build(p_);
-  step_ = 0;  // a new run, with its own δt: its clock starts at zero
-  ledger_ = EnergyLedger();  // and its own energy budget, from its first step
+  w_.contacts.setSkin(scene_.neighbor.skin);
+  w_.contacts.build(w_.particles);
+  w_.step = 0;  // a new run, with its own δt: its clock starts at zero
+  w_.ledger = EnergyLedger();  // and its own energy budget, from its first step
 }
 
 namespace {
@@ -58,7 +58,7 @@ Root Simulation::seededRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at,
   const Eigen::Vector2d seed =
       seed_at ? *seed_at
               : Eigen::Vector2d(o.seed_x * box_width_,
-                                seedRestingHeight(p_, o.seed_x * box_width_, rr));
+                                seedRestingHeight(w_.particles, o.seed_x * box_width_, rr));
   surface = seed.y() - rr;
   return Root(o, rigid, seed, coef_.kn, 0.0);
 }
@@ -66,7 +66,7 @@ Root Simulation::seededRoot(bool rigid, std::optional<Eigen::Vector2d> seed_at,
 StepPolicy Simulation::rootStepPolicy(const Root& root) const {
   const RootOptions& o = scene_.root;
   const StableStep contact = rootContactStep(
-      root.rigid() ? INFINITY : root.minMass(), p_.minMass(), coef_.kn, scene_.contact.alpha_n,
+      root.rigid() ? INFINITY : root.minMass(), w_.particles.minMass(), coef_.kn, scene_.contact.alpha_n,
       scene_.effects.has(Effect::Damping), scene_.effects.has(Effect::Friction));
   const StepPolicy policy = chooseStepPolicy(stable_, contact, root.jointStep(), o.substeps,
                                              o.contact_substeps, scene_.time);
@@ -78,7 +78,7 @@ GrowthRequest Simulation::plantRoot(bool rigid, std::optional<Eigen::Vector2d> s
   if (awaiting_)
     throw std::logic_error("Simulation::plantRoot: the growth request of step " +
                            std::to_string(awaiting_->step) + " is not answered (answerGrowth)");
-  root_ = seededRoot(rigid, seed, surface_);
+  w_.root = seededRoot(rigid, seed, surface_);
   return *awaitGrowth(GrowthRequest::Kind::Start).growth;
 }
 
@@ -90,59 +90,59 @@ void Simulation::checkRoot(bool rigid, std::optional<Eigen::Vector2d> seed) cons
 }
 
 void Simulation::finishPlanting(const GrowthCommand& c) {
-  root_->apply(c);
+  w_.root->apply(c);
   const RootOptions& o = scene_.root;
-  policy_ = rootStepPolicy(*root_);
+  policy_ = rootStepPolicy(*w_.root);
   stable_ = policy_.outer;
   joint_ = policy_.inner;
   dt_ = policy_.dt;
   substeps_ = policy_.substeps;
   coef_.dt = dt_;
-  coupling_.configure(coef_, scene_.effects, o.diameter / o.gap_ratio / 2, o.mu_cap, o.mu_mature,
+  w_.root_contacts.configure(coef_, scene_.effects, o.diameter / o.gap_ratio / 2, o.mu_cap, o.mu_mature,
                       scene_.neighbor.skin, Eigen::Vector2d(0.0, -scene_.gravity));
-  if (policy_.respa) coupling_.setStep(dt_ / policy_.contact_substeps);
-  coupling_.build(*root_, p_, nl_);
+  if (policy_.respa) w_.root_contacts.setStep(dt_ / policy_.contact_substeps);
+  w_.root_contacts.build(*w_.root, w_.particles, w_.contacts);
   computeForces();
 }
 
 // Up to the point where the meristem may need its growth rules (step).
 void Simulation::rootMotionStage() {
-  root_->kickSlow(0.5 * dt_);
-  if (!root_->rigid()) root_->integrateJoints(dt_, substeps_);
-  new_element_ = root_->elongate(dt_);
+  w_.root->kickSlow(0.5 * dt_);
+  if (!w_.root->rigid()) w_.root->integrateJoints(dt_, substeps_);
+  w_.new_element = w_.root->elongate(dt_);
 }
 
 void Simulation::updateCapForce() {
-  const RootBody& m = root_->meristem();
-  cap_.step = step_;
-  cap_.time = time();
-  cap_.force = root_stats_.cap_force;
-  cap_.axial = -root_stats_.cap_force.dot(m.axis());
-  cap_.contacts = root_stats_.cap_contacts;
-  cap_.tip = root_->tip();
-  cap_.depth = surface_ - cap_.tip.y();
-  cap_.elements = root_->elements();
+  const RootBody& m = w_.root->meristem();
+  w_.cap.step = w_.step;
+  w_.cap.time = time();
+  w_.cap.force = w_.root_stats.cap_force;
+  w_.cap.axial = -w_.root_stats.cap_force.dot(m.axis());
+  w_.cap.contacts = w_.root_stats.cap_contacts;
+  w_.cap.tip = w_.root->tip();
+  w_.cap.depth = surface_ - w_.cap.tip.y();
+  w_.cap.elements = w_.root->elements();
 }
 
 void Simulation::checkRootStability() const {
-  for (std::size_t b = 0; b < root_->bodies.size(); ++b) {
-    const RootBody& body = root_->bodies[b];
+  for (std::size_t b = 0; b < w_.root->bodies.size(); ++b) {
+    const RootBody& body = w_.root->bodies[b];
     if (!body.c.allFinite() || !std::isfinite(body.alpha) || !body.v.allFinite() ||
         !std::isfinite(body.w)) {
       std::ostringstream os;
-      os << "unstable run: non-finite state of root body " << b << " of " << root_->elements()
-         << " at step " << step_ << " (δt = " << dt_ << " s with " << substeps_
+      os << "unstable run: non-finite state of root body " << b << " of " << w_.root->elements()
+         << " at step " << w_.step << " (δt = " << dt_ << " s with " << substeps_
          << " joint sub-steps; joint bound " << joint_.bound << " s)";
       throw SimulationError(os.str());
     }
   }
-  if (!root_->rigid()) checkJoints();
-  const double scale = std::min(r_min_, root_->radius());
-  const double overlap = -root_stats_.min_gap / scale;
+  if (!w_.root->rigid()) checkJoints();
+  const double scale = std::min(r_min_, w_.root->radius());
+  const double overlap = -w_.root_stats.min_gap / scale;
   if (overlap > scene_.diagnostics.max_overlap) {
     std::ostringstream os;
-    os << "unstable run: at step " << step_ << " (t = " << time() << " s) root body "
-       << root_stats_.worst_body << " overlaps " << root_stats_.worst_other.describe() << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
+    os << "unstable run: at step " << w_.step << " (t = " << time() << " s) root body "
+       << w_.root_stats.worst_body << " overlaps " << w_.root_stats.worst_other.describe() << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
        << scene_.diagnostics.max_overlap << " (the root pushes harder than K_n can hold: lower "
        << "root.kb or the growth rate, or raise contact.kn)";
     throw SimulationError(os.str());
@@ -152,15 +152,15 @@ void Simulation::checkRootStability() const {
 void Simulation::checkJoints() const {
   // A joint's two points coincide at rest and are K_e (≥ K_n) stiff: a gap of
   // a sizeable fraction of R_r means the joint springs blow up.
-  const double limit = scene_.diagnostics.max_overlap * root_->radius();
-  const std::vector<RootBody>& b = root_->bodies;
+  const double limit = scene_.diagnostics.max_overlap * w_.root->radius();
+  const std::vector<RootBody>& b = w_.root->bodies;
   for (std::size_t k = 1; k < b.size(); ++k) {
     const double gap = (b[k - 1].end() - b[k].start()).norm();
     if (gap > limit) {
       std::ostringstream os;
-      os << "unstable run: at step " << step_ << " (t = " << time() << " s) joint " << k
-         << " (root body " << k - 1 << " to root body " << k << " of " << root_->elements()
-         << ") is stretched by " << gap / root_->radius()
+      os << "unstable run: at step " << w_.step << " (t = " << time() << " s) joint " << k
+         << " (root body " << k - 1 << " to root body " << k << " of " << w_.root->elements()
+         << ") is stretched by " << gap / w_.root->radius()
          << " R_r, above diagnostics.max_overlap = " << scene_.diagnostics.max_overlap
          << " (the joint springs are not resolved: joint step δt/substeps = " << dt_ / substeps_
          << " s, joint bound " << joint_.bound << " s)";

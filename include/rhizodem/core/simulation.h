@@ -22,6 +22,7 @@
 #include "rhizodem/core/root_coupling.h"
 #include "rhizodem/core/scene.h"
 #include "rhizodem/core/time_step.h"
+#include "rhizodem/core/world.h"
 
 namespace rhizodem {
 
@@ -42,11 +43,6 @@ struct StepEvents {
   bool stepped = false;      // a step was completed: stepCount() is its number
   bool new_element = false;  // an element matured in it (the root's shape changed)
   bool record_due = false;   // its step is a multiple of root.record_interval: capForce() is a record
-};
-
-// Totals over the run of what the force passes did (see ForceStats).
-struct EffectCounters {
-  std::int64_t friction_evals = 0, cohesion_evals = 0, contact_evals = 0;
 };
 
 class Simulation {
@@ -92,25 +88,27 @@ class Simulation {
   void setObserver(Observer obs) { observer_ = std::move(obs); }
 
   const Scene& scene() const { return scene_; }
-  const Particles& particles() const { return p_; }
+  // The state this stepper advances (world.h): what every accessor below reads.
+  const World& world() const { return w_; }
+  const Particles& particles() const { return w_.particles; }
   // Mutable access for set-up and tests; call `stateChanged()` after
   // changing positions by hand.
-  Particles& mutableParticles() { return p_; }
+  Particles& mutableParticles() { return w_.particles; }
   void stateChanged();
-  const NeighborList& neighbors() const { return nl_; }
+  const NeighborList& neighbors() const { return w_.contacts; }
 
-  std::int64_t stepCount() const { return step_; }
+  std::int64_t stepCount() const { return w_.step; }
   double dt() const { return dt_; }
-  double time() const { return static_cast<double>(step_) * dt_; }
+  double time() const { return static_cast<double>(w_.step) * dt_; }
   double boxWidth() const { return box_width_; }
   const StableStep& stableStep() const { return stable_; }
   const ContactCoefficients& coefficients() const { return coef_; }
-  const ForceStats& lastForceStats() const { return last_; }
+  const ForceStats& lastForceStats() const { return w_.last; }
   const StageTimes& stageTimes() const { return times_; }
-  const EffectCounters& effectCounters() const { return counters_; }
+  const EffectCounters& effectCounters() const { return w_.counters; }
   // The soil's energy budget since the first step of this scene (null unless
   // diagnostics.energy = 1).
-  const EnergyLedger* energyLedger() const { return scene_.diagnostics.energy ? &ledger_ : nullptr; }
+  const EnergyLedger* energyLedger() const { return scene_.diagnostics.energy ? &w_.ledger : nullptr; }
 
   // Gravity vector [m/s²]; (0, −g) from the scene, or (0, 0) without the effect.
   void setGravity(const Eigen::Vector2d& g) { gravity_ = g; }
@@ -156,12 +154,12 @@ class Simulation {
   // GrowthRules would, and changes nothing (a node checks its root before it
   // advertises).
   void checkRoot(bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt) const;
-  bool hasRoot() const { return root_.has_value(); }
-  const Root& root() const { return *root_; }
-  Root& mutableRoot() { return *root_; }
-  const CapForce& capForce() const { return cap_; }
-  const RootForceStats& lastRootStats() const { return root_stats_; }
-  const RootCoupling& rootCoupling() const { return coupling_; }
+  bool hasRoot() const { return w_.root.has_value(); }
+  const Root& root() const { return *w_.root; }
+  Root& mutableRoot() { return *w_.root; }
+  const CapForce& capForce() const { return w_.cap; }
+  const RootForceStats& lastRootStats() const { return w_.root_stats; }
+  const RootCoupling& rootCoupling() const { return w_.root_contacts; }
   // Joint sub-steps per step, and the bound δt/rootSubsteps() was chosen
   // against (the joint springs).
   int rootSubsteps() const { return substeps_; }
@@ -244,36 +242,24 @@ class Simulation {
   EnergySnapshot energyNow() const;
 
   Scene scene_;
-  Particles p_;
+  World w_;  // the state this stepper advances
   double box_width_;
-  NeighborList nl_;
   ContactCoefficients coef_;
   ForceKernel kernel_ = nullptr;
   StableStep stable_;
   double dt_ = 0;
   double r_min_ = 0;
   Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();
-  std::int64_t step_ = 0;
-  ForceStats last_;
   StageTimes times_;
-  EffectCounters counters_;
   Observer observer_;
 
-  std::optional<Root> root_;
-  RootCoupling coupling_;
-  RootForceStats root_stats_;
-  CapForce cap_;
   std::optional<GrowthRequest> awaiting_;  // the open growth request
   int substeps_ = 0;
   StableStep joint_;
   StepPolicy policy_;
-  Eigen::Matrix2Xd fast_f_;  // root contact forces on the listed particles
-  Eigen::VectorXd fast_t_;
   std::vector<int> fast_ids_;       // the listed particles at the step's start
   std::vector<double> fast_save_;   // their x, y, θ there
   double surface_ = 0;
-  bool new_element_ = false;
-  EnergyLedger ledger_;
   Eigen::Matrix2Xd f_before_root_;  // diagnostics.energy, plain step: the soil's share
   Eigen::VectorXd t_before_root_;
   std::int64_t record_every_ = 0;

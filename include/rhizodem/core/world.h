@@ -1,0 +1,47 @@
+// The value a run advances (docs/DESIGN.md, "State, measurements,
+// checkpoint"): the disks, the soil's contact store (the neighbor list with
+// its tangential spring histories), the root with its own contact store, the
+// step counter, and what the last force pass left that the next step reads.
+// Simulation (the stepper) owns one World and advances it; measurements read
+// it through `Simulation::world()` or the accessors; a checkpoint
+// (Simulation::State) is its copy. What the scene and set-up give — the
+// coefficients, δt and the sub-step levels, the chosen kernel — is the
+// stepper's, not the world's.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "rhizodem/core/contact_law.h"
+#include "rhizodem/core/energy_ledger.h"
+#include "rhizodem/core/neighbor_list.h"
+#include "rhizodem/core/particles.h"
+#include "rhizodem/core/root.h"
+#include "rhizodem/core/root_coupling.h"
+
+namespace rhizodem {
+
+// Totals over the run of what the force passes did (see ForceStats).
+struct EffectCounters {
+  std::int64_t friction_evals = 0, cohesion_evals = 0, contact_evals = 0;
+};
+
+struct World {
+  std::int64_t step = 0;  // the clock: t = step · δt
+  Particles particles;    // motion, last forces and torques (velocity Verlet kicks with them)
+  NeighborList contacts;  // the soil's pairs and walls with their spring histories
+  std::optional<Root> root;
+  RootCoupling root_contacts;  // the root's pairs with disks, walls and itself, their histories
+  CapForce cap;                // the cap force of the last force pass
+  // The root's contact forces on the disks that carry over to the next
+  // step's first sub-step kick (time.root_respa).
+  Eigen::Matrix2Xd fast_f;
+  Eigen::VectorXd fast_t;
+  bool new_element = false;  // an element matured in the last step
+  ForceStats last;           // what the last soil force pass saw
+  RootForceStats root_stats; // ... and the last root force pass
+  EffectCounters counters;
+  EnergyLedger ledger;       // the soil's energy budget (diagnostics.energy)
+};
+
+}  // namespace rhizodem
