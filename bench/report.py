@@ -29,7 +29,9 @@ def beds_table(beds):
          "simulated time [s] | wall time [s] | date |", "|---|---|---|---|---|---|---|"]
     for n, b in beds.items():
         st = b.get("settle") or {}
-        L.append(f"| {n} | `{b.get('settle_scene', 'bench/scenes/full.yaml')}` | "
+        start = (f", from 2 × 2 copies of the settled N={b['tiled_from']} bed"
+                 if b.get("tiled_from") else "")
+        L.append(f"| {n} | `{b.get('settle_scene', 'bench/scenes/full.yaml')}`{start} | "
                  f"{st.get('speed_ratio', '?')}, {st.get('hold_tg', '?')} t_g | {b.get('safety', '?')} | "
                  f"≈ {fmt(b.get('settle_time_last_progress_s'), 2)} (last progress line) | "
                  f"{fmt(b.get('settle_wall_s'), 0)} | {b.get('date', '?')} |")

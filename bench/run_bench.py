@@ -310,14 +310,42 @@ def scene_key(path):
     return hashlib.sha256(json.dumps(sc, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def make_bed(n, cli, lat_txt, W, out, resettle):
-    """Settled bed of the lattice (rhizodem, automatic δt), cached in OUT."""
+def tile_source(n):
+    """The size whose settled bed, 2 x 2 copies of it, starts bed n: n = 4 m with twice m's
+    lattice columns, above LARGE_BED (N = 96000 from N = 24000). Settling N = 96000 from its
+    lattice takes hours of one core (it is 1.5 m tall); from the copies, which only have to
+    close the seams, minutes."""
+    m = n // 4
+    if n % 4 == 0 and n > LARGE_BED and m >= 1500 and ncol_for(n) == 2 * ncol_for(m):
+        return m
+    return None
+
+
+def write_tiles(bed_txt, Wm, path):
+    """2 x 2 copies of a settled bed (lines `x y theta r`): side by side, and the upper two
+    dropped from 0.05 R_min above the lower ones' highest point, so that no disks overlap."""
+    pts = [tuple(float(v) for v in l.split()) for l in open(bed_txt) if l.strip()]
+    top = max(y + r for _, y, _, r in pts) + 0.05 * min(r for *_, r in pts)
+    with open(path, "w") as f:
+        for dy in (0.0, top):
+            for dx in (0.0, Wm):
+                for x, y, th, r in pts:
+                    f.write(f"{x + dx!r} {y + dy!r} {th!r} {r!r}\n")
+    return 2 * Wm
+
+
+def make_bed(n, cli, lat_txt, W, out, resettle, tiles=None):
+    """Settled bed of the lattice (rhizodem, automatic δt), cached in OUT. With tiles =
+    (m, bedm.txt, width of bed m) it starts from 2 x 2 copies of that settled bed instead."""
     sample = os.path.join(out, f"bed{n}.sample")
     data = os.path.join(out, f"bed{n}.data")
     txt = os.path.join(out, f"bed{n}.txt")
     meta_path = os.path.join(out, f"bed{n}.json")
     settle_path = settle_scene(n)
     key = {"lattice": sha(lat_txt), "scene": scene_key(settle_path), "width": W}
+    if tiles:
+        key = {"tiles_of": tiles[0], "bed": sha(tiles[1]), "scene": scene_key(settle_path),
+               "width": 2 * tiles[2]}
     if not resettle and all(os.path.isfile(p) for p in (sample, data, txt, meta_path)):
         try:
             meta = json.load(open(meta_path))
@@ -327,16 +355,27 @@ def make_bed(n, cli, lat_txt, W, out, resettle):
                 return sample, data, txt, meta
         except (ValueError, OSError):
             pass
-    say(f"bed N={n}: settling the lattice with rhizodem ({os.path.basename(settle_path)}, "
-        f"automatic δt; this is done once and cached; N=24000 takes minutes, N=96000 longer)...")
+    start, width = lat_txt, W
+    if tiles:
+        start = os.path.join(out, f"bed{n}_tiles.txt")
+        width = write_tiles(tiles[1], tiles[2], start)
+        say(f"bed N={n}: settling 2 x 2 copies of the settled bed N={tiles[0]} with rhizodem "
+            f"({os.path.basename(settle_path)}, automatic δt; done once and cached)...")
+    else:
+        say(f"bed N={n}: settling the lattice with rhizodem ({os.path.basename(settle_path)}, "
+            f"automatic δt; this is done once and cached; N=24000 takes minutes)...")
     t = time.time()
-    cmd = [cli, "bench-run", "--scene", settle_path, "--lattice", lat_txt, "--width", repr(W),
+    cmd = [cli, "bench-run", "--scene", settle_path, "--lattice", start, "--width", repr(width),
            "--settle", "--save", sample, "--export-lammps", data, "--steps", "0"]
     rc, _ = run_streaming(cmd, os.path.join(out, "logs", f"settle_{n}.log"), f"settle N={n}: ")
     if rc != 0:
         sys.exit(f"run_bench: settling N={n} failed (rc {rc}); see "
                  f"{os.path.join(out, 'logs', f'settle_{n}.log')}")
     meta = record_bed(n, out, key, settle_path, time.time() - t)
+    if tiles:
+        meta["tiled_from"] = tiles[0]
+        with open(meta_path, "w") as f:
+            json.dump(meta, f, indent=1)
     say(f"bed N={n}: settled in {meta['settle_wall_s']:.1f} s (simulated "
         f"{meta['settle_time_last_progress_s']} s) -> {os.path.relpath(sample, REPO)}, "
         f"{os.path.relpath(data, REPO)}")
@@ -586,7 +625,13 @@ def main():
 
     for n in sizes:
         lat_txt, lat_data, W = gen_lattice(n, out, gen)
-        sample, bed_data, bed_txt, bed_meta = make_bed(n, cli, lat_txt, W, out, a.resettle)
+        tiles = None
+        m = tile_source(n)
+        if m:
+            lat_m, _, W_m = gen_lattice(m, out, gen)
+            _, data_m, txt_m, _ = make_bed(m, cli, lat_m, W_m, out, a.resettle)
+            tiles = (m, txt_m, read_lammps_data(data_m)[0])
+        sample, bed_data, bed_txt, bed_meta = make_bed(n, cli, lat_txt, W, out, a.resettle, tiles)
         bed_metas[n] = bed_meta
         Wb, bed_pts = read_lammps_data(bed_data)
         beds[n] = (bed_txt, Wb, bed_pts)
