@@ -50,23 +50,29 @@ bool NeighborList::needsRebuild(const Particles& p, std::int64_t step) const {
   const Eigen::Index n = p.x.cols();
   if (x_ref_.cols() != n) return true;
   const double lim = 0.25 * skin_ * skin_;
-  const double* x = p.x.data();
-  const double* r = x_ref_.data();
-  bool rebuild = false;
+  const double* __restrict x = p.x.data();
+  const double* __restrict r = x_ref_.data();
+  // Most steps rebuild nothing: one branch-free (vectorized) pass says whether
+  // any disk moved beyond half the skin or has a non-finite position; only
+  // then the disks are gone through again to name a non-finite one.
+  // (A count, not a bool: GCC 12 vectorizes the one and not the other.)
+  std::int64_t beyond = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
-    const double d2 = dx * dx + dy * dy;
-    if (!(d2 <= lim)) {
-      if (!std::isfinite(d2)) {
-        std::ostringstream os;
-        os << "non-finite position of particle " << i << " at step " << step << " (x = "
-           << x[2 * i] << ", y = " << x[2 * i + 1] << ")";
-        throw SimulationError(os.str());
-      }
-      rebuild = true;
+    beyond += std::fma(dx, dx, dy * dy) <= lim ? 0 : 1;
+  }
+  if (beyond == 0) return false;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
+    const double d2 = std::fma(dx, dx, dy * dy);
+    if (!std::isfinite(d2)) {
+      std::ostringstream os;
+      os << "non-finite position of particle " << i << " at step " << step << " (x = "
+         << x[2 * i] << ", y = " << x[2 * i + 1] << ")";
+      throw SimulationError(os.str());
     }
   }
-  return rebuild;
+  return true;
 }
 
 void NeighborList::build(const Particles& p) {

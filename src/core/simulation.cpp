@@ -155,8 +155,16 @@ void Simulation::forceStage() {
 }
 
 void Simulation::soilForces() {
-  w_.particles.f.row(0) = gravity_.x() * w_.particles.mass.transpose();
-  w_.particles.f.row(1) = gravity_.y() * w_.particles.mass.transpose();
+  // Gravity is where the sums of the force pass start (a plain loop: GCC
+  // vectorizes it, Eigen's strided rows it did not).
+  const Eigen::Index n = static_cast<Eigen::Index>(w_.particles.size());
+  const double gx = gravity_.x(), gy = gravity_.y();
+  double* __restrict f = w_.particles.f.data();
+  const double* __restrict m = w_.particles.mass.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    f[2 * i] = gx * m[i];
+    f[2 * i + 1] = gy * m[i];
+  }
   w_.particles.torque.setZero();
   if (recording_) {
     recorded_.soil.clear();
