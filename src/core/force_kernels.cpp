@@ -139,10 +139,23 @@ void pairForces(Particles& p, NeighborList& nl, const ContactCoefficients& c, Fo
         tq[i] = std::fma(-r[i], b.ft[e], tq[i]);
         tq[j] = std::fma(-r[j], b.ft[e], tq[j]);
       }
-      if (b.gap[e] < min_gap) {  // rare: a new largest overlap
-        min_gap = b.gap[e];
-        worst = k;
-      }
+    }
+    // The block's most negative gap, in four independent lanes (vectorized:
+    // one running minimum over the entries in order is a chain of dependent
+    // compares), and its first entry only when it is a new minimum: the entry
+    // that running minimum would have kept.
+    double lane[4] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    std::size_t e = 0;
+    for (; e + 4 <= len; e += 4)
+      for (int l = 0; l < 4; ++l) lane[l] = b.gap[e + l] < lane[l] ? b.gap[e + l] : lane[l];
+    double block_min = HUGE_VAL;
+    for (; e < len; ++e) block_min = b.gap[e] < block_min ? b.gap[e] : block_min;
+    for (double g : lane) block_min = g < block_min ? g : block_min;
+    if (block_min < min_gap) {  // rare: a new largest overlap
+      e = 0;
+      while (!(b.gap[e] == block_min)) ++e;
+      min_gap = b.gap[e];
+      worst = k0 + e;
     }
   }
   s.pair_contacts += contacts;
