@@ -97,6 +97,11 @@ def discover(sweep_dir):
         if not os.path.isdir(d):
             continue
         path = os.path.join(d, "run.yaml")
+        status, why = read_status(d)
+        if not os.path.exists(path) and status == "failed":
+            # Failed before it started (its sample could not be prepared): the status says why.
+            problems.append((name, status, why))
+            continue
         try:
             with open(path) as f:
                 meta = yaml.safe_load(f)

@@ -130,6 +130,15 @@ class CsvTest(unittest.TestCase):
         self.assertEqual(problems[0][0], "y")
         self.assertIn("run.yaml", problems[0][2])
 
+    def test_a_run_whose_sample_failed_is_named_with_the_status_diagnosis(self):
+        d = os.path.join(self.tmp, "runs", "unprepared")
+        os.makedirs(d)
+        with open(os.path.join(d, "status"), "w") as f:
+            f.write("failed 1 sample loose could not be prepared (exit -15, log L): killed\n")
+        runs, problems = runs_io.discover(self.tmp)
+        self.assertEqual(problems, [("unprepared", "failed",
+                                     "1 sample loose could not be prepared (exit -15, log L): killed")])
+
 
 def have_rosbag():
     try:
