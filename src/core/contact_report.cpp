@@ -17,7 +17,8 @@ const char* contactKindName(ContactKind k) {
   return "?";
 }
 
-// The geometry and law of force_kernels.cpp once more, reading only.
+// The geometry of force_kernels.cpp once more and its law (contact_force.h:
+// reportLaw), reading only.
 void reportSoilContacts(const Particles& p, const NeighborList& nl, const ContactCoefficients& c,
                         EffectSet effects, bool pass, std::vector<ContactRecord>& out) {
   const bool damp = effects.has(Effect::Damping), fric = effects.has(Effect::Friction);
@@ -32,9 +33,20 @@ void reportSoilContacts(const Particles& p, const NeighborList& nl, const Contac
     const double dist = std::sqrt(d2), inv_d = 1.0 / dist, gap = dist - sum_r;
     const Eigen::Vector2d n(dx * inv_d, dy * inv_d);
     const Eigen::Vector2d dv = p.v.col(i) - p.v.col(j);
-    const detail::ContactParts f =
-        detail::contactParts(damp, fric, pass, gap, n.x(), n.y(), dv.x(), dv.y(), p.radius[i],
-                             p.radius[j], p.omega[i], p.omega[j], nl.sqrt_meff[k], c.mu, c, nl.hist[k]);
+    detail::ContactInput in;
+    in.overlap = gap < 0.0 ? -gap : 0.0;  // +0 at δ_n = 0, as the parts always were
+    in.nx = n.x();
+    in.ny = n.y();
+    in.dvx = dv.x();
+    in.dvy = dv.y();
+    in.ri = p.radius[i];
+    in.rj = p.radius[j];
+    in.wi = p.omega[i];
+    in.wj = p.omega[j];
+    in.sqrt_meff = nl.sqrt_meff[k];
+    in.mu = c.mu;
+    in.hist = nl.hist[k];
+    const detail::ContactForce f = detail::reportLaw(pass, damp, fric, in, c);
     ContactRecord r;
     r.kind = ContactKind::Pair;
     r.i = i;
@@ -42,8 +54,8 @@ void reportSoilContacts(const Particles& p, const NeighborList& nl, const Contac
     r.fn = f.elastic;
     r.fd = f.damping;
     r.fc = coh ? -c.fc : 0.0;
-    r.ft = f.tangential;
-    r.sliding = f.sliding;
+    r.ft = f.ft;
+    r.sliding = f.slide;
     r.nx = n.x();
     r.ny = n.y();
     const Eigen::Vector2d point = p.x.col(j) + (p.radius[j] + 0.5 * gap) * n;
@@ -65,18 +77,26 @@ void reportSoilContacts(const Particles& p, const NeighborList& nl, const Contac
       default: n = {-1, 0}; gap = c.box_width - p.x(0, i) - p.radius[i]; break;
     }
     if (gap >= 0.0) continue;
-    const double sqrt_meff = damp ? 1.0 / std::sqrt(p.inv_mass[i]) : 0.0;
-    const detail::ContactParts f = detail::contactParts(
-        damp, fric, pass, gap, n.x(), n.y(), p.v(0, i), p.v(1, i), p.radius[i], 0.0, p.omega[i],
-        0.0, sqrt_meff, c.mu_wall, c, nl.wall_hist[3 * i + wc.wall]);
+    detail::ContactInput in;
+    in.overlap = -gap;
+    in.nx = n.x();
+    in.ny = n.y();
+    in.dvx = p.v(0, i);
+    in.dvy = p.v(1, i);
+    in.ri = p.radius[i];
+    in.wi = p.omega[i];
+    if (damp) in.sqrt_meff = detail::sqrtEffectiveMass(p.inv_mass[i]);
+    in.mu = c.mu_wall;
+    in.hist = nl.wall_hist[3 * i + wc.wall];
+    const detail::ContactForce f = detail::reportLaw(pass, damp, fric, in, c);
     ContactRecord r;
     r.kind = ContactKind::Wall;
     r.i = i;
     r.j = wc.wall;
     r.fn = f.elastic;
     r.fd = f.damping;
-    r.ft = f.tangential;
-    r.sliding = f.sliding;
+    r.ft = f.ft;
+    r.sliding = f.slide;
     r.nx = n.x();
     r.ny = n.y();
     const Eigen::Vector2d x = p.x.col(i);

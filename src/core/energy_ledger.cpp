@@ -13,7 +13,8 @@ struct ContactPart {
   double kn_overlap2 = 0, kt_h2 = 0, cohesive = 0, damping_power = 0, tangential_power = 0;
 };
 
-// One contact seen from its relative motion (as in detail::contactForce).
+// One contact seen from its relative motion: the law of contact_force.h
+// (contactLaw) read at the end of a step, the spring not advanced.
 void addContact(double gap, double nx, double ny, double dvx, double dvy, double spin_vt,
                 double sqrt_meff, double h, double mu, bool damp, bool fric, bool coh,
                 const ContactCoefficients& c, EnergySnapshot& s) {

@@ -21,14 +21,15 @@ namespace {
 // or not, sticking or slipping) would defeat the branch predictor with tens of
 // thousands of contacts (docs/PERFORMANCE.md: ~2x at N = 24000), and without
 // branches the compiler vectorizes the pass (the square root and division of 4
-// entries at once). Its results go to a small buffer. The second adds them to
+// entries at once); each lane calls the one law (contact_force.h: contactLaw). Its results go to a small buffer. The second adds them to
 // the bodies in entry order, so the sums are those of one loop that adds each
 // touching pair in turn: an entry that does not touch adds −0.0, which changes
 // no value. An effect that is off has no code in either pass: without damping
 // no dashpot (nor √m_eff), without friction no spin, tangential spring or
-// torque. The products are fused (std::fma below) exactly where the compiler
-// fused them in that one loop, written with branches (-ffp-contract=fast): a
-// vectorized loop would otherwise fuse other ones and change the last bits.
+// torque. The products are fused (std::fma here and in the law) exactly where
+// the compiler fused them in that one loop, written with branches
+// (-ffp-contract=fast): a vectorized loop would otherwise fuse other ones and
+// change the last bits.
 constexpr std::size_t kBlock = 256;
 
 struct PairBlock {
@@ -68,40 +69,31 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
     const double inv_d = 1.0 / d;
     const double nx = dx * inv_d, ny = dy * inv_d;
     const double gap = d - sum_r;
-    const double overlap = std::max(-gap, 0.0);
-    const double dvx = v[2 * i] - v[2 * j], dvy = v[2 * i + 1] - v[2 * j + 1];
-    double fn = c.kn * overlap;
-    if constexpr (Damp) {
-      const double vn = std::fma(dvx, nx, dvy * ny);
-      // The approach speed while overlapping, as a product by the test's 0 or
-      // 1 (the same value, sign of zero included): with a select here GCC 12
-      // left the loop without friction unvectorized.
-      const double approach = std::min(vn, 0.0) * (overlap > 0.0);
-      fn = std::fma(-(c.damp_n * sm[k]), approach, c.kn * overlap);
-    }
+    detail::ContactInput in;
+    in.overlap = std::max(-gap, 0.0);
+    in.nx = nx;
+    in.ny = ny;
+    in.dvx = v[2 * i] - v[2 * j];
+    in.dvy = v[2 * i + 1] - v[2 * j + 1];
+    in.ri = r[i];
+    in.rj = r[j];
+    in.wi = w[i];
+    in.wj = w[j];
+    in.sqrt_meff = sm[k];
+    in.mu = c.mu;
+    in.hist = hist[k];
+    const detail::ContactForce law =
+        detail::contactLaw<Damp, Fric, Coh, detail::PairArithmetic>(in, c);
     double fx, fy;
     if constexpr (Fric) {
-      const double spin = std::fma(r[i], w[i], r[j] * w[j]);
-      const double vt = std::fma(-dvx, ny, dvy * nx) - spin;
-      double h = std::fma(vt, c.dt, hist[k]);
-      double trial = -c.kt * h;
-      if constexpr (Damp) trial = std::fma(-c.kt, h, -(c.damp_t * sm[k] * vt));
-      const double lim = c.mu * fn;
-      const double ft = std::clamp(trial, -lim, lim);
-      const bool slide = std::fabs(trial) >= lim;
-      h = slide ? -ft * c.inv_kt : h;
-      trial_hist[k] = touch ? h : 0.0;
-      slipping += touch & slide;
-      if constexpr (Coh) fn -= c.fc;
-      fx = std::fma(fn, nx, -(ft * ny));
-      fy = std::fma(fn, ny, ft * nx);
-      oft[k] = touch ? ft : 0.0;
+      trial_hist[k] = touch ? law.hist : 0.0;
+      slipping += touch & law.slide;
+      fx = std::fma(law.fn, nx, -(law.ft * ny));
+      fy = std::fma(law.fn, ny, law.ft * nx);
+      oft[k] = touch ? law.ft : 0.0;
     } else {
-      // Without damping and friction the spring's product feeds only the
-      // cohesion, and the compiler fused the two.
-      if constexpr (Coh) fn = Damp ? fn - c.fc : std::fma(c.kn, overlap, -c.fc);
-      fx = fn * nx;
-      fy = fn * ny;
+      fx = law.fn * nx;
+      fy = law.fn * ny;
     }
     ofx[k] = touch ? fx : -0.0;
     ofy[k] = touch ? fy : -0.0;
@@ -170,7 +162,8 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
   const double* __restrict r = p.radius.data();
   double min_gap = s.min_gap;
   const double* __restrict im = p.inv_mass.data();
-  // Walls: infinite mass, frictional, cohesionless.
+  // Walls (docs/MODEL.md §3.6): infinite mass, frictional, cohesionless; the
+  // same law, with branches (few contacts).
   for (const WallCandidate& wc : nl.walls) {
     const int i = wc.i;
     double nx = 0, ny = 0, gap = 0;
@@ -189,10 +182,25 @@ void pairAndWallForces(Particles& p, NeighborList& nl, const ContactCoefficients
       s.worst_i = i;
       s.worst_j = BodyId::wall(wc.wall);
     }
-    double fn, ft, h = nl.wall_hist[e];
-    detail::contactForce<Damp, Fric, false>(gap, nx, ny, v[2 * i], v[2 * i + 1], r[i], 0.0, w[i], 0.0,
-                                    im[i], c.mu_wall, 0.0, c, h, fn, ft, s);
-    nl.wall_hist_trial[e] = h;
+    detail::ContactInput in;
+    in.overlap = -gap;
+    in.nx = nx;
+    in.ny = ny;
+    in.dvx = v[2 * i];
+    in.dvy = v[2 * i + 1];
+    in.ri = r[i];
+    in.wi = w[i];
+    if constexpr (Damp) in.sqrt_meff = detail::sqrtEffectiveMass(im[i]);
+    in.mu = c.mu_wall;
+    in.hist = nl.wall_hist[e];
+    const detail::ContactForce law =
+        detail::contactLaw<Damp, Fric, false, detail::BodyArithmetic>(in, c);
+    const double fn = law.fn, ft = law.ft;
+    nl.wall_hist_trial[e] = Fric ? law.hist : in.hist;
+    if constexpr (Fric) {
+      s.sliding += law.slide;
+      ++s.friction_evals;
+    }
     f[2 * i] += fn * nx - ft * ny;
     f[2 * i + 1] += fn * ny + ft * nx;
     if constexpr (Fric) tq[i] -= r[i] * ft;

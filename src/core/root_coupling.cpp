@@ -29,6 +29,22 @@ Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::
   return rootPointVelocity(root, b, p, t, root.bodies[b].axis());
 }
 
+// A frictionless contact of a root body (a wall, or another body: the sum of
+// the inverse masses), as the law sees it: overlap, normal from the other
+// side, velocity of the body's surface against the other side's; √m_eff only
+// with damping.
+detail::ContactInput bodyContact(double overlap, const Eigen::Vector2d& n,
+                                 const Eigen::Vector2d& dv, bool damp, double inv_mass_sum) {
+  detail::ContactInput in;
+  in.overlap = overlap;
+  in.nx = n.x();
+  in.ny = n.y();
+  in.dvx = dv.x();
+  in.dvy = dv.y();
+  if (damp) in.sqrt_meff = detail::sqrtEffectiveMass(inv_mass_sum);
+  return in;
+}
+
 // Two non-adjacent root bodies: closest points pi, pj of their axes, the unit
 // normal from j to i and the gap of the two capsules of radius rr. False when
 // they do not overlap (or their axes meet, where the normal is undefined).
@@ -209,7 +225,7 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
                           std::vector<ContactRecord>& out) const {
   const double rr = root.radius(), w = coef_.box_width;
   const std::size_t cap = root.meristemIndex();
-  const auto record = [&](ContactKind kind, int i, int j, const detail::ContactParts& f,
+  const auto record = [&](ContactKind kind, int i, int j, const detail::ContactForce& f,
                           const Eigen::Vector2d& n, const Eigen::Vector2d& a,
                           const Eigen::Vector2d& b, const Eigen::Vector2d& point) {
     ContactRecord r;
@@ -218,8 +234,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
     r.j = j;
     r.fn = f.elastic;
     r.fd = f.damping;
-    r.ft = f.tangential;
-    r.sliding = f.sliding;
+    r.ft = f.ft;
+    r.sliding = f.slide;
     r.nx = n.x();
     r.ny = n.y();
     r.ax = a.x();
@@ -247,10 +263,18 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
     const Eigen::Vector2d c = q + rr * n;
     const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t);
     const double mu = b == cap ? mu_cap_ : mu_mature_;
-    const double sqrt_meff = damping_ ? 1.0 / std::sqrt(p.inv_mass[i] + body.inv_mass) : 0.0;
-    const detail::ContactParts f =
-        detail::contactParts(damping_, friction_, pass, gap, n.x(), n.y(), dv.x(), dv.y(), rp,
-                             0.0, p.omega[i], 0.0, sqrt_meff, mu, coef_, hist_[k]);
+    detail::ContactInput in;
+    in.overlap = -gap;
+    in.nx = n.x();
+    in.ny = n.y();
+    in.dvx = dv.x();
+    in.dvy = dv.y();
+    in.ri = rp;
+    in.wi = p.omega[i];
+    if (damping_) in.sqrt_meff = detail::sqrtEffectiveMass(p.inv_mass[i] + body.inv_mass);
+    in.mu = mu;
+    in.hist = hist_[k];
+    const detail::ContactForce f = detail::reportLaw(pass, damping_, friction_, in, coef_);
     record(ContactKind::Root, i, static_cast<int>(b), f, n, x, q, q + (rr + 0.5 * gap) * n);
   }
   for (std::size_t b = 1; b < root.bodies.size(); ++b) {
@@ -263,10 +287,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
         if (!(gaps[wall] < 0.0)) continue;
         const Eigen::Vector2d& n = normals[wall];
         const Eigen::Vector2d dv = body.pointVelocity(pt - rr * n);
-        const double sqrt_meff = damping_ ? 1.0 / std::sqrt(body.inv_mass) : 0.0;
-        const detail::ContactParts f =
-            detail::contactParts(damping_, false, pass, gaps[wall], n.x(), n.y(), dv.x(), dv.y(),
-                                 0.0, 0.0, 0.0, 0.0, sqrt_meff, 0.0, coef_, 0.0);
+        const detail::ContactForce f =
+            detail::reportLaw(pass, damping_, false, bodyContact(-gaps[wall], n, dv, damping_, body.inv_mass), coef_);
         record(ContactKind::RootWall, static_cast<int>(b), wall, f, n, pt,
                pt - (rr + gaps[wall]) * n, pt - (rr + 0.5 * gaps[wall]) * n);
       }
@@ -282,10 +304,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
       const Eigen::Vector2d &pi = o.pi, &pj = o.pj, &n = o.n;
       const double gap = o.gap;
       const Eigen::Vector2d dv = bi.pointVelocity(pi - rr * n) - bj.pointVelocity(pj + rr * n);
-      const double sqrt_meff = damping_ ? 1.0 / std::sqrt(bi.inv_mass + bj.inv_mass) : 0.0;
-      const detail::ContactParts f =
-          detail::contactParts(damping_, false, pass, gap, n.x(), n.y(), dv.x(), dv.y(), 0.0, 0.0,
-                               0.0, 0.0, sqrt_meff, 0.0, coef_, 0.0);
+      const detail::ContactForce f = detail::reportLaw(
+          pass, damping_, false, bodyContact(-gap, n, dv, damping_, bi.inv_mass + bj.inv_mass), coef_);
       record(ContactKind::RootSelf, static_cast<int>(i), static_cast<int>(j), f, n, pi, pj,
              0.5 * (pi + pj));
     }
@@ -296,7 +316,6 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
                                     Eigen::VectorXd& torque, RootForceStats& s) {
   const double rr = root.radius();
   const std::size_t cap = root.meristemIndex();
-  ForceStats law_stats;
   // Each body's end points once for the pass, not once per pair.
   body_start_.resize(root.bodies.size());
   body_end_.resize(root.bodies.size());
@@ -330,11 +349,21 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
     const Eigen::Vector2d c = q + rr * n;  // contact point on the root surface
     const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t, cap_axis);
     const double mu = b == cap ? mu_cap_ : mu_mature_;
-    double fn, ft, h = Fric ? hist_[k] : 0.0;
-    detail::contactForce<Damp, Fric, false>(gap, n.x(), n.y(), dv.x(), dv.y(), rp, 0.0,
-                                            p.omega[i], 0.0, p.inv_mass[i] + body.inv_mass, mu,
-                                            0.0, coef_, h, fn, ft, law_stats);
-    if constexpr (Fric) hist_trial_[k] = h;
+    detail::ContactInput in;
+    in.overlap = -gap;
+    in.nx = n.x();
+    in.ny = n.y();
+    in.dvx = dv.x();
+    in.dvy = dv.y();
+    in.ri = rp;
+    in.wi = p.omega[i];
+    if constexpr (Damp) in.sqrt_meff = detail::sqrtEffectiveMass(p.inv_mass[i] + body.inv_mass);
+    in.mu = mu;
+    if constexpr (Fric) in.hist = hist_[k];
+    const detail::ContactForce law =
+        detail::contactLaw<Damp, Fric, false, detail::BodyArithmetic>(in, coef_);
+    const double fn = law.fn, ft = law.ft;
+    if constexpr (Fric) hist_trial_[k] = law.hist;
     const Eigen::Vector2d f = fn * n + ft * perp(n);  // on the particle
     f_out.col(i) += f;
     if constexpr (Fric) torque[i] -= rp * ft;
@@ -362,7 +391,6 @@ void RootCoupling::startForces(Root& root) const {
 template <bool Damp, bool Self>
 void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
   const double rr = root.radius(), w = coef_.box_width;
-  ForceStats law_stats;
   const auto push = [&](std::size_t b, const Eigen::Vector2d& pt, const Eigen::Vector2d& n,
                         double gap, double inv_m_other, const Eigen::Vector2d& v_other,
                         BodyId other) {
@@ -374,10 +402,9 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
     }
     const Eigen::Vector2d c = pt - rr * n;
     const Eigen::Vector2d dv = body.pointVelocity(c) - v_other;
-    double fn, ft, h = 0.0;
-    detail::contactForce<Damp, false, false>(gap, n.x(), n.y(), dv.x(), dv.y(), 0.0, 0.0, 0.0,
-                                             0.0, body.inv_mass + inv_m_other, 0.0, 0.0, coef_, h,
-                                             fn, ft, law_stats);
+    const double fn = detail::contactLaw<Damp, false, false, detail::BodyArithmetic>(
+                          bodyContact(-gap, n, dv, Damp, body.inv_mass + inv_m_other), coef_)
+                          .fn;
     const Eigen::Vector2d f = fn * n;
     body.f_slow += f;
     body.t_slow += cross(c - body.c, f);
