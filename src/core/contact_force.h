@@ -34,7 +34,7 @@ struct PairArithmetic {  // the particle-pair loop
 struct BodyArithmetic {  // disks against the walls; root–disk, root–wall, root–root
   static constexpr bool fuse_normal_y = true, reset_by_division = true, cap_from_parts = false;
 };
-struct ReportArithmetic {  // the contact reports of a pass (contact_report.cpp, RootCoupling::report)
+struct ReportArithmetic {  // the contact reports of a pass
   static constexpr bool fuse_normal_y = true, reset_by_division = false, cap_from_parts = true;
 };
 
@@ -56,15 +56,16 @@ struct ContactForce {
   double damping = 0;   // f_n^d, 0 unless overlapping and approaching
   double fn = 0;        // f_n^e + f_n^d (fused) − f_c: along n, on i
   double ft = 0;        // along t = n^⊥, on i
-  double hist = 0;      // δ_t advanced (and truncated when sliding)
+  double hist = 0;      // δ_t advanced, truncated when sliding (not in reports)
   bool slide = false;   // at the Coulomb cap
 };
 
 // The law, without branches (selects only), so that the pair loop's lanes
 // vectorize. Products are fused (std::fma) exactly where GCC fused them in
-// the law written with branches (-ffp-contract=fast): the compiler cannot
-// fuse any other product here, since none is left feeding a sum, and every
-// caller gets the same bits.
+// the codes of the law this one replaces (-ffp-contract=fast): the compiler
+// fuses no other, since every product left that feeds a sum has another use
+// too (a product, a store), so every caller gets the same bits in any
+// context.
 template <bool Damp, bool Fric, bool Coh, class Arith>
 inline ContactForce contactLaw(const ContactInput& in, const ContactCoefficients& c) {
   ContactForce out;
@@ -122,8 +123,10 @@ inline ContactForce reportLaw(bool pass, bool damp, bool fric, const ContactInpu
     return out;
   }
   if (damp)
-    return fric ? contactLaw<true, true, false, A>(in, c) : contactLaw<true, false, false, A>(in, c);
-  return fric ? contactLaw<false, true, false, A>(in, c) : contactLaw<false, false, false, A>(in, c);
+    return fric ? contactLaw<true, true, false, A>(in, c)
+                : contactLaw<true, false, false, A>(in, c);
+  return fric ? contactLaw<false, true, false, A>(in, c)
+              : contactLaw<false, false, false, A>(in, c);
 }
 
 }  // namespace detail

@@ -21,15 +21,16 @@ namespace {
 // or not, sticking or slipping) would defeat the branch predictor with tens of
 // thousands of contacts (docs/PERFORMANCE.md: ~2x at N = 24000), and without
 // branches the compiler vectorizes the pass (the square root and division of 4
-// entries at once); each lane calls the one law (contact_force.h: contactLaw). Its results go to a small buffer. The second adds them to
-// the bodies in entry order, so the sums are those of one loop that adds each
-// touching pair in turn: an entry that does not touch adds −0.0, which changes
-// no value. An effect that is off has no code in either pass: without damping
-// no dashpot (nor √m_eff), without friction no spin, tangential spring or
-// torque. The products are fused (std::fma here and in the law) exactly where
-// the compiler fused them in that one loop, written with branches
-// (-ffp-contract=fast): a vectorized loop would otherwise fuse other ones and
-// change the last bits.
+// entries at once). Each lane calls the one law (contact_force.h: contactLaw,
+// in PairArithmetic). Its results go to a small buffer. The second pass adds
+// them to the bodies in entry order, so the sums are those of one loop that
+// adds each touching pair in turn: an entry that does not touch adds −0.0,
+// which changes no value. An effect that is off has no code in either pass:
+// without damping no dashpot (nor √m_eff), without friction no spin,
+// tangential spring or torque. The products are fused (std::fma here and in
+// the law) exactly where the compiler fused them in that one loop, written
+// with branches (-ffp-contract=fast): a vectorized loop would otherwise fuse
+// other ones and change the last bits.
 constexpr std::size_t kBlock = 256;
 
 struct PairBlock {

@@ -287,8 +287,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
         if (!(gaps[wall] < 0.0)) continue;
         const Eigen::Vector2d& n = normals[wall];
         const Eigen::Vector2d dv = body.pointVelocity(pt - rr * n);
-        const detail::ContactForce f =
-            detail::reportLaw(pass, damping_, false, bodyContact(-gaps[wall], n, dv, damping_, body.inv_mass), coef_);
+        const detail::ContactInput in = bodyContact(-gaps[wall], n, dv, damping_, body.inv_mass);
+        const detail::ContactForce f = detail::reportLaw(pass, damping_, false, in, coef_);
         record(ContactKind::RootWall, static_cast<int>(b), wall, f, n, pt,
                pt - (rr + gaps[wall]) * n, pt - (rr + 0.5 * gaps[wall]) * n);
       }
@@ -304,8 +304,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
       const Eigen::Vector2d &pi = o.pi, &pj = o.pj, &n = o.n;
       const double gap = o.gap;
       const Eigen::Vector2d dv = bi.pointVelocity(pi - rr * n) - bj.pointVelocity(pj + rr * n);
-      const detail::ContactForce f = detail::reportLaw(
-          pass, damping_, false, bodyContact(-gap, n, dv, damping_, bi.inv_mass + bj.inv_mass), coef_);
+      const detail::ContactInput in = bodyContact(-gap, n, dv, damping_, bi.inv_mass + bj.inv_mass);
+      const detail::ContactForce f = detail::reportLaw(pass, damping_, false, in, coef_);
       record(ContactKind::RootSelf, static_cast<int>(i), static_cast<int>(j), f, n, pi, pj,
              0.5 * (pi + pj));
     }

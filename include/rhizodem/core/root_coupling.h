@@ -55,10 +55,10 @@ class RootCoupling {
                         Eigen::VectorXd& torque);
 
   // The root's contacts (particles, walls, itself) with the parts of their
-  // forces, appended to `out`, changing nothing (the law's report,
-  // src/core/contact_force.h: reportLaw): with `pass`, called just before forces() with the same
-  // state, they are that pass's; without, they are read off the state after
-  // one (elastic forces and tangential springs, no dashpots).
+  // forces, appended to `out`, changing nothing (src/core/contact_force.h:
+  // reportLaw): with `pass`, called just before forces() with the same state,
+  // they are that pass's; without, they are read off the state after one
+  // (elastic forces and tangential springs, no dashpots).
   void report(const Root& root, const Particles& p, bool pass,
               std::vector<ContactRecord>& out) const;
 
