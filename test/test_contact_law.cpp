@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
+#include "../src/core/contact_force.h"
 #include "rhizodem/core/errors.h"
 #include "test_util.h"
 
@@ -236,6 +238,136 @@ TEST(Torque, TangentialForceSpinsBothDisksTheSameWay) {
   const double cross = n.x() * f0.y() - n.y() * f0.x();
   EXPECT_NEAR(q.torque[0], -r * cross, 1e-15);
   EXPECT_NEAR(q.torque[1], -r * cross, 1e-15);
+}
+
+// The one per-contact law (src/core/contact_force.h: contactLaw) on its own:
+// what each effect adds, the one √m_eff guard, the Coulomb cap and the
+// spring's reset, and that its arithmetic choices differ in the last bits
+// only.
+namespace law = rhizodem::detail;
+
+ContactCoefficients lawCoefficients() {
+  ContactCoefficients c;
+  c.kn = 1e6;
+  c.kt = 1e6;
+  c.inv_kt = 1.0 / c.kt;
+  c.damp_n = 2 * 0.3 * std::sqrt(c.kn);
+  c.damp_t = 2 * 0.3 * std::sqrt(c.kt);
+  c.fc = 0.05;
+  c.dt = 1e-6;
+  return c;
+}
+
+law::ContactInput approaching() {
+  law::ContactInput in;
+  in.overlap = 1e-5;
+  in.nx = 0.6;
+  in.ny = 0.8;
+  in.dvx = -0.03;
+  in.dvy = -0.01;
+  in.ri = 1e-3;
+  in.rj = 2e-3;
+  in.wi = 0.4;
+  in.wj = -0.1;
+  in.sqrt_meff = 0.05;
+  in.mu = 0.4;
+  in.hist = 1e-6;
+  return in;
+}
+
+TEST(OneLaw, AnEffectThatIsOffAddsNothing) {
+  const ContactCoefficients c = lawCoefficients();
+  const law::ContactInput in = approaching();
+  const law::ContactForce e = law::contactLaw<false, false, false, law::PairArithmetic>(in, c);
+  EXPECT_EQ(e.fn, c.kn * in.overlap);
+  EXPECT_EQ(e.elastic, e.fn);
+  EXPECT_EQ(e.damping, 0.0);
+  EXPECT_EQ(e.ft, 0.0);
+  EXPECT_EQ(e.hist, 0.0);
+  EXPECT_FALSE(e.slide);
+  const law::ContactForce d = law::contactLaw<true, false, false, law::PairArithmetic>(in, c);
+  EXPECT_GT(d.damping, 0.0);  // approaching while overlapping
+  EXPECT_NEAR(d.fn, d.elastic + d.damping, 1e-12 * d.fn);
+  const law::ContactForce h = law::contactLaw<false, false, true, law::PairArithmetic>(in, c);
+  EXPECT_NEAR(h.fn, e.fn - c.fc, 1e-12);
+}
+
+TEST(OneLaw, NoDashpotWhileSeparatingOrForTwoImmobileBodies) {
+  const ContactCoefficients c = lawCoefficients();
+  law::ContactInput in = approaching();
+  in.dvx = -in.dvx;
+  in.dvy = -in.dvy;
+  const law::ContactForce s = law::contactLaw<true, false, false, law::BodyArithmetic>(in, c);
+  EXPECT_EQ(s.damping, 0.0);
+  EXPECT_EQ(s.fn, c.kn * in.overlap);
+  EXPECT_EQ(law::sqrtEffectiveMass(0.0), 0.0);
+  EXPECT_EQ(law::sqrtEffectiveMass(4.0), 0.5);
+  in = approaching();
+  in.sqrt_meff = law::sqrtEffectiveMass(0.0);
+  const law::ContactForce f = law::contactLaw<true, true, false, law::BodyArithmetic>(in, c);
+  EXPECT_EQ(f.fn, c.kn * in.overlap);
+  EXPECT_TRUE(std::isfinite(f.ft));
+}
+
+TEST(OneLaw, SlidingCapsTheForceAndSetsTheSpringBack) {
+  const ContactCoefficients c = lawCoefficients();
+  law::ContactInput in = approaching();
+  in.hist = 1e-3;  // K_t δ_t far above μ f_n
+  for (const law::ContactForce& f :
+       {law::contactLaw<true, true, false, law::PairArithmetic>(in, c),
+        law::contactLaw<true, true, false, law::BodyArithmetic>(in, c)}) {
+    EXPECT_TRUE(f.slide);
+    EXPECT_NEAR(f.ft, -in.mu * f.fn, 1e-12 * f.fn);
+    EXPECT_NEAR(c.kt * f.hist, -f.ft, 1e-12 * f.fn);
+  }
+  in.hist = 1e-9;  // sticking: the spring advances by δ̇_t δt
+  const law::ContactForce f = law::contactLaw<false, true, false, law::PairArithmetic>(in, c);
+  EXPECT_FALSE(f.slide);
+  const double vt = -in.dvx * in.ny + in.dvy * in.nx - (in.ri * in.wi + in.rj * in.wj);
+  EXPECT_NEAR(f.hist, in.hist + vt * c.dt, 1e-18);
+  EXPECT_NEAR(f.ft, -c.kt * f.hist, 1e-12);
+}
+
+TEST(OneLaw, ArithmeticChoicesDifferInTheLastBitsOnly) {
+  const ContactCoefficients c = lawCoefficients();
+  std::uint64_t seed = 12345;
+  const auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < 1000; ++k) {
+    law::ContactInput in;
+    const double a = uniform(0, 2 * M_PI);
+    in.overlap = uniform(0, 1e-4);
+    in.nx = std::cos(a);
+    in.ny = std::sin(a);
+    in.dvx = uniform(-0.1, 0.1);
+    in.dvy = uniform(-0.1, 0.1);
+    in.ri = uniform(1e-3, 2e-3);
+    in.wi = uniform(-10, 10);
+    in.sqrt_meff = uniform(0.01, 0.1);
+    in.mu = 0.4;
+    in.hist = uniform(-1e-5, 1e-5);
+    const law::ContactForce p = law::contactLaw<true, true, false, law::PairArithmetic>(in, c);
+    const law::ContactForce b = law::contactLaw<true, true, false, law::BodyArithmetic>(in, c);
+    const law::ContactForce r = law::reportLaw(true, true, true, in, c);
+    const double tol = 1e-12 * (1 + std::fabs(p.fn));
+    EXPECT_NEAR(p.fn, b.fn, tol);
+    EXPECT_NEAR(p.ft, b.ft, tol);
+    EXPECT_NEAR(p.hist, b.hist, 1e-12 * (1e-6 + std::fabs(p.hist)));
+    EXPECT_NEAR(r.elastic + r.damping, p.fn, tol);
+    EXPECT_NEAR(r.ft, p.ft, tol);
+  }
+}
+
+TEST(OneLaw, ReportBetweenPassesReadsTheSpring) {
+  const ContactCoefficients c = lawCoefficients();
+  const law::ContactInput in = approaching();
+  const law::ContactForce r = law::reportLaw(false, true, true, in, c);
+  EXPECT_EQ(r.elastic, c.kn * in.overlap);
+  EXPECT_EQ(r.damping, 0.0);
+  EXPECT_EQ(r.ft, -c.kt * in.hist);
+  EXPECT_FALSE(r.slide);
 }
 
 }  // namespace
