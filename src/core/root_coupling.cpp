@@ -29,10 +29,10 @@ Eigen::Vector2d rootPointVelocity(const Root& root, std::size_t b, const Eigen::
   return rootPointVelocity(root, b, p, t, root.bodies[b].axis());
 }
 
-// A frictionless contact of a root body (a wall, or another body: the sum of
+// A contact of a root body with a wall, another body or a disk (the sum of
 // the inverse masses), as the law sees it: overlap, normal from the other
 // side, velocity of the body's surface against the other side's; √m_eff only
-// with damping.
+// with damping. A disk's caller adds its spin, lever arm, μ and spring.
 detail::ContactInput bodyContact(double overlap, const Eigen::Vector2d& n,
                                  const Eigen::Vector2d& dv, bool damp, double inv_mass_sum) {
   detail::ContactInput in;
@@ -263,15 +263,9 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
     const Eigen::Vector2d c = q + rr * n;
     const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t);
     const double mu = b == cap ? mu_cap_ : mu_mature_;
-    detail::ContactInput in;
-    in.overlap = -gap;
-    in.nx = n.x();
-    in.ny = n.y();
-    in.dvx = dv.x();
-    in.dvy = dv.y();
+    detail::ContactInput in = bodyContact(-gap, n, dv, damping_, p.inv_mass[i] + body.inv_mass);
     in.ri = rp;
     in.wi = p.omega[i];
-    if (damping_) in.sqrt_meff = detail::sqrtEffectiveMass(p.inv_mass[i] + body.inv_mass);
     in.mu = mu;
     in.hist = hist_[k];
     const detail::ContactForce f = detail::reportLaw(pass, damping_, friction_, in, coef_);
@@ -349,15 +343,9 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
     const Eigen::Vector2d c = q + rr * n;  // contact point on the root surface
     const Eigen::Vector2d dv = p.v.col(i) - rootPointVelocity(root, b, c, t, cap_axis);
     const double mu = b == cap ? mu_cap_ : mu_mature_;
-    detail::ContactInput in;
-    in.overlap = -gap;
-    in.nx = n.x();
-    in.ny = n.y();
-    in.dvx = dv.x();
-    in.dvy = dv.y();
+    detail::ContactInput in = bodyContact(-gap, n, dv, Damp, p.inv_mass[i] + body.inv_mass);
     in.ri = rp;
     in.wi = p.omega[i];
-    if constexpr (Damp) in.sqrt_meff = detail::sqrtEffectiveMass(p.inv_mass[i] + body.inv_mass);
     in.mu = mu;
     if constexpr (Fric) in.hist = hist_[k];
     const detail::ContactForce law =
