@@ -48,6 +48,9 @@ FULL_SCENE = os.path.join(SCENES, "full.yaml")
 # N = 96000 (bench/README.md).
 LARGE_BED = 6000
 SETTLE_LARGE_SCENE = os.path.join(SCENES, "settle_large.yaml")
+# Beds larger than TILED_BED start from 2 x 2 copies of a settled bed a quarter their
+# size (tile_source).
+TILED_BED = 24000
 DEFAULT_SIZES = [1500, 6000, 24000, 96000]
 ROOT_VS_DEFAULT = "97f585b"   # the start of issue 11
 ROOT_DEPTH = 0.002            # root.max_depth of the short default root run [m]
@@ -312,11 +315,12 @@ def scene_key(path):
 
 def tile_source(n):
     """The size whose settled bed, 2 x 2 copies of it, starts bed n: n = 4 m with twice m's
-    lattice columns, above LARGE_BED (N = 96000 from N = 24000). Settling N = 96000 from its
-    lattice takes hours of one core (it is 1.5 m tall); from the copies, which only have to
-    close the seams, minutes."""
+    lattice columns, above TILED_BED (N = 96000 from N = 24000; the smaller beds settle from
+    their lattices as before). Settling N = 96000 from its lattice takes hours of one core
+    here (it is 1.5 m tall); the copies only have to close their seams and let the upper
+    half come to rest on the lower one."""
     m = n // 4
-    if n % 4 == 0 and n > LARGE_BED and m >= 1500 and ncol_for(n) == 2 * ncol_for(m):
+    if n % 4 == 0 and n > TILED_BED and ncol_for(n) == 2 * ncol_for(m):
         return m
     return None
 
