@@ -69,13 +69,13 @@ TEST(RemovalCheckpoint, AResumedRemovalEndsWithTheUninterruptedOnesBits) {
   std::vector<int> points;
   const std::vector<RemovalRecord> full = removalRelaxation(
       whole, nullptr, nullptr, nullptr, [&](const RemovalPoint& pt) {
-        points.push_back(pt.done);
-        if (pt.done == 2) writeRemovalCheckpoint(path, identity, {pt, 12.5, 0, {"v0"}, ""});
+        points.push_back(pt.done());
+        if (pt.done() == 2) writeRemovalCheckpoint(path, identity, {pt, 12.5, 0, {"v0"}, ""});
       });
   EXPECT_EQ(points, (std::vector<int>{0, 1, 2, 3, 4})) << "a point after the pour and each relaxation";
 
   const RemovalCheckpoint c = readRemovalCheckpoint(path, identity);
-  EXPECT_EQ(c.point.done, 2);
+  EXPECT_EQ(c.point.done(), 2);
   EXPECT_EQ(c.point.removed.size(), 2u);
   EXPECT_EQ(c.point.rows.size(), 3u);
   EXPECT_EQ(c.wall_seconds, 12.5);
@@ -108,7 +108,7 @@ TEST(RemovalCheckpoint, RefusesAnotherScenesCheckpointNamingTheKey) {
   Simulation sim = fromLattice(scene);
   const std::string identity = runIdentity(sim);
   RemovalCheckpoint saved;
-  saved.point = RemovalPoint{0, {}, 7, {RemovalRecord{}}, sim.state()};
+  saved.point = RemovalPoint{{}, 7, {RemovalRecord{}}, sim.state()};
   writeRemovalCheckpoint(path, identity, saved);
   const std::string other = runIdentity(fromLattice(removalScene(3)));
   try {
@@ -118,7 +118,7 @@ TEST(RemovalCheckpoint, RefusesAnotherScenesCheckpointNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("removal.removals"), std::string::npos) << e.what();
   }
   // A point that does not fit the scene: 3 relaxations done of 2.
-  RemovalPoint bad{3, {0, 1, 2}, 7, std::vector<RemovalRecord>(4), sim.state()};
+  RemovalPoint bad{{0, 1, 2}, 7, std::vector<RemovalRecord>(4), sim.state()};
   Simulation fresh = fromLattice(scene);
   try {
     removalRelaxation(fresh, nullptr, nullptr, &bad, {}, path);

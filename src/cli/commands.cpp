@@ -146,7 +146,7 @@ int removal(const Args& args) {
   if (resumed) {
     from = readRemovalCheckpoint(ckpt, identity);
     std::fprintf(stderr, "[removal] resuming after relaxation %d of %d from %s (written by %s)\n",
-                 from.point.done, scene.removal.removals, ckpt.c_str(), from.written_by.c_str());
+                 from.point.done(), scene.removal.removals, ckpt.c_str(), from.written_by.c_str());
   } else if (a.has("resume")) {
     std::fprintf(stderr, "[removal] --resume: no checkpoint %s, starting the protocol\n", ckpt.c_str());
   }

@@ -102,12 +102,10 @@ std::vector<RemovalRecord> removalRelaxation(
   Rng rng(scene.particles.seed ^ 0x5EEDF00Dull);
   if (from) {
     const int n = scene.removal.removals;
-    if (from->done < 0 || from->done > n || from->removed.size() != std::size_t(from->done) ||
-        from->rows.size() != std::size_t(from->done) + 1)
-      throw ConfigError(what + ": a point after relaxation " + std::to_string(from->done) +
-                        " with " + std::to_string(from->removed.size()) + " removals and " +
-                        std::to_string(from->rows.size()) + " rows; this scene has removal.removals = " +
-                        std::to_string(n));
+    if (from->done() > n || from->rows.size() != from->removed.size() + 1)
+      throw ConfigError(what + ": a point after relaxation " + std::to_string(from->done()) +
+                        " with " + std::to_string(from->rows.size()) +
+                        " rows; this scene has removal.removals = " + std::to_string(n));
     sim.setFriction(mu, mu_wall);
     for (std::uint64_t i : from->removed) {
       if (i >= sim.particles().size())
@@ -133,7 +131,7 @@ std::vector<RemovalRecord> removalRelaxation(
   }
   const auto point = [&] {
     if (reached)
-      reached(RemovalPoint{static_cast<int>(removed.size()), removed, rng.state(), out, sim.state()});
+      reached(RemovalPoint{removed, rng.state(), out, sim.state()});
   };
   if (!from) point();
   for (int k = static_cast<int>(removed.size()) + 1; k <= scene.removal.removals; ++k) {

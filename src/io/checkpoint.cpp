@@ -642,7 +642,6 @@ void writeRemovalCheckpoint(const std::string& path, const std::string& identity
   Writer w = header(identity);
   putState(w, c.point.state);
   w.pod<std::uint32_t>(kTagRemoval);
-  w.pod<std::int32_t>(c.point.done);
   w.vec(c.point.removed);
   w.pod(c.point.rng);
   w.pod<std::uint64_t>(c.point.rows.size());
@@ -665,7 +664,6 @@ RemovalCheckpoint readRemovalCheckpoint(const std::string& path, const std::stri
   Reader r = openChecked(b, path, identity, c.written_by);
   c.point.state = getState(r);
   r.tag(kTagRemoval, "removal");
-  c.point.done = r.pod<std::int32_t>("relaxations done");
   c.point.removed = r.vec<std::uint64_t>("removed disks");
   c.point.rng = r.pod<std::uint64_t>("removal generator");
   const std::uint64_t rows = r.pod<std::uint64_t>("rows");

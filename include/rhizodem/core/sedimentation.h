@@ -44,11 +44,11 @@ struct RemovalRecord {
 // settled with friction on): all it needs to go on with the same bits as
 // had it never stopped.
 struct RemovalPoint {
-  int done = 0;
-  std::vector<std::uint64_t> removed;  // the index relaxation k removed, k = 1 … done
+  std::vector<std::uint64_t> removed;  // the index relaxation k removed, k = 1 … done()
   std::uint64_t rng = 0;               // the removal draw's generator state
   std::vector<RemovalRecord> rows;     // rows 0 … done
   Simulation::State state;
+  int done() const { return static_cast<int>(removed.size()); }
 };
 
 // Pours with μ = pour_mu (particles and walls), settles, restores contact.mu

@@ -74,7 +74,7 @@ RunCheckpoint readCheckpoint(const std::string& path, const std::string& identit
 
 // A removal–relaxation between two relaxations (`prepare` of a removal scene
 // writes one after each): the same header, then the state, a "REMV" section
-// with the point (relaxations done, the disks removed, the generator, the
+// with the point (the disks removed, one per relaxation done, the generator, the
 // rows) and the run's wall seconds, restarts and code versions. `identity`
 // is runIdentity of the simulation freshly built from the scene's lattice.
 struct RemovalCheckpoint {
