@@ -91,22 +91,23 @@ def prepare_samples(plan, out_dir, jobs):
         log = s["file"][:-len(".sample")] + ".log"
         print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], s["prepare"], log), flush=True)
         # --resume: a removal scene goes on from its last relaxation's checkpoint (FILE.ckpt);
-        # the log of an earlier attempt is kept above this one's. Not --quiet: a long
-        # preparation's log shows its progress lines.
+        # the log of an earlier attempt is kept above this one's, and the diagnosis is this
+        # attempt's. Not --quiet: a long preparation's log shows its progress lines.
         with open(log, "a") as f:
+            start = f.tell()
             f.write("[sweep] %s: prepare %s\n" % (time.strftime("%Y-%m-%d %H:%M:%S"), s["prepare"]))
             f.flush()
             rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume"],
                                  stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
-        return s, rc, log
+        return s, rc, log, start
 
     failed = set()
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        for s, rc, log in pool.map(prep, unprepared):
+        for s, rc, log, start in pool.map(prep, unprepared):
             if rc == 0 and os.path.exists(s["file"]):
                 continue
             why = "sample %s could not be prepared (exit %d, log %s): %s" % (
-                s["name"], rc, log, run_one.diagnosis(log))
+                s["name"], rc, log, run_one.diagnosis(log, start))
             print("[sweep] " + why, file=sys.stderr)
             failed.add(s["name"])
             for e in plan["runs"]:

@@ -31,11 +31,12 @@ FOLLOW_UP = ("Failed to load nodelet", "bag_report: error: no bag")
 EXIT_CHECKPOINTED = 75  # rhizodem_cli grow: stopped by a signal after writing its checkpoint
 
 
-def diagnosis(log_path):
-    """The last diagnostic line of a log (else its last non-empty line)."""
+def diagnosis(log_path, start=0):
+    """The last diagnostic line of a log from byte `start` on (else its last non-empty line)."""
     try:
-        with open(log_path, errors="replace") as f:
-            text = NOISE_RE.sub("", f.read().replace("\r", "\n"))
+        with open(log_path, "rb") as f:
+            f.seek(start)
+            text = NOISE_RE.sub("", f.read().decode(errors="replace").replace("\r", "\n"))
     except OSError:
         return "(no log)"
     lines = [l.strip() for l in text.splitlines() if l.strip()]

@@ -6,6 +6,7 @@ import tempfile
 import textwrap
 import unittest
 
+from study import run_one
 from study.spec import Spec, SpecError
 
 REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
@@ -144,6 +145,19 @@ class SpecTest(unittest.TestCase):
         self.assertEqual(p.returncode, 2, p.stderr)
         self.assertIn("root.kb_ratio cannot be swept through the node graph", p.stderr)
         self.assertIn("root.kb, root.gap_ratio, root.seed_x, root.max_depth", p.stderr)
+
+
+class DiagnosisTest(unittest.TestCase):
+    def test_an_appended_log_is_diagnosed_from_this_attempt_on(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
+            f.write("rhizodem: error: the first attempt's error\n")
+            start = f.tell()
+            f.write("[sweep] 2026-12-17 12:00:00: prepare x.yaml\nkilled at relax 3/9\n")
+        try:
+            self.assertEqual(run_one.diagnosis(f.name), "rhizodem: error: the first attempt's error")
+            self.assertEqual(run_one.diagnosis(f.name, start), "killed at relax 3/9")
+        finally:
+            os.remove(f.name)
 
 
 if __name__ == "__main__":
