@@ -375,19 +375,16 @@ def make_bed(n, cli, lat_txt, W, out, resettle, tiles=None):
     if rc != 0:
         sys.exit(f"run_bench: settling N={n} failed (rc {rc}); see "
                  f"{os.path.join(out, 'logs', f'settle_{n}.log')}")
-    meta = record_bed(n, out, key, settle_path, time.time() - t)
-    if tiles:
-        meta["tiled_from"] = tiles[0]
-        with open(meta_path, "w") as f:
-            json.dump(meta, f, indent=1)
+    meta = record_bed(n, out, key, settle_path, time.time() - t, tiles[0] if tiles else None)
     say(f"bed N={n}: settled in {meta['settle_wall_s']:.1f} s (simulated "
         f"{meta['settle_time_last_progress_s']} s) -> {os.path.relpath(sample, REPO)}, "
         f"{os.path.relpath(data, REPO)}")
     return sample, data, txt, meta
 
 
-def record_bed(n, out, key, settle_path, wall):
-    """bedN.txt (positions of bedN.data) and bedN.json (cache key, how it was settled)."""
+def record_bed(n, out, key, settle_path, wall, tiled_from=None):
+    """bedN.txt (positions of bedN.data) and bedN.json (cache key, how it was settled, and
+    the size whose copies it started from, if any)."""
     data, txt = os.path.join(out, f"bed{n}.data"), os.path.join(out, f"bed{n}.txt")
     _, pts = read_lammps_data(data)
     with open(txt, "w") as f:
@@ -404,6 +401,8 @@ def record_bed(n, out, key, settle_path, wall):
             "settle": sc.get("settle", {}), "safety": sc.get("time", {}).get("safety"),
             "settle_steps_last_progress": int(last.group(1)) if last else None,
             "settle_time_last_progress_s": float(last.group(2)) if last else None}
+    if tiled_from:
+        meta["tiled_from"] = tiled_from
     with open(os.path.join(out, f"bed{n}.json"), "w") as f:
         json.dump(meta, f, indent=1)
     return meta
