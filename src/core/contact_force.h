@@ -58,6 +58,8 @@ struct ContactForce {
   double ft = 0;        // along t = n^⊥, on i
   double hist = 0;      // δ_t advanced, truncated when sliding (not in reports)
   bool slide = false;   // at the Coulomb cap
+  double vn = 0;        // n·Δv, with damping (the energy budget's dashpot power)
+  double vt = 0;        // t·Δv − spins, with friction (its sliding power)
 };
 
 // The law, without branches (selects only), so that the pair loop's lanes
@@ -81,10 +83,12 @@ inline ContactForce contactLaw(const ContactInput& in, const ContactCoefficients
     const double damp_n = c.damp_n * in.sqrt_meff;
     out.damping = approach < 0.0 ? -damp_n * approach : 0.0;
     fn = std::fma(-damp_n, approach, c.kn * in.overlap);
+    out.vn = vn;
   }
   if constexpr (Fric) {
     const double spin = std::fma(in.ri, in.wi, in.rj * in.wj);
     const double vt = std::fma(-in.dvx, in.ny, in.dvy * in.nx) - spin;
+    out.vt = vt;
     double h = std::fma(vt, c.dt, in.hist);
     double trial = -c.kt * h;
     if constexpr (Damp) trial = std::fma(-c.kt, h, -(c.damp_t * in.sqrt_meff * vt));
