@@ -1,0 +1,76 @@
+"""The sweep's progress line: its ETA weighs each run by its expected cost, so that a
+sample of many small grains (many more steps per run) is not counted like a small one."""
+import os
+import tempfile
+import unittest
+
+from study import plan as plan_mod
+from study import progress
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+class ProgressTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = self.tmp.name
+        runs = []
+        # Sample "small" has 100 disks, "big" 400; runs 0-1 of small, 2-3 of big.
+        for name, n in (("small", 100), ("big", 400)):
+            write(os.path.join(self.out, "samples", name + ".sample"),
+                  "rhizodem-sample 1\ncode_version: test\nseed: 1\nparticles: %d\n" % n)
+        for i, sample in enumerate(("small", "small", "big", "big")):
+            runs.append({"index": i, "run_id": "%s__x%d" % (sample, i), "kind": "grow",
+                         "sample": sample, "scene": "unused.yaml", "set_arg": "",
+                         "sample_file": os.path.join(self.out, "samples", sample + ".sample"),
+                         "overrides": {"root.max_depth": 0.01}})
+        self.plan = {"sweep": "t", "runs": runs}
+        # Run 0 finished: 10 mm (+ 2 mm before the tip was below the surface) at
+        # u_g = 0.001 m/s, dt = 1e-5 s: 1.2e6 steps at 1e4 steps/s, 120 s.
+        self.finish(0, wall=120.0)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def finish(self, i, wall):
+        rdir = plan_mod.run_dir(self.out, self.plan["runs"][i])
+        write(os.path.join(rdir, "summary.yaml"),
+              "steps: 1200000\nsteps_per_second: 10000\ngrowth_rate: 0.001\ndt: 1.0e-5\n"
+              "depth: 0.01\nwall_seconds: %g\n" % wall)
+        write(os.path.join(rdir, "status"), "done\n")
+
+    def test_sample_particles_reads_the_header(self):
+        self.assertEqual(progress.sample_particles(self.plan["runs"][2]["sample_file"]), 400)
+        self.assertIsNone(progress.sample_particles(os.path.join(self.out, "missing.sample")))
+
+    def test_costs_scale_with_the_sample_where_no_run_of_it_finished(self):
+        costs = progress.run_costs(self.plan, self.out, {0, 1, 2, 3})
+        self.assertAlmostEqual(costs[0], 120.0)  # its own wall time
+        self.assertAlmostEqual(costs[1], 120.0)  # 1.2e6 steps at 1e4 steps/s
+        # No run of "big" finished: 400 disks at run 0's 1.2 s per disk.
+        self.assertAlmostEqual(costs[2], 480.0)
+        self.assertAlmostEqual(costs[3], 480.0)
+
+    def test_eta_is_elapsed_times_the_cost_left_over_the_cost_finished(self):
+        p = progress.Progress(self.plan, self.out, [0, 1, 2, 3])
+        p.t0 -= 600.0  # 10 min for run 0 (cost 120): the 1080 left take 90 min
+        text, left = p.line()
+        self.assertEqual(left, 3)
+        self.assertIn("1/4 done, 0 failed, 3 left", text)
+        eta = text.split("ETA ")[1]
+        self.assertTrue(eta.startswith("1h30m") or eta.startswith("1h29m"), text)
+
+    def test_without_any_estimate_the_eta_counts_runs(self):
+        os.remove(os.path.join(plan_mod.run_dir(self.out, self.plan["runs"][0]), "summary.yaml"))
+        for name in ("small", "big"):
+            os.remove(os.path.join(self.out, "samples", name + ".sample"))
+        costs = progress.run_costs(self.plan, self.out, {0, 1, 2, 3})
+        self.assertEqual(set(costs.values()), {1.0})
+
+
+if __name__ == "__main__":
+    unittest.main()
