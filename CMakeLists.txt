@@ -57,7 +57,7 @@ add_library(rhizodem_core
 target_include_directories(rhizodem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rhizodem_core PUBLIC Eigen3::Eigen)
 set_target_properties(rhizodem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The pair loop vectorizes only if std::sqrt need not set errno (its argument
+# The pair loops (forces, energy budget) vectorize only if std::sqrt need not set errno (its argument
 # is a squared distance, never negative; the values are the same). GCC's
 # gather instructions are slower here than the loads they replace (3.4x
 # slower pass on the Xeon of docs/PERFORMANCE.md: microcode since the
@@ -66,7 +66,8 @@ set(RHIZODEM_KERNEL_FLAGS -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND RHIZODEM_NATIVE)
   list(APPEND RHIZODEM_KERNEL_FLAGS "-mtune-ctrl=^use_gather_2parts,^use_gather_4parts,^use_gather")
 endif()
-set_source_files_properties(src/core/force_kernels.cpp PROPERTIES COMPILE_OPTIONS "${RHIZODEM_KERNEL_FLAGS}")
+set_source_files_properties(src/core/force_kernels.cpp src/core/energy_ledger.cpp
+  PROPERTIES COMPILE_OPTIONS "${RHIZODEM_KERNEL_FLAGS}")
 
 # Scene YAML and sample files: ROS-free, core + yaml-cpp.
 add_library(rhizodem_io

@@ -1,6 +1,7 @@
 // The soil's energy budget (energy_ledger.h): the contact law of the force
 // passes (contact_force.h: contactLaw) read at the end of a step, without
-// touching any state.
+// touching any state. Built with the force kernels' flags (CMakeLists.txt) so
+// that its pair loop vectorizes like theirs.
 #include "rhizodem/core/energy_ledger.h"
 
 #include <algorithm>
@@ -28,35 +29,101 @@ void addContact(const detail::ContactInput& in, const ContactCoefficients& at_re
   }
 }
 
+// The pairs in blocks, as the force pass takes them (force_kernels.cpp): a
+// first loop evaluates every entry, touching or not, without branches (so that
+// it vectorizes), and writes what the touching ones store and dissipate; a
+// second adds them up in entry order (an entry that does not touch adds 0).
+constexpr std::size_t kBlock = 256;
+
+struct PairEnergies {
+  double normal[kBlock], tangential[kBlock], cohesive[kBlock], damping[kBlock], sliding[kBlock];
+};
+
+template <bool Damp, bool Fric, bool Coh>
+void pairBlock(const Particles& p, const NeighborList& nl, const ContactCoefficients& at_rest,
+               std::size_t k0, std::size_t len, PairEnergies& out) {
+  const double* __restrict x = p.x.data();
+  const double* __restrict v = p.v.data();
+  const double* __restrict w = p.omega.data();
+  const double* __restrict r = p.radius.data();
+  const int* __restrict pi = nl.pair_i.data() + k0;
+  const int* __restrict pj = nl.nb.data() + k0;
+  const double* __restrict sm = nl.sqrt_meff.data() + k0;
+  const double* __restrict hist = nl.hist.data() + k0;
+  double* __restrict normal = out.normal;
+  double* __restrict tangential = out.tangential;
+  double* __restrict cohesive = out.cohesive;
+  double* __restrict damping = out.damping;
+  double* __restrict sliding = out.sliding;
+  const double extra = Coh ? at_rest.debond : 0.0;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < len; ++k) {
+    const int i = pi[k], j = pj[k];
+    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
+    const double sum_r = r[i] + r[j];
+    // The distance and normal as the force pass computes them.
+    const double dist = std::sqrt(std::fma(dx, dx, dy * dy));
+    const double inv_dist = 1.0 / dist;
+    const bool touch = dist < sum_r + extra;
+    detail::ContactInput in;
+    in.overlap = std::max(sum_r - dist, 0.0);
+    in.nx = dx * inv_dist;
+    in.ny = dy * inv_dist;
+    if constexpr (Damp || Fric) {
+      in.dvx = v[2 * i] - v[2 * j];
+      in.dvy = v[2 * i + 1] - v[2 * j + 1];
+    }
+    in.ri = r[i];
+    in.rj = r[j];
+    if constexpr (Fric) {
+      in.wi = w[i];
+      in.wj = w[j];
+      in.hist = hist[k];
+    }
+    in.sqrt_meff = sm[k];
+    in.mu = at_rest.mu;
+    const detail::ContactForce f =
+        detail::contactLaw<Damp, Fric, false, detail::BodyArithmetic>(in, at_rest);
+    normal[k] = touch ? 0.5 * f.elastic * in.overlap : 0.0;
+    // The dashpot's part is nonzero only while approaching (n·Δv < 0).
+    if constexpr (Damp) damping[k] = touch ? -f.damping * f.vn : 0.0;
+    if constexpr (Fric) {
+      tangential[k] = touch ? 0.5 * at_rest.kt * in.hist * in.hist : 0.0;
+      sliding[k] = touch ? f.ft * f.vt : 0.0;
+    }
+    if constexpr (Coh) cohesive[k] = touch ? at_rest.fc * (dist - sum_r - at_rest.debond) : 0.0;
+  }
+}
+
+template <bool Damp, bool Fric, bool Coh>
+void addPairs(const Particles& p, const NeighborList& nl, const ContactCoefficients& at_rest,
+              EnergySnapshot& s) {
+  PairEnergies b;
+  const std::size_t m = nl.nb.size();
+  for (std::size_t k0 = 0; k0 < m; k0 += kBlock) {
+    const std::size_t len = std::min(kBlock, m - k0);
+    pairBlock<Damp, Fric, Coh>(p, nl, at_rest, k0, len, b);
+    for (std::size_t e = 0; e < len; ++e) {
+      s.normal_spring += b.normal[e];
+      if constexpr (Damp) s.damping_power += b.damping[e];
+      if constexpr (Fric) {
+        s.tangential_spring += b.tangential[e];
+        s.tangential_power += b.sliding[e];
+      }
+      if constexpr (Coh) s.cohesive += b.cohesive[e];
+    }
+  }
+}
+
 template <bool Damp, bool Fric>
 void addContacts(const Particles& p, const NeighborList& nl, const ContactCoefficients& c,
                  bool coh, EnergySnapshot& s) {
   ContactCoefficients at_rest = c;
   at_rest.dt = 0.0;
-  const double extra = coh ? c.debond : 0.0;
-  for (std::size_t k = 0; k < nl.nb.size(); ++k) {
-    const int i = nl.pair_i[k], j = nl.nb[k];
-    const Eigen::Vector2d d = p.x.col(i) - p.x.col(j);
-    const double sum_r = p.radius[i] + p.radius[j];
-    const double dist = d.norm();
-    if (!(dist < sum_r + extra)) continue;
-    const Eigen::Vector2d dv = p.v.col(i) - p.v.col(j);
-    detail::ContactInput in;
-    in.overlap = std::max(sum_r - dist, 0.0);
-    in.nx = d.x() / dist;
-    in.ny = d.y() / dist;
-    in.dvx = dv.x();
-    in.dvy = dv.y();
-    in.ri = p.radius[i];
-    in.rj = p.radius[j];
-    in.wi = p.omega[i];
-    in.wj = p.omega[j];
-    in.sqrt_meff = nl.sqrt_meff[k];
-    in.mu = c.mu;
-    in.hist = Fric ? nl.hist[k] : 0.0;
-    addContact<Damp, Fric>(in, at_rest, s);
-    if (coh) s.cohesive += c.fc * (dist - sum_r - c.debond);
-  }
+  if (coh)
+    addPairs<Damp, Fric, true>(p, nl, at_rest, s);
+  else
+    addPairs<Damp, Fric, false>(p, nl, at_rest, s);
   for (const WallCandidate& w : nl.walls) {
     const int i = w.i;
     detail::ContactInput in;
