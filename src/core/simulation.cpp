@@ -194,11 +194,15 @@ void Simulation::integrateFirstHalf() {
   double* __restrict w = w_.particles.omega.data();
   const double* __restrict tq = w_.particles.torque.data();
   const double* __restrict ii = w_.particles.inv_inertia.data();
+  // Translation and rotation in two loops: apart, each vectorizes (together
+  // the 2×N columns and the N-vectors kept GCC from it). The same operations.
   for (Eigen::Index i = 0; i < n; ++i) {
     v[2 * i] += h * f[2 * i] * im[i];
     v[2 * i + 1] += h * f[2 * i + 1] * im[i];
     x[2 * i] += dt * v[2 * i];
     x[2 * i + 1] += dt * v[2 * i + 1];
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
     w[i] += h * tq[i] * ii[i];
     th[i] += dt * w[i];
   }
@@ -216,8 +220,8 @@ void Simulation::integrateSecondHalf() {
   for (Eigen::Index i = 0; i < n; ++i) {
     v[2 * i] += h * f[2 * i] * im[i];
     v[2 * i + 1] += h * f[2 * i + 1] * im[i];
-    w[i] += h * tq[i] * ii[i];
   }
+  for (Eigen::Index i = 0; i < n; ++i) w[i] += h * tq[i] * ii[i];
 }
 
 bool Simulation::updateNeighbors() {
