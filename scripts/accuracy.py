@@ -9,8 +9,9 @@ planned and run on the sweep tooling (scripts/study: spec, plan, engines, run_on
 `done` are skipped, so a rerun only makes the report again); each level's ensemble is compared
 with the finest level's: ⟨F⟩ and std (difference of ensemble means with its 95 % CI), the pdf's
 α and β, the tip path over a short early window, and the CPU time per run, measured side by
-side in this invocation. The equilibrium criterion of sample preparation is compared by the Φ,
-Z and preparation time of samples prepared per level and particle seed. Writes the report
+side in this invocation. Every set knob at its default is the same scene, so their default
+level is one sweep, OUT/default, run once and shared. The equilibrium criterion of sample
+preparation is compared by the Φ, Z and preparation time of samples prepared per level and particle seed. Writes the report
 (default OUT/ACCURACY.md), one Pareto figure per knob and OUT/accuracy.json.
 
 --quick: the 200-disk sample (prepared once into OUT), 2.5 mm deep, 3 seeds, 3 levels per
@@ -155,15 +156,28 @@ def main(argv):
         levels, finest, default = ak.resolve_levels(k, a.quick, default, auto)
         levels = trim(levels, finest, default, a.levels)
         entry.update(levels=levels, finest=finest, default=default, dir=os.path.join(out, k.short))
+        # A set knob's default level is the defaults' scene: its runs are the shared sweep's.
+        entry["shared_default"] = k.kind == "set" and default is not None and \
+            any(ak.same(v, default) for v in levels)
+        own = [v for v in levels if not (entry["shared_default"] and ak.same(v, default))]
         if k.kind != "prep":
-            entry["spec"], entry["sample_levels"] = arun.write_spec(k, levels, cfg["seeds"], cfg, entry["dir"])
+            entry["spec"], entry["sample_levels"] = arun.write_spec(k, own, cfg["seeds"], cfg, entry["dir"])
         plans.append(entry)
         print("[accuracy] %s: levels %s (finest %s, default %s)" % (
             k.name, ", ".join(spec_mod.fmt(v) for v in levels), spec_mod.fmt(finest),
             spec_mod.fmt(default) if default is not None else "?"), flush=True)
 
+    ddir = os.path.join(out, "default")
+    dspec = arun.write_default_spec(cfg["seeds"], cfg, ddir) if any(
+        p.get("shared_default") for p in plans) else None
     if mode == "full" or a.dry_run:
         total, missing = 0.0, []
+        if dspec:
+            s, m = arun.estimate_knob(dspec, ddir, cli, lambda e: "default")
+            total += s
+            missing += m
+            print("[accuracy] estimate the defaults (shared by the set knobs): %.3g core-hours" % (s / 3600),
+                  flush=True)
         for p in plans:
             if "spec" not in p:
                 continue
@@ -181,6 +195,8 @@ def main(argv):
             return 0
 
     failed_any = False
+    if dspec:
+        failed_any |= arun.run_sweep(dspec, ddir, cli, engine, a.jobs) > 0
     for p in plans:
         if "levels" not in p:
             continue
@@ -198,6 +214,9 @@ def main(argv):
                 p["unavailable"] = str(e)
                 continue
             raw = arun.collect(p["dir"], k, p.get("sample_levels", {}), cfg["tip_window_d"])
+            if p["shared_default"]:  # replaces any default-level runs of an older layout
+                raw = {lv: recs for lv, recs in raw.items() if not ak.same(lv, p["default"])}
+                raw.update(arun.collect(ddir, k, {}, cfg["tip_window_d"], level=p["default"]))
             data = {}
             for lv, recs in raw.items():
                 m = arun.match_level(p["levels"], lv)
@@ -222,9 +241,12 @@ def main(argv):
 
 
 def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
-    runs = [r for p in plans for recs in p.get("data", {}).values() for r in recs.values()]
+    # The defaults' runs appear under every set knob: count each run once.
+    runs = list({r.get("dir") or id(r): r for p in plans for recs in p.get("data", {}).values()
+                 for r in recs.values()}.values())
     cpu = sum(r.get("cpu") or 0 for r in runs if "failed" not in r)
-    grows = sum(1 for p in plans if p.get("kind") == "grow" for recs in p["data"].values() for _ in recs)
+    grows = len({r.get("dir") or id(r) for p in plans if p.get("kind") == "grow"
+                 for recs in p["data"].values() for r in recs.values()})
     preps = sum(1 for p in plans if p.get("kind") == "prep" for recs in p["data"].values() for _ in recs)
     versions = sorted({r.get("code_version") for r in runs if r.get("code_version")})
     today = datetime.date.today().isoformat()
@@ -242,6 +264,8 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
                                          else cfg["sample"], int(psum.get("particles") or 0), cfg["depth"] * 1e3),
          "- ensemble per level: seed positions root.seed_x = %s; the preparation criterion: particles.seed = %s"
          % (", ".join(spec_mod.fmt(s) for s in cfg["seeds"]), ", ".join(str(s) for s in cfg["pseeds"])),
+         "- the knobs set in the scene share one ensemble at the defaults (every knob at its default is "
+         "the same scene, bit for bit): `default/` in the output directory, run once",
          "- %d grow runs and %d sample preparations in all, %.3g CPU-hours (%.0f s: the growth loops' "
          "thread CPU time and the preparations' wall time)" % (grows, preps, cpu / 3600, cpu),
          "- probe run (defaults of this build): δt %s s, %s automatic joint sub-steps, %s steps/s" % (

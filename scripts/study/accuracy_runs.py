@@ -126,6 +126,18 @@ def write_spec(knob, levels, seeds, cfg, kdir):
     return path, names
 
 
+def write_default_spec(seeds, cfg, ddir):
+    """The sweep of the defaults alone (every knob at its default: the same scene), one run per
+    seed; the set knobs' sweeps leave their default level to it, so that it runs once for all."""
+    spec = {"sweep": "accuracy-default", "scene": cfg["scene"],
+            "set": {"root.max_depth": cfg["depth"], "diagnostics.energy": 1},
+            "samples": {cfg["sample_name"]: cfg["sample"]}, "axes": {"root.seed_x": seeds}}
+    path = os.path.join(ddir, "spec.yaml")
+    os.makedirs(ddir, exist_ok=True)
+    plan_mod.atomic_write(path, "# written by scripts/accuracy.py\n" + yaml.safe_dump(spec, sort_keys=False))
+    return path
+
+
 def make_plan(spec_path, kdir, cli):
     spec = spec_mod.Spec(spec_path)
     return spec, plan_mod.make_plan(spec, kdir, cli, False)
@@ -188,14 +200,19 @@ def read_tip(path, s_max, ug):
     return np.array(s), np.array(xy).reshape(-1, 2)
 
 
-def collect(kdir, knob, sample_levels, tip_window_d):
-    """level -> seed -> run record (dict); failed runs have 'failed' with the diagnosis."""
+def collect(kdir, knob, sample_levels, tip_window_d, level=None):
+    """level -> seed -> run record (dict); failed runs have 'failed' with the diagnosis. With
+    `level`, every run in KDIR is at that level (the defaults' sweep)."""
     runs, problems = runs_io.discover(kdir)
     out = {}
+    fixed = level
     for r in runs:
-        level = sample_levels.get(r.sample) if knob.kind == "sample" else r.overrides.get(knob.name)
+        if fixed is not None:
+            level = fixed
+        else:
+            level = sample_levels.get(r.sample) if knob.kind == "sample" else r.overrides.get(knob.name)
         seed = float(r.overrides.get("root.seed_x"))
-        rec = {"run_id": r.run_id, "seed": seed}
+        rec = {"run_id": r.run_id, "seed": seed, "dir": r.dir}
         status, why = runs_io.read_status(r.dir)
         if status != "done":
             rec["failed"] = "%s: %s" % (status, why)

@@ -202,13 +202,16 @@ class EndToEnd(unittest.TestCase):
         msg = arun.key_refusal(CLI, scene, "time.no_such_key", 1)
         self.assertIn("time.no_such_key", msg)
 
-    def test_one_knob_two_levels_two_seeds(self):
+    def test_two_knobs_two_levels_two_seeds_share_the_defaults(self):
         out = os.path.join(self.tmp, "acc")
-        args = ["--quick", "--knobs", "root.record_interval", "--levels", "2", "--seeds", "0.4,0.6",
-                "--depth", "0.0008", "-o", out, "--jobs", "1"]
+        args = ["--quick", "--knobs", "root.record_interval,root.mass_scale", "--levels", "2",
+                "--seeds", "0.4,0.6", "--depth", "0.0008", "-o", out, "--jobs", "1"]
         p = self.tool(*args)
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
-        self.assertIn("4 runs, 0 done already, 4 to run", p.stdout)
+        # The defaults' two runs once for both knobs; each knob runs its other level.
+        self.assertIn("accuracy-default: 2 runs, 0 done already, 2 to run", p.stdout)
+        self.assertIn("accuracy-root-record_interval: 2 runs, 0 done already, 2 to run", p.stdout)
+        self.assertIn("accuracy-root-mass_scale: 2 runs, 0 done already, 2 to run", p.stdout)
         report = open(os.path.join(out, "ACCURACY.md")).read()
         self.assertIn("| 1 (finest) | 2/2 |", report)
         self.assertIn("| 10 (default) | 2/2 |", report)
@@ -216,8 +219,12 @@ class EndToEnd(unittest.TestCase):
         self.assertIn("energy residual / root work", report)
         self.assertIn("root.seed_x = 0.4, 0.6", report)
         self.assertTrue(os.path.getsize(os.path.join(out, "figures", "pareto_root-record_interval.png")) > 5000)
+        self.assertIn("6 grow runs and 0 sample preparations in all", report)
+        self.assertIn("| 100 | 2/2 |", report)  # root.mass_scale: its other level (quick)
         res = json.load(open(os.path.join(out, "accuracy.json")))
         knob = res["knobs"][0]
+        dflt = {r["value"]: r for r in res["knobs"][1]["rows"]}[1]  # mass_scale 1, the defaults
+        self.assertEqual(dflt["values"]["mean"], {r["value"]: r for r in knob["rows"]}[10]["values"]["mean"])
         self.assertEqual((knob["knob"], knob["finest"], knob["default"]), ("root.record_interval", 1, 10))
         rows = {r["value"]: r for r in knob["rows"]}
         # record_interval changes only what is recorded: the dynamics, so the steps, are the same
@@ -235,7 +242,8 @@ class EndToEnd(unittest.TestCase):
         self.assertTrue(knob["sentence"].startswith("root.record_interval: default "))
         again = self.tool(*args)  # done runs are reused
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
-        self.assertIn("4 runs, 4 done already, 0 to run", again.stdout)
+        self.assertIn("accuracy-default: 2 runs, 2 done already, 0 to run", again.stdout)
+        self.assertIn("accuracy-root-mass_scale: 2 runs, 2 done already, 0 to run", again.stdout)
 
 
 if __name__ == "__main__":
