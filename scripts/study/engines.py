@@ -29,7 +29,7 @@ def watch(progress, stop, period):
 
 
 def run_local(plan, out_dir, indices, jobs, poll=2.0):
-    prog = Progress(plan, out_dir, indices)
+    prog = Progress(plan, out_dir, indices, jobs=jobs)
     prog.poll()
     stop = threading.Event()
     t = threading.Thread(target=watch, args=(prog, stop, poll), daemon=True)
@@ -50,7 +50,7 @@ def run_parallel(plan, out_dir, indices, jobs, poll=2.0):
     cmd = ["parallel", "-j", str(jobs), "--joblog", joblog, "--line-buffer"]
     cmd += run_one_cmd(out_dir, "{}") + [":::"] + [str(i) for i in indices]
     print("[sweep] %s" % " ".join(cmd[:8] + ["..."]), flush=True)
-    prog = Progress(plan, out_dir, indices)
+    prog = Progress(plan, out_dir, indices, jobs=jobs)
     prog.poll()
     proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL)
     while proc.poll() is None:
@@ -133,7 +133,7 @@ def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
     if not wait:
         print("[sweep] slurm: not waiting (--wait polls squeue and the status files)", flush=True)
         return False
-    prog = Progress(plan, out_dir, indices)
+    prog = Progress(plan, out_dir, indices, jobs=throttle or None)
     prog.poll()
     while in_queue(job, env):
         time.sleep(poll)

@@ -35,7 +35,8 @@ def run_costs(plan, out_dir, indices):
     the steps to its depth over the steps/s of finished runs of its sample and kind). A run
     whose group has no finished run yet gets its sample's particle count times the median
     cost per particle of the estimated runs (the median cost where that is unknown too);
-    all 1 when nothing is known (then the ETA counts runs)."""
+    all 1 when nothing is known (then the ETA counts runs). Returns (costs, estimated):
+    estimated is False when nothing was known."""
     rows, _ = estimate_mod.estimate(plan, out_dir, timing=False)
     known = {e["index"]: secs for e, st, steps, secs in rows if secs}
     particles = {}
@@ -57,7 +58,7 @@ def run_costs(plan, out_dir, indices):
             costs[i] = n * statistics.median(per_particle)
         else:
             costs[i] = fallback
-    return costs
+    return costs, bool(known)
 
 
 class Progress:
@@ -66,17 +67,20 @@ class Progress:
     a count changes, or every `every` seconds. D counts the runs done before this session;
     W the runs neither done nor in this session (those of samples still being prepared).
     The ETA weighs each run by its expected cost (run_costs), so that the runs of a large
-    sample count for what they take: elapsed × (cost left) / (cost of the runs finished)."""
+    sample count for what they take: elapsed × (cost left) / (cost of the runs finished).
+    Before any run of this session has finished it is the estimate itself, (cost left) / jobs,
+    marked as such, when the costs come from earlier runs and `jobs` is known."""
 
-    def __init__(self, plan, out_dir, indices, every=30.0, stream=sys.stdout):
+    def __init__(self, plan, out_dir, indices, every=30.0, stream=sys.stdout, jobs=None):
         self.plan, self.out_dir, self.stream, self.every = plan, out_dir, stream, every
+        self.jobs = jobs
         self.indices = list(indices)
         self.total = len(plan["runs"])
         mine = set(self.indices)
         others = [e for e in plan["runs"] if e["index"] not in mine]
         self.skipped = sum(plan_mod.read_status(plan_mod.run_dir(out_dir, e)) == "done" for e in others)
         self.waiting = len(others) - self.skipped
-        self.costs = run_costs(plan, out_dir, mine)
+        self.costs, self.estimated = run_costs(plan, out_dir, mine)
         self.t0 = time.monotonic()
         self.last_line, self.last_time = None, 0.0
 
@@ -104,6 +108,9 @@ class Progress:
             eta = "finished in %s" % fmt_seconds(elapsed)
         elif finished:
             eta = "ETA %s" % fmt_seconds(elapsed / cost_done * cost_left)
+        elif self.estimated and self.jobs:
+            eta = "ETA ~%s (estimated from earlier runs' steps/s, %d at a time; %s elapsed)" % (
+                fmt_seconds(max(cost_left / self.jobs - elapsed, 0.0)), self.jobs, fmt_seconds(elapsed))
         else:
             eta = "ETA unknown (no run finished yet, %s elapsed)" % fmt_seconds(elapsed)
         wait = ", %d wait for their sample" % self.waiting if self.waiting else ""

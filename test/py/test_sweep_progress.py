@@ -48,7 +48,8 @@ class ProgressTest(unittest.TestCase):
         self.assertIsNone(progress.sample_particles(os.path.join(self.out, "missing.sample")))
 
     def test_costs_scale_with_the_sample_where_no_run_of_it_finished(self):
-        costs = progress.run_costs(self.plan, self.out, {0, 1, 2, 3})
+        costs, estimated = progress.run_costs(self.plan, self.out, {0, 1, 2, 3})
+        self.assertTrue(estimated)
         self.assertAlmostEqual(costs[0], 120.0)  # its own wall time
         self.assertAlmostEqual(costs[1], 120.0)  # 1.2e6 steps at 1e4 steps/s
         # No run of "big" finished: 400 disks at run 0's 1.2 s per disk.
@@ -68,8 +69,19 @@ class ProgressTest(unittest.TestCase):
         os.remove(os.path.join(plan_mod.run_dir(self.out, self.plan["runs"][0]), "summary.yaml"))
         for name in ("small", "big"):
             os.remove(os.path.join(self.out, "samples", name + ".sample"))
-        costs = progress.run_costs(self.plan, self.out, {0, 1, 2, 3})
+        costs, estimated = progress.run_costs(self.plan, self.out, {0, 1, 2, 3})
         self.assertEqual(set(costs.values()), {1.0})
+        self.assertFalse(estimated)
+        text, _ = progress.Progress(self.plan, self.out, [1, 2, 3], jobs=2).line()
+        self.assertIn("ETA unknown (no run finished yet", text)
+
+    def test_before_any_run_of_this_session_finished_the_eta_is_the_estimate(self):
+        # Run 0 finished in an earlier session; 120 + 480 + 480 s left at 2 at a time.
+        text, _ = progress.Progress(self.plan, self.out, [1, 2, 3], jobs=2).line()
+        self.assertIn("1/4 done, 0 failed, 3 left, ETA ~9m00s (estimated from earlier runs' steps/s, "
+                      "2 at a time", text)
+        text, _ = progress.Progress(self.plan, self.out, [1, 2, 3]).line()  # jobs unknown (Slurm)
+        self.assertIn("ETA unknown (no run finished yet", text)
 
 
 if __name__ == "__main__":
