@@ -49,6 +49,7 @@ add_library(rhizodem_core
   src/core/scene.cpp
   src/core/sedimentation.cpp
   src/core/simulation.cpp
+  src/core/world.cpp
   src/core/simulation_root.cpp
   src/core/simulation_respa.cpp
   src/core/time_step.cpp

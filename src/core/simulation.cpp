@@ -385,65 +385,15 @@ Simulation::State Simulation::state() const {
     throw std::logic_error("Simulation::state: a step is paused for the growth request of step " +
                            std::to_string(awaiting_->step) + " (a state is taken between steps)");
   State s;
-  s.step = w_.step;
-  s.x = w_.particles.x;
-  s.v = w_.particles.v;
-  s.f = w_.particles.f;
-  s.theta = w_.particles.theta;
-  s.omega = w_.particles.omega;
-  s.torque = w_.particles.torque;
-  s.neighbors = w_.contacts.state();
-  s.last = w_.last;
-  s.counters = w_.counters;
+  static_cast<WorldState&>(s) = w_.save();
   s.times = times_;
-  s.has_root = w_.root.has_value();
-  if (w_.root) {
-    s.root = w_.root->state();
-    s.coupling = w_.root_contacts.state();
-    s.root_stats = w_.root_stats;
-    s.cap = w_.cap;
-    s.fast_f = w_.fast_f;
-    s.fast_t = w_.fast_t;
-    s.new_element = w_.new_element;
-  }
-  s.ledger = w_.ledger.state();
   return s;
 }
 
 void Simulation::restoreState(State s, const std::string& what) {
-  const Eigen::Index n = static_cast<Eigen::Index>(w_.particles.size());
-  if (s.x.cols() != n || s.v.cols() != n || s.f.cols() != n || s.theta.size() != n ||
-      s.omega.size() != n || s.torque.size() != n)
-    throw ConfigError(what + ": the state holds " + std::to_string(s.x.cols()) +
-                      " particles, this run has " + std::to_string(n));
-  if (s.has_root != w_.root.has_value())
-    throw ConfigError(what + ": the state is of a run " + (s.has_root ? "with" : "without") +
-                      " a root, this run has " + (w_.root ? "one" : "none"));
-  if (s.step < 0) throw ConfigError(what + ": negative step count " + std::to_string(s.step));
-  if (w_.root) {
-    const bool sized = s.fast_f.cols() == 0 || (s.fast_f.cols() == n && s.fast_t.size() == n);
-    if (!sized) throw ConfigError(what + ": the root's forces on the disks are not one per particle");
-    const std::size_t bodies = s.root.bodies.size();
-    w_.root->setState(std::move(s.root), what);
-    w_.root_contacts.setState(std::move(s.coupling), bodies, w_.particles.size(), what);
-    w_.root_stats = s.root_stats;
-    w_.cap = s.cap;
-    w_.fast_f = std::move(s.fast_f);
-    w_.fast_t = std::move(s.fast_t);
-    w_.new_element = s.new_element;
-  }
-  w_.contacts.setState(std::move(s.neighbors), w_.particles.size(), what);
-  w_.step = s.step;
-  w_.particles.x = std::move(s.x);
-  w_.particles.v = std::move(s.v);
-  w_.particles.f = std::move(s.f);
-  w_.particles.theta = std::move(s.theta);
-  w_.particles.omega = std::move(s.omega);
-  w_.particles.torque = std::move(s.torque);
-  w_.last = s.last;
-  w_.counters = s.counters;
-  times_ = s.times;
-  w_.ledger.setState(s.ledger);
+  const StageTimes times = s.times;
+  w_.restore(std::move(static_cast<WorldState&>(s)), what);
+  times_ = times;
 }
 
 EnergySnapshot Simulation::energyNow() const {

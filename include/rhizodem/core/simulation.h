@@ -170,39 +170,18 @@ class Simulation {
   const StepPolicy& stepPolicy() const { return policy_; }
   double surfaceAtPlanting() const { return surface_; }
 
-  // Everything a step reads that earlier steps wrote (a checkpoint): the
-  // step counter, the particles' motion and last forces (velocity Verlet
-  // kicks with them), the neighbor list in full, the root, its pair list and
-  // cap force, the root's contact forces on the disks that carry over to
-  // the next step's first sub-step kick (time.root_respa), the energy
-  // budget, and the counters and stage timers. What the scene, the sample
-  // and addRoot give (masses, radii, coefficients, δt, sub-steps, the
+  // A checkpoint: the World's saved form (WorldState: what a step reads
+  // that earlier steps wrote) and the stage timers. What the scene, the
+  // sample and addRoot give (masses, radii, coefficients, δt, sub-steps, the
   // surface) is not in it: a restart builds the Simulation as the run did,
   // then calls restoreState.
-  struct State {
-    std::int64_t step = 0;
-    Eigen::Matrix2Xd x, v, f;
-    Eigen::VectorXd theta, omega, torque;
-    NeighborList::State neighbors;
-    ForceStats last;
-    EffectCounters counters;
+  struct State : WorldState {
     StageTimes times;
-    bool has_root = false;
-    Root::State root;
-    RootCoupling::State coupling;
-    RootForceStats root_stats;
-    CapForce cap;
-    Eigen::Matrix2Xd fast_f;
-    Eigen::VectorXd fast_t;
-    bool new_element = false;
-    EnergyLedger::State ledger;
   };
+  // Throws std::logic_error while a step is paused for a growth request.
   State state() const;
   // Continues from `s`, a state of this same run (same scene, sample and
-  // root). ConfigError naming `what` (e.g. the checkpoint file) when it
-  // cannot be one: another particle count, a root where there is none, or
-  // arrays that do not fit; the simulation may then be partly restored and
-  // must not be stepped.
+  // root); see World::restore for what is refused.
   void restoreState(State s, const std::string& what);
 
  private:
