@@ -158,6 +158,24 @@ def kb_table(res):
     return rows
 
 
+def unresolved_lines(res):
+    """The curves whose rise the K_b values run do not resolve (a′'s error exceeds a′)."""
+    out = []
+    for c in res["kb"]:
+        f = c["fit"]
+        if "note" in f or not c["points"]:
+            continue
+        a, da = f.get("a_prime"), f.get("a_prime_err")
+        if a is None or (da is not None and da <= abs(a)):
+            continue
+        soft = min(c["points"], key=lambda p: p["kb"])
+        out.append("- %s: a′ and F0 are not resolved by these points (a′ = %s); ⟨F⟩ at the softest "
+                   "K_b = %g N m is already %.0f %% of the fitted H (%.3g of %.3g ⟨m⟩g). More seeds per "
+                   "point, or K_b values below the rise, would resolve them; H is measured either way."
+                   % (c["curve"], pm(a, da), soft["kb"], 100 * soft["mean_mg"] / f["H"], soft["mean_mg"], f["H"]))
+    return [""] + out if out else []
+
+
 def collapse_lines(res):
     col = res["collapse"]
     if "note" in col:
@@ -262,7 +280,7 @@ def main():
            "x = F/⟨F⟩ is fitted by k x^−α below the mean and k e^{β(1−x)} above it (continuity of slope "
            "at the mean predicts β² = (1−α)(2−α)); ⟨F⟩(K_b) by F0 + (H − F0)(1 − e^{−a′K_b}), H being "
            "the hardness a rigid penetrometer measures; the collapse by ⟨F⟩/H = 1 − (1 − F0/H) "
-           "e^{−a K_b/(H⟨d⟩)}." % (" ".join((["--keep-others"] if a.keep_others else []) + a.sweeps), datetime.date.today().isoformat(), machine.cpu_model(),
+           "e^{−a K_b/(H⟨d⟩)}." % (" ".join(sys.argv[1:]), datetime.date.today().isoformat(), machine.cpu_model(),
                                     os.cpu_count()), ""]
     made, old = old_sections(a.doc) if a.keep_others else ("", {})
     named = {name for name, _ in parts}
@@ -283,7 +301,8 @@ def main():
             out += ["Force pdf fits (maximum likelihood each side of the mean, bootstrap over runs):", ""] + \
                    pdf_table(res) + [""]
         if res["kb"]:
-            out += ["⟨F⟩(K_b) = F0 + (H − F0)(1 − exp(−a′K_b)), next to the penetrometer:", ""] + kb_table(res) + [""]
+            out += ["⟨F⟩(K_b) = F0 + (H − F0)(1 − exp(−a′K_b)), next to the penetrometer:", ""] + kb_table(res) + \
+                unresolved_lines(res) + [""]
         if name == "soil":
             out += collapse_lines(res) + [""]
         for png in sorted(glob.glob(os.path.join(figs, "*.png"))):
@@ -304,8 +323,8 @@ def main():
                    "(docs/TIME_POLICY.md), so they are other samples of the same chaotic process, not "
                    "the same run." % (n - comparable)), ""]
     if a.full_spec:
-        out += ["## For a cluster", "", "`scripts/rhizodem sweep %s -o %s --dry-run` here (steps/s from a short "
-                "timing run per sample and kind):" % (os.path.relpath(a.full_spec, REPO),
+        out += ["## For a cluster", "", "`scripts/rhizodem sweep %s -o %s --dry-run` here (steps per CPU second "
+                "from a short timing run per sample and kind):" % (os.path.relpath(a.full_spec, REPO),
                                                       os.path.relpath(a.full_dir, REPO)), "", "```"] + \
                full_estimate(a.full_spec, a.full_dir) + ["```", ""]
     with open(a.doc + ".tmp", "w") as f:

@@ -1,5 +1,8 @@
-"""Cost of a sweep for --dry-run: steps per run ~ (max_depth + d0) / (u_g dt), over the steps/s
-measured, per sample and kind, from finished runs in DIR or else from a short timing run."""
+"""Cost of a sweep for --dry-run: steps per run ~ (max_depth + d0) / (u_g dt), over the steps per
+CPU second measured, per sample and kind, from finished runs in DIR or else from a short timing
+run. CPU time (the growth loop's thread, summary.yaml cpu_seconds), not wall time: a core-hour is
+CPU, and on a shared machine the wall clock charges a run for its neighbours (a timing run beside
+two others took 2.4x its wall time alone)."""
 import os
 import subprocess
 import tempfile
@@ -26,11 +29,20 @@ def scene_max_depth(scene):
     return float(v) if v is not None else 0.03  # the scene default (README, Keys)
 
 
+def run_seconds(summary):
+    """A run's cost [s]: its growth loop's CPU time, or its wall time where the summary has none."""
+    cpu = float(summary.get("cpu_seconds") or 0)
+    return cpu if cpu > 0 else float(summary.get("wall_seconds") or 0)
+
+
 def rates(summary):
-    """(steps/s, u_g, dt, d0) from a summary.yaml, or None; d0 [m] is the growth beyond the
-    final depth (the seed rests on the surface first): steps = (depth + d0) / (u_g dt)."""
+    """(steps per CPU second, u_g, dt, d0) from a summary.yaml, or None (steps_per_second, which
+    is per wall second, where it has no cpu_seconds); d0 [m] is the growth beyond the final depth
+    (the seed rests on the surface first): steps = (depth + d0) / (u_g dt)."""
     try:
-        sps, ug, dt = (float(summary[k]) for k in ("steps_per_second", "growth_rate", "dt"))
+        ug, dt = (float(summary[k]) for k in ("growth_rate", "dt"))
+        cpu = float(summary.get("cpu_seconds") or 0)
+        sps = float(summary["steps"]) / cpu if cpu > 0 else float(summary["steps_per_second"])
         d0 = max(0.0, float(summary["steps"]) * ug * dt - float(summary["depth"]))
         return sps, ug, dt, d0
     except (KeyError, TypeError, ValueError):
@@ -58,7 +70,7 @@ def timing_run(plan, e):
 
 
 def measure(plan, out_dir, timing=True):
-    """(sample, kind) -> (steps/s, u_g, dt, d0, how, done runs' wall seconds by index)."""
+    """(sample, kind) -> (steps per CPU s, u_g, dt, d0, how, done runs' (seconds, steps) by index)."""
     groups = {}
     for e in plan["runs"]:
         groups.setdefault((e["sample"], e["kind"]), []).append(e)
@@ -70,7 +82,7 @@ def measure(plan, out_dir, timing=True):
             s = read_yaml(os.path.join(rdir, "summary.yaml"))
             if plan_mod.read_status(rdir) == "done" and rates(s):
                 found.append(rates(s))
-                walls[e["index"]] = (float(s.get("wall_seconds") or 0), float(s.get("steps") or 0))
+                walls[e["index"]] = (run_seconds(s), float(s.get("steps") or 0))
         if found:
             n = len(found)
             sps, ug, dt, d0 = (sum(x[i] for x in found) / n for i in range(4))
@@ -90,7 +102,7 @@ def estimate(plan, out_dir, timing=True):
     m = measure(plan, out_dir, timing)
     rows, notes = [], []
     for (sample, kind), (sps, ug, dt, d0, how, _) in m.items():
-        rate = ("%.0f steps/s, u_g %.4g m/s, dt %.3g s, d0 %.2g mm" % (sps, ug, dt, d0 * 1e3)
+        rate = ("%.0f steps per CPU s, u_g %.4g m/s, dt %.3g s, d0 %.2g mm" % (sps, ug, dt, d0 * 1e3)
                 if sps else "no rate")
         notes.append("%s/%s: %s (%s)" % (sample, kind, rate, how))
     for e in plan["runs"]:
@@ -121,7 +133,7 @@ def print_dry_run(plan, out_dir, timing=True):
              "" if len(known) == len(to_run) else " (%d runs without an estimate)" % (len(to_run) - len(known))))
     print("[sweep] how: steps per run = (max_depth + d0) / (u_g dt) (the depth stop; d0: growth "
           "before the tip is below the surface, measured; a floor or time stop "
-          "ends a run earlier), time = steps / steps/s measured per sample and kind; done runs: their "
-          "wall time and steps")
+          "ends a run earlier), time = steps / steps per CPU second (the growth loop's thread) "
+          "measured per sample and kind; done runs: their CPU time and steps")
     for n in notes:
         print("[sweep]   " + n)

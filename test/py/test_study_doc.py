@@ -67,3 +67,22 @@ class KeepOthers(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Unresolved(unittest.TestCase):
+    """A ⟨F⟩(K_b) curve whose a′ error exceeds a′ is named, with where its rise went."""
+
+    def curve(self, name, a, da, soft_mean):
+        return {"curve": name, "points": [{"kb": 0.01, "mean_mg": soft_mean}, {"kb": 1.0, "mean_mg": 18.0}],
+                "fit": {"F0": 1.0, "H": 18.0, "a_prime": a, "a_prime_err": da}}
+
+    def test_only_the_unresolved_curve_is_named(self):
+        res = {"kb": [self.curve("sample=a", 185.0, 2.9e8, 12.6), self.curve("sample=b", 15.0, 4.0, 2.0)]}
+        lines = study_doc.unresolved_lines(res)
+        text = "\n".join(lines)
+        self.assertIn("sample=a: a′ and F0 are not resolved by these points", text)
+        self.assertIn("already 70 % of the fitted H", text)
+        self.assertNotIn("sample=b", text)
+
+    def test_nothing_when_every_curve_is_resolved(self):
+        self.assertEqual(study_doc.unresolved_lines({"kb": [self.curve("sample=b", 15.0, 4.0, 2.0)]}), [])

@@ -86,3 +86,21 @@ class ProgressTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class RatesTest(unittest.TestCase):
+    """The dry run's cost is CPU time: a run slowed down by its neighbours costs no more."""
+
+    def test_rates_are_steps_per_cpu_second(self):
+        from study import estimate
+        s = {"steps": 1000, "growth_rate": 0.001, "dt": 1e-5, "depth": 0.0,
+             "steps_per_second": 100, "wall_seconds": 10.0, "cpu_seconds": 2.0}
+        self.assertAlmostEqual(estimate.rates(s)[0], 500.0)
+        self.assertEqual(estimate.run_seconds(s), 2.0)
+
+    def test_without_cpu_time_the_wall_clock_rate_is_used(self):
+        from study import estimate
+        s = {"steps": 1000, "growth_rate": 0.001, "dt": 1e-5, "depth": 0.0,
+             "steps_per_second": 100, "wall_seconds": 10.0}
+        self.assertAlmostEqual(estimate.rates(s)[0], 100.0)
+        self.assertEqual(estimate.run_seconds(s), 10.0)
