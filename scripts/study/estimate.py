@@ -36,16 +36,15 @@ def run_seconds(summary):
 
 
 def rates(summary):
-    """(steps per CPU second, u_g, dt, d0) from a summary.yaml, or None (steps_per_second, which
-    is per wall second, where it has no cpu_seconds); d0 [m] is the growth beyond the final depth
-    (the seed rests on the surface first): steps = (depth + d0) / (u_g dt)."""
+    """(steps per CPU second, u_g, dt, d0) from a summary.yaml, or None (per wall second where
+    it has no cpu_seconds: run_seconds); d0 [m] is the growth beyond the final depth (the seed
+    rests on the surface first): steps = (depth + d0) / (u_g dt)."""
     try:
         ug, dt = (float(summary[k]) for k in ("growth_rate", "dt"))
-        cpu = float(summary.get("cpu_seconds") or 0)
-        sps = float(summary["steps"]) / cpu if cpu > 0 else float(summary["steps_per_second"])
+        sps = float(summary["steps"]) / run_seconds(summary)
         d0 = max(0.0, float(summary["steps"]) * ug * dt - float(summary["depth"]))
         return sps, ug, dt, d0
-    except (KeyError, TypeError, ValueError):
+    except (KeyError, TypeError, ValueError, ZeroDivisionError, AttributeError):
         return None
 
 
@@ -76,13 +75,13 @@ def measure(plan, out_dir, timing=True):
         groups.setdefault((e["sample"], e["kind"]), []).append(e)
     out = {}
     for key, entries in groups.items():
-        found, walls = [], {}
+        found, costs = [], {}
         for e in entries:
             rdir = plan_mod.run_dir(out_dir, e)
             s = read_yaml(os.path.join(rdir, "summary.yaml"))
             if plan_mod.read_status(rdir) == "done" and rates(s):
                 found.append(rates(s))
-                walls[e["index"]] = (run_seconds(s), float(s.get("steps") or 0))
+                costs[e["index"]] = (run_seconds(s), float(s.get("steps") or 0))
         if found:
             n = len(found)
             sps, ug, dt, d0 = (sum(x[i] for x in found) / n for i in range(4))
@@ -93,7 +92,7 @@ def measure(plan, out_dir, timing=True):
         else:
             sps = ug = dt = d0 = None
             how = "no finished run and no timing run"
-        out[key] = (sps, ug, dt, d0, how, walls)
+        out[key] = (sps, ug, dt, d0, how, costs)
     return out
 
 
@@ -106,14 +105,14 @@ def estimate(plan, out_dir, timing=True):
                 if sps else "no rate")
         notes.append("%s/%s: %s (%s)" % (sample, kind, rate, how))
     for e in plan["runs"]:
-        sps, ug, dt, d0, _, walls = m[(e["sample"], e["kind"])]
+        sps, ug, dt, d0, _, costs = m[(e["sample"], e["kind"])]
         st = plan_mod.read_status(plan_mod.run_dir(out_dir, e)) or "pending"
         depth = e["overrides"].get("root.max_depth", None)
         depth = float(depth) if depth is not None else scene_max_depth(e["scene"])
         steps = (depth + d0) / (ug * dt) if sps else None
         secs = steps / sps if sps else None
-        if st == "done" and e["index"] in walls:
-            secs, steps = walls[e["index"]]
+        if st == "done" and e["index"] in costs:
+            secs, steps = costs[e["index"]]
         rows.append((e, st, steps, secs))
     return rows, notes
 
