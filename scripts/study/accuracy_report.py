@@ -126,8 +126,8 @@ def sentence(knob, rows, chosen, why, kind="grow"):
         txt = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
                         for r in cheaper)
         wide = ("the cheaper levels' %s (%s) are within 95 %% CIs wider than %.0f %% of the finest "
-                "level's ⟨F⟩, so these runs cannot tell whether they are as accurate; a larger "
-                "ensemble (the full map) decides" % (what, txt, 100 * am_resolve()))
+                "level's ⟨F⟩, so these runs cannot tell whether they are as accurate; only more "
+                "seeds can tell" % (what, txt, 100 * am_resolve()))
         if dflt is chosen:
             return "%s: default %s kept (%s, %s): %s." % (name, cv, etxt, cost, wide)
         return ("%s: %s (today's default %s): it is the cheapest level whose %s is resolved and "

@@ -202,8 +202,17 @@ def read_tip(path, s_max, ug):
 
 def collect(kdir, knob, sample_levels, tip_window_d, level=None):
     """level -> seed -> run record (dict); failed runs have 'failed' with the diagnosis. With
-    `level`, every run in KDIR is at that level (the defaults' sweep)."""
+    `level`, every run in KDIR is at that level (the defaults' sweep). Only the runs of KDIR's
+    plan count: a run directory left by another map (the quick map's small sample, another
+    depth or seed list) in the same folder is not one of this map's levels."""
     runs, problems = runs_io.discover(kdir)
+    planned = {e["run_id"] for e in plan_mod.load_plan(kdir)["runs"]}
+    stale = [r.run_id for r in runs if r.run_id not in planned]
+    if stale:
+        print("[accuracy] %s: %d run folder(s) not in this map's plan ignored (%s%s)" % (
+            kdir, len(stale), stale[0], ", …" if len(stale) > 1 else ""))
+    runs = [r for r in runs if r.run_id in planned]
+    problems = [p for p in problems if p[0] in planned]
     out = {}
     fixed = level
     for r in runs:

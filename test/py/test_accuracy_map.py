@@ -1,7 +1,8 @@
 """The accuracy map (scripts/accuracy.py, scripts/study/accuracy_*.py): the metrics on synthetic
 inputs with known answers (the CI of a difference of ensemble means, paired and Welch; the
 tip-path RMS; the default rule), the knob table, and one tiny real run of one knob (2 levels x
-2 seeds, 0.8 mm deep) with its report, figure and rerun; an unknown knob is refused."""
+2 seeds, 0.8 mm deep) with its report, figure and rerun, and a rerun with one seed that counts
+only its own runs; an unknown knob is refused."""
 import json
 import math
 import os
@@ -244,6 +245,13 @@ class EndToEnd(unittest.TestCase):
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
         self.assertIn("accuracy-default: 2 runs, 2 done already, 0 to run", again.stdout)
         self.assertIn("accuracy-root-mass_scale: 2 runs, 2 done already, 0 to run", again.stdout)
+        # A smaller map in the same folder: the other seed's runs are not its levels' runs.
+        one = self.tool(*[("0.4" if x == "0.4,0.6" else x) for x in args])
+        self.assertEqual(one.returncode, 0, one.stdout + one.stderr)
+        self.assertIn("1 run folder(s) not in this map's plan ignored", one.stdout)
+        report = open(os.path.join(out, "ACCURACY.md")).read()
+        self.assertIn("| 10 (default) | 1/1 |", report)
+        self.assertNotIn("2/2", report)
 
 
 if __name__ == "__main__":
