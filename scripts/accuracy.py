@@ -81,6 +81,20 @@ def sample_default(cfg, key):
     return float(v) if v is not None else None
 
 
+def base_point(pscene, cfg):
+    """Every knob's default in this build (all knobs, not only the selected ones: each is part of
+    the base point the others vary about)."""
+    base = {}
+    for k in ak.BY_NAME.values():
+        v = arun.scene_value(pscene, k.name) if k.kind == "set" else sample_default(cfg, k.name)
+        if v is not None and not isinstance(v, (dict, list)):
+            try:
+                base[k.name] = float(v)
+            except (TypeError, ValueError):
+                base[k.name] = str(v)
+    return base
+
+
 def trim(levels, finest, default, n):
     """At most n levels: the finest, the default, then from the coarse end."""
     if not n or len(levels) <= n:
@@ -167,6 +181,11 @@ def main(argv):
             k.name, ", ".join(spec_mod.fmt(v) for v in levels), spec_mod.fmt(finest),
             spec_mod.fmt(default) if default is not None else "?"), flush=True)
 
+    base = base_point(pscene, cfg)
+    problem = arun.check_base_point(out, mode, base, write=not a.dry_run)
+    if problem:
+        return usage_error(problem)
+    cfg["base_point"] = base
     ddir = os.path.join(out, "default")
     dspec = arun.write_default_spec(cfg["seeds"], cfg, ddir) if any(
         p.get("shared_default") for p in plans) else None
@@ -264,6 +283,8 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
                                          else cfg["sample"], int(psum.get("particles") or 0), cfg["depth"] * 1e3),
          "- ensemble per level: seed positions root.seed_x = %s; the preparation criterion: particles.seed = %s"
          % (", ".join(spec_mod.fmt(s) for s in cfg["seeds"]), ", ".join(str(s) for s in cfg["pseeds"])),
+         "- base point: each knob is varied with every other knob at this build's default: %s" % (
+             ", ".join("%s %s" % (k, spec_mod.fmt(v)) for k, v in cfg.get("base_point", {}).items())),
          "- the knobs set in the scene share one ensemble at the defaults (every knob at its default is "
          "the same scene, bit for bit): `default/` in the output directory, run once",
          "- %d grow runs and %d sample preparations in all, %.3g CPU-hours (%.0f s: the growth loops' "

@@ -138,6 +138,28 @@ def write_default_spec(seeds, cfg, ddir):
     return path
 
 
+def check_base_point(out, mode, base, write=True):
+    """The map varies one knob at a time about a base point: every other knob at this build's
+    default. Runs made about another base point are not this map's (a level's runs and the
+    defaults' would be compared across two base points). OUT/base_point.yaml keeps each mode's
+    base point; returns None, or the refusal naming the knobs whose default changed."""
+    path = os.path.join(out, "base_point.yaml")
+    kept = read_yaml(path) if os.path.exists(path) else {}
+    if not isinstance(kept, dict):
+        return "%s: not a mapping of modes to base points; move it away (or use a new -o)" % path
+    old = kept.get(mode) or {}
+    moved = ["%s %s (runs) -> %s (this build)" % (k, old[k], v) for k, v in base.items()
+             if k in old and not same(old[k], v)]
+    if moved:
+        return ("%s holds runs made about other defaults: %s; allowed: the same defaults. Give the "
+                "map a new output directory (-o), or move %s away" % (out, "; ".join(moved), out))
+    if write:
+        kept[mode] = dict(old, **base)
+        plan_mod.atomic_write(path, "# the defaults the runs in this folder were made about "
+                              "(scripts/accuracy.py)\n" + yaml.safe_dump(kept, sort_keys=True))
+    return None
+
+
 def make_plan(spec_path, kdir, cli):
     spec = spec_mod.Spec(spec_path)
     return spec, plan_mod.make_plan(spec, kdir, cli, False)

@@ -25,6 +25,11 @@ TOOL = os.path.join(REPO, "scripts", "accuracy.py")
 CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
 
 
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
 class DifferenceOfMeans(unittest.TestCase):
     def test_welch_by_hand(self):
         # a: mean 2, var 1; b: mean 4, var 4; se^2 = 1/3 + 4/3; dof = (5/3)^2 / ((1/3)^2/2 + (4/3)^2/2)
@@ -213,7 +218,7 @@ class EndToEnd(unittest.TestCase):
         self.assertIn("accuracy-default: 2 runs, 0 done already, 2 to run", p.stdout)
         self.assertIn("accuracy-root-record_interval: 2 runs, 0 done already, 2 to run", p.stdout)
         self.assertIn("accuracy-root-mass_scale: 2 runs, 0 done already, 2 to run", p.stdout)
-        report = open(os.path.join(out, "ACCURACY.md")).read()
+        report = read(os.path.join(out, "ACCURACY.md"))
         self.assertIn("| 1 (finest) | 2/2 |", report)
         self.assertIn("| 10 (default) | 2/2 |", report)
         self.assertIn("energy balance: every run keeps the soil's energy budget", report)
@@ -222,7 +227,7 @@ class EndToEnd(unittest.TestCase):
         self.assertTrue(os.path.getsize(os.path.join(out, "figures", "pareto_root-record_interval.png")) > 5000)
         self.assertIn("6 grow runs and 0 sample preparations in all", report)
         self.assertIn("| 100 | 2/2 |", report)  # root.mass_scale: its other level (quick)
-        res = json.load(open(os.path.join(out, "accuracy.json")))
+        res = json.loads(read(os.path.join(out, "accuracy.json")))
         knob = res["knobs"][0]
         dflt = {r["value"]: r for r in res["knobs"][1]["rows"]}[1]  # mass_scale 1, the defaults
         self.assertEqual(dflt["values"]["mean"], {r["value"]: r for r in knob["rows"]}[10]["values"]["mean"])
@@ -249,9 +254,23 @@ class EndToEnd(unittest.TestCase):
         one = self.tool(*[("0.4" if x == "0.4,0.6" else x) for x in args])
         self.assertEqual(one.returncode, 0, one.stdout + one.stderr)
         self.assertIn("1 run folder(s) not in this map's plan ignored", one.stdout)
-        report = open(os.path.join(out, "ACCURACY.md")).read()
+        report = read(os.path.join(out, "ACCURACY.md"))
         self.assertIn("| 10 (default) | 1/1 |", report)
         self.assertNotIn("2/2", report)
+        self.assertIn("- base point: each knob is varied with every other knob at this build's "
+                      "default: time.safety 0.1,", report)
+        # Runs made about other defaults are refused, not compared across two base points.
+        path = os.path.join(out, "base_point.yaml")
+        with open(path) as f:
+            text = f.read()
+        self.assertIn("root.mass_scale: 1.0", text)
+        with open(path, "w") as f:
+            f.write(text.replace("root.mass_scale: 1.0", "root.mass_scale: 10.0"))
+        moved = self.tool(*args)
+        self.assertEqual(moved.returncode, 2, moved.stdout + moved.stderr)
+        self.assertIn("holds runs made about other defaults: root.mass_scale 10.0 (runs) -> 1.0 "
+                      "(this build)", moved.stderr)
+        self.assertNotIn("accuracy-default:", moved.stdout)
 
 
 if __name__ == "__main__":
