@@ -50,7 +50,8 @@ DEFAULTS_SCENE = "config/reference_sample.yaml"  # every sample-scene key at its
 def parse_args(argv):
     ap = argparse.ArgumentParser(prog="rhizodem accuracy", description="the accuracy-cost map")
     ap.add_argument("--quick", action="store_true", help="small sample, 2.5 mm, 3 seeds, 3 levels")
-    ap.add_argument("-o", "--out", default="runs/accuracy", help="output directory (default %(default)s)")
+    ap.add_argument("-o", "--out", help="output directory (default runs/accuracy, with --quick "
+                    "runs/accuracy_quick: the two maps' runs and samples are not each other's)")
     ap.add_argument("--report", help="the markdown report (default OUT/ACCURACY.md)")
     ap.add_argument("--figures", help="folder of the Pareto figures (default OUT/figures)")
     ap.add_argument("--jobs", type=positive_int, default=2, help="runs at a time (default %(default)s)")
@@ -132,7 +133,7 @@ def main(argv):
     cli = plan_mod.default_cli()
     if not os.access(cli, os.X_OK):
         return usage_error("rhizodem_cli not found at %s (set RHIZODEM_CLI, or `scripts/rhizodem build`)" % cli)
-    out = os.path.abspath(a.out)
+    out = os.path.abspath(a.out or ("runs/accuracy_quick" if a.quick else "runs/accuracy"))
     report = os.path.abspath(a.report or os.path.join(out, "ACCURACY.md"))
     figdir = os.path.abspath(a.figures or os.path.join(out, "figures"))
     if a.report and not os.path.isdir(os.path.dirname(report)):

@@ -31,7 +31,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import engines, estimate, plan as plan_mod, progress, run_one  # noqa: E402
+from study import engines, estimate, plan as plan_mod, progress, run_one, sample_origin  # noqa: E402
 from study.cli_args import non_negative_float, positive_int  # noqa: E402
 from study.spec import Spec, SpecError  # noqa: E402
 
@@ -105,6 +105,7 @@ def prepare_samples(plan, out_dir, jobs):
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         for s, rc, log, start in pool.map(prep, unprepared):
             if rc == 0 and os.path.exists(s["file"]):
+                sample_origin.record(s["file"], s["prepare"])
                 continue
             why = "sample %s could not be prepared (exit %d, log %s): %s" % (
                 s["name"], rc, log, run_one.diagnosis(log, start))

@@ -18,7 +18,7 @@ import numpy as np
 import yaml
 
 import sweep as sweep_mod
-from study import engines, estimate, plan as plan_mod, progress, runs_io, stats
+from study import engines, estimate, plan as plan_mod, progress, runs_io, sample_origin, stats
 from study import spec as spec_mod
 from study.accuracy_knobs import same
 
@@ -50,7 +50,11 @@ def key_refusal(cli, scene, key, value):
 
 
 def prepare(cli, scene, out, log):
-    """Prepare a sample (kept when it exists); (seconds of wall time, steps) from its log."""
+    """Prepare a sample (kept when it exists and was prepared from SCENE); (seconds of wall
+    time, steps) from its log."""
+    why = sample_origin.mismatch(out, scene)
+    if why:
+        raise RuntimeError(why)
     if not (os.path.exists(out) and os.path.exists(log)):
         os.makedirs(os.path.dirname(out), exist_ok=True)
         with open(log, "w") as f:
@@ -61,6 +65,7 @@ def prepare(cli, scene, out, log):
             if os.path.exists(out):
                 os.remove(out)
             raise RuntimeError("prepare %s failed (exit %d): %s" % (scene, rc, (text or ["?"])[-1]))
+        sample_origin.record(out, scene)
     m = WALL_RE.search(open(log, errors="replace").read())
     return (float(m.group(1)), int(m.group(2))) if m else (None, None)
 

@@ -14,6 +14,7 @@ import subprocess
 
 import yaml
 
+from study import sample_origin
 from study import spec as spec_mod
 
 GRAPH_ARGS = {"root.kb": "kb", "root.gap_ratio": "s", "root.seed_x": "x", "root.max_depth": "max_depth"}
@@ -72,6 +73,10 @@ def make_plan(spec, out_dir, cli, graph, checkpoint_every=CHECKPOINT_EVERY):
                         for s in spec.samples],
             "runs": [run_entry(r, out_dir) for r in spec.runs]}
     check_done_runs(plan, out_dir)
+    for smp in plan["samples"]:
+        why = smp["prepare"] and sample_origin.mismatch(smp["file"], smp["prepare"])
+        if why:
+            raise spec_mod.SpecError("sample %s: %s" % (smp["name"], why))
     return plan
 
 

@@ -104,6 +104,7 @@ class SweepRunTest(unittest.TestCase):
         p = self.sweep(spec, out, "--engine", "parallel", "--jobs", "2")
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
         self.assertTrue(os.path.exists(os.path.join(out, "samples", "small.sample")))
+        self.assertTrue(os.path.exists(os.path.join(out, "samples", "small.sample.origin")))
         self.assertIn("preparing sample small", p.stdout)
         self.assertEqual(self.status(out, "small__max_overlap0.5"), "done")
         st = self.status(out, "small__max_overlap0.001")

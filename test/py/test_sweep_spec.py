@@ -1,4 +1,5 @@
-"""The sweep spec: parsing, its errors (file, key, value, what is allowed) and the run list."""
+"""The sweep spec: parsing, its errors (file, key, value, what is allowed) and the run list; a
+prepared sample is reused only for the scene it was prepared from."""
 import os
 import subprocess
 import sys
@@ -6,7 +7,7 @@ import tempfile
 import textwrap
 import unittest
 
-from study import run_one
+from study import plan as plan_mod, run_one, sample_origin
 from study.spec import Spec, SpecError
 
 REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
@@ -145,6 +146,36 @@ class SpecTest(unittest.TestCase):
         self.assertEqual(p.returncode, 2, p.stderr)
         self.assertIn("root.kb_ratio cannot be swept through the node graph", p.stderr)
         self.assertIn("root.kb, root.gap_ratio, root.seed_x, root.max_depth", p.stderr)
+
+
+class SampleOriginTest(unittest.TestCase):
+    def test_a_sample_from_another_scene_is_refused_by_name(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "small.yaml")
+            with open(os.path.join(REPO, "config", "small_sample.yaml")) as f:
+                text = f.read()
+            with open(scene, "w") as f:
+                f.write(text)
+            spec_path = os.path.join(tmp, "spec.yaml")
+            with open(spec_path, "w") as f:
+                f.write("sweep: t\nscene: config/grow_default.yaml\nsamples:\n  small: {prepare: %s}\n"
+                        "axes: {root.seed_x: [0.5]}\n" % scene)
+            out = os.path.join(tmp, "o")
+            spec = Spec(spec_path)
+            sample = spec.samples[0].path(out)
+            os.makedirs(os.path.dirname(sample))
+            with open(sample, "w") as f:
+                f.write("a sample\n")
+            plan_mod.make_plan(spec, out, "cli", False)  # no origin file: taken as it is
+            sample_origin.record(sample, scene)
+            plan_mod.make_plan(spec, out, "cli", False)  # the same scene
+            with open(scene, "w") as f:
+                f.write(text + "\n# another scene\n")
+            with self.assertRaises(SpecError) as cm:
+                plan_mod.make_plan(spec, out, "cli", False)
+            msg = str(cm.exception)
+            self.assertIn("sample small: %s was prepared from another scene (%s" % (sample, scene), msg)
+            self.assertIn("allowed: the same scene", msg)
 
 
 class DiagnosisTest(unittest.TestCase):
