@@ -314,8 +314,11 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "gravitational, contact springs and bonds) and dissipate (damping, sliding); the residual "
          "over the root's work is the integration's error of the budget (0 for exact dynamics). "
          "The table gives it per level (mean ± 95 % CI) and its difference to the finest level's.",
-         "- the default rule: the cheapest level whose ⟨F⟩ error is within the 95 %% CI (not significant); "
-         "the finest level always qualifies. A level other than today's default qualifies only when "
+         "- the default rule: the cheapest level whose ⟨F⟩ and std errors are both within their 95 %% CIs "
+         "(not significant: the mean and the width of the cap force's distribution); the finest level "
+         "always qualifies. The energy residual, α, β and the tip path are reported, not ruled on (the "
+         "residual is the budget's integration error: against the finest level it is significant "
+         "wherever δt differs, however small; the tables show its size). A level other than today's default qualifies only when "
          "that CI is at most %.0f %% of the finest level's ⟨F⟩ (else these runs cannot tell) and it "
          "saves at least %.0f %% of the default's cost (else the saving is within the cost's noise)."
          % (100 * am.RESOLVE, 100 * am.GAIN), ""]

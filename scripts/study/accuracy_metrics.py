@@ -112,8 +112,10 @@ GAIN = 0.10     # and only when it saves at least 10 % of the default's cost (th
                 # between levels run side by side on a shared machine is a few per cent)
 
 
-def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN):
-    """The cheapest level whose error is within its CI (not significant); the reference (error 0
+def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN, also=("std",)):
+    """The cheapest level whose error, and whose errors named in `also` (the run's std of the
+    cap force: the pdf's width, which ⟨F⟩ alone does not see), are within their CIs (not
+    significant); the reference (error 0
     by definition) always qualifies. A level other than the default qualifies only when that CI
     is at most `resolve` times the reference's mean (None: no such limit), so that an ensemble
     too small to tell does not move a default, and only when it costs at most (1 - gain) times
@@ -133,6 +135,8 @@ def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN):
             continue
         e = lv.get("errors", {}).get(error_key)
         if not (e and e.get("significant") is False):
+            continue
+        if any((lv["errors"].get(k) or {}).get("significant") for k in also):
             continue
         wide = (resolve is not None and ref_mean and e.get("ci") is not None
                 and abs(e["ci"]) > resolve * abs(ref_mean))

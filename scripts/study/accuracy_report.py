@@ -98,7 +98,7 @@ def am_resolve():
 
 def sentence(knob, rows, chosen, why, kind="grow"):
     """The default and the reason, from the numbers."""
-    what = "⟨F⟩ error" if kind == "grow" else "Φ and Z errors"
+    what = "⟨F⟩ and std errors" if kind == "grow" else "Φ and Z errors"
     dflt = next((r for r in rows if r["default"]), None)
     ref = next((r for r in rows if r["reference"]), None)
     name = knob.name
@@ -116,10 +116,12 @@ def sentence(knob, rows, chosen, why, kind="grow"):
         etxt = "%s error %s" % ("⟨F⟩" if kind == "grow" else "Φ", err_text(e))
     if why == "reference-only" and not (dflt and dflt is chosen):
         bad = [r for r in rows if not r["reference"] and r["cost"] is not None]
-        worst = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
-                          for r in bad) or "none finished"
+        worst = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key])) + (
+            "" if kind != "grow" or not (r["errors"].get("std") or {}).get("significant")
+            else ", std %s" % err_text(r["errors"]["std"])) for r in bad) or "none finished"
+        sig = "⟨F⟩ or std error" if kind == "grow" else "Φ or Z error"
         return ("%s: default %s (the finest level): every cheaper level that finished has a "
-                "significant %s (%s)." % (name, cv, what, worst))
+                "significant %s (%s)." % (name, cv, sig, worst))
     if why == "unresolved":
         cheaper = [r for r in rows if r["cost"] is not None and r["cost"] < chosen["cost"]
                    and not r["reference"]]
@@ -130,11 +132,10 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                 "seeds can tell" % (what, txt, 100 * am_resolve()))
         if dflt is chosen:
             return "%s: default %s kept (%s, %s): %s." % (name, cv, etxt, cost, wide)
-        return ("%s: %s (today's default %s): it is the cheapest level whose %s is resolved and "
-                "within its 95 %% CI (%s, %s); %s." % (
+        return ("%s: %s (today's default %s): it is the cheapest level whose %s are resolved and "
+                "within their 95 %% CIs (%s, %s); %s." % (
                     name, cv, level_text(knob, dflt["value"]) if dflt else "–", what, etxt, cost, wide))
-    reason = "the cheapest level whose %s %s within the 95 %% CI of the ensemble difference" % (
-        what, "is" if kind == "grow" else "are")
+    reason = "the cheapest level whose %s are within the 95 %% CI of the ensemble difference" % what
     res = ""
     ci = e.get("ci") if e else None
     rmean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]

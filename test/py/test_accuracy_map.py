@@ -108,7 +108,16 @@ class DefaultRule(unittest.TestCase):
         text = ar.sentence(ak.BY_NAME["time.safety"], rows, best, why)
         self.assertIn("default 0.2", text)
         self.assertIn("today's default 0.1", text)
-        self.assertIn("cheapest level whose ⟨F⟩ error is within the 95 % CI", text)
+        self.assertIn("cheapest level whose ⟨F⟩ and std errors are within the 95 % CI", text)
+        # a level whose std moved significantly does not qualify, however close its <F>
+        rows[2]["errors"]["std"] = {"diff": 2.0, "ci": 0.5, "significant": True}
+        best, why = am.choose(rows)
+        self.assertEqual(best["value"], 0.1)
+        rows[1]["errors"]["std"] = rows[2]["errors"]["std"]
+        best, why = am.choose(rows)
+        self.assertEqual((best["value"], why), (0.025, "reference-only"))
+        self.assertIn("significant ⟨F⟩ or std error (0.1: +0.2 ± 0.5, std +2 ± 0.5 *, 0.2: +0.3 ± 0.5, "
+                      "std +2 ± 0.5 *, 0.3: +2 ± 0.5 *)", ar.sentence(ak.BY_NAME["time.safety"], rows, best, why))
 
     def test_default_kept(self):
         rows = [level(200, 40.0, reference=True), level(50, 10.0, 0.2, 0.5, default=True),
