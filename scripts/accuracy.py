@@ -319,7 +319,9 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "always qualifies. The energy residual, α, β and the tip path are reported, not ruled on (the "
          "residual is the budget's integration error: against the finest level it is significant "
          "wherever δt differs, however small; the tables show its size). A level other than today's default qualifies only when "
-         "that CI is at most %.0f %% of the finest level's ⟨F⟩ (else these runs cannot tell) and it "
+         "its ⟨F⟩ error's whole 95 %% CI (|difference| + CI) lies within %.0f %% of the finest level's "
+         "⟨F⟩, so that it is shown to be as accurate, not only not shown to differ (else these runs "
+         "cannot tell, and the default stays), and it "
          "saves at least %.0f %% of the default's cost (else the saving is within the cost's noise)."
          % (100 * am.RESOLVE, 100 * am.GAIN), ""]
     if mode == "quick":

@@ -107,7 +107,8 @@ def pdf_error(fit, ref_fit, name):
     return {"diff": v - rv, "ci": ci, "significant": bool(abs(v - rv) > ci)}
 
 
-RESOLVE = 0.10  # a level may replace the default only where the CI resolves 10 % of ⟨F⟩
+RESOLVE = 0.10  # a level may replace the default only where its error's whole 95 % CI lies
+                # within ±10 % of ⟨F⟩ (shown as accurate, not merely not shown inaccurate)
 GAIN = 0.10     # and only when it saves at least 10 % of the default's cost (the cost's noise
                 # between levels run side by side on a shared machine is a few per cent)
 
@@ -116,14 +117,16 @@ def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN, also=("std",)):
     """The cheapest level whose error, and whose errors named in `also` (the run's std of the
     cap force: the pdf's width, which ⟨F⟩ alone does not see), are within their CIs (not
     significant); the reference (error 0
-    by definition) always qualifies. A level other than the default qualifies only when that CI
-    is at most `resolve` times the reference's mean (None: no such limit), so that an ensemble
-    too small to tell does not move a default, and only when it costs at most (1 - gain) times
+    by definition) always qualifies. A level other than the default qualifies only when its
+    ⟨F⟩ error's whole CI, |diff| + ci, is at most `resolve` times the reference's mean (None: no
+    such limit): an error not significant in an ensemble too small to tell does not move a
+    default, and only when it costs at most (1 - gain) times
     the default (a saving within the cost's noise does not move it either). levels: list of dicts with 'value', 'cost'
     (median s/run, None when no run finished), 'reference' and 'default' (bools), 'values'
     ({'mean': (m, ci)}) and errors[error_key] (a difference() dict).
     Returns (level dict or None, why) where why is 'within', 'reference-only', 'unresolved'
-    (a cheaper level was within a CI too wide to resolve, so the default is kept) or 'none'."""
+    (a cheaper level's error was not significant, but its CI reaches beyond the tolerance, so
+    the default is kept) or 'none'."""
     ref = next((lv for lv in levels if lv.get("reference")), None)
     ref_mean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
     ok, unresolved = [], []
@@ -139,7 +142,7 @@ def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN, also=("std",)):
         if any((lv["errors"].get(k) or {}).get("significant") for k in also):
             continue
         wide = (resolve is not None and ref_mean and e.get("ci") is not None
-                and abs(e["ci"]) > resolve * abs(ref_mean))
+                and abs(e["diff"]) + abs(e["ci"]) > resolve * abs(ref_mean))
         (unresolved if wide and not lv.get("default") else ok).append(lv)
     if not ok:
         return None, "none"

@@ -124,16 +124,18 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                 "significant %s (%s)." % (name, cv, sig, worst))
     if why == "unresolved":
         cheaper = [r for r in rows if r["cost"] is not None and r["cost"] < chosen["cost"]
-                   and not r["reference"]]
+                   and not r["reference"] and (r["errors"].get(key) or {}).get("significant") is False
+                   and not (r["errors"].get("std") or {}).get("significant")]
         txt = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
                         for r in cheaper)
-        wide = ("the cheaper levels' %s (%s) are within 95 %% CIs wider than %.0f %% of the finest "
-                "level's ⟨F⟩, so these runs cannot tell whether they are as accurate; only more "
-                "seeds can tell" % (what, txt, 100 * am_resolve()))
+        wide = ("the cheaper levels whose errors are not significant (⟨F⟩ error %s) are not shown "
+                "to be within ±%.0f %% of the finest level's ⟨F⟩ either (their 95 %% CIs reach "
+                "beyond it), so these runs cannot tell whether they are as accurate; only more "
+                "seeds can tell" % (txt, 100 * am_resolve()))
         if dflt is chosen:
             return "%s: default %s kept (%s, %s): %s." % (name, cv, etxt, cost, wide)
-        return ("%s: %s (today's default %s): it is the cheapest level whose %s are resolved and "
-                "within their 95 %% CIs (%s, %s); %s." % (
+        return ("%s: %s (today's default %s): it is the cheapest level whose %s are "
+                "within their 95 %% CIs and shown within the tolerance (%s, %s); %s." % (
                     name, cv, level_text(knob, dflt["value"]) if dflt else "–", what, etxt, cost, wide))
     reason = "the cheapest level whose %s are within the 95 %% CI of the ensemble difference" % what
     res = ""

@@ -135,8 +135,8 @@ class DefaultRule(unittest.TestCase):
         self.assertEqual(am.choose(rows)[0]["value"], 0.2)
 
     def test_a_ci_too_wide_to_resolve_keeps_the_default(self):
-        # <F> of the finest level 10 <m>g: a CI of 3 <m>g (30 %) cannot move the default,
-        # one of 0.5 <m>g (5 %) can.
+        # <F> of the finest level 10 <m>g: an error of 0.5 ± 3 <m>g (up to 35 %) cannot move the
+        # default, one of 0.1 ± 0.5 <m>g (up to 6 %) can.
         wide = [level(0.025, 40.0, reference=True), level(0.1, 10.0, 0.2, 0.5, default=True),
                 level(0.3, 3.0, 0.5, 3.0)]
         narrow = [level(0.025, 40.0, reference=True), level(0.1, 10.0, 0.2, 0.5, default=True),
@@ -147,9 +147,17 @@ class DefaultRule(unittest.TestCase):
         self.assertEqual((best["value"], why), (0.1, "unresolved"))
         text = ar.sentence(ak.BY_NAME["time.safety"], wide, best, why)
         self.assertIn("default 0.1 kept", text)
-        self.assertIn("wider than 10 % of the finest level", text)
+        self.assertIn("are not shown to be within ±10 % of the finest level's ⟨F⟩", text)
+        self.assertIn("(⟨F⟩ error 0.3: +0.5 ± 3)", text)
         best, why = am.choose(narrow)
         self.assertEqual((best["value"], why), (0.3, "within"))
+        # Not significant, and a CI of 6 %, but the error itself is -5.9 %: its CI reaches -11.9 %,
+        # so it is not shown to be within 10 %; the default stays.
+        narrow[2]["errors"]["F"] = {"diff": -0.59, "ci": 0.6, "significant": False}
+        best, why = am.choose(narrow)
+        self.assertEqual((best["value"], why), (0.1, "unresolved"))
+        narrow[2]["errors"]["F"] = {"diff": -0.39, "ci": 0.6, "significant": False}  # to -9.9 %
+        self.assertEqual(am.choose(narrow)[0]["value"], 0.3)
 
     def test_only_reference_and_unfinished(self):
         rows = [level(1, 40.0, reference=True), level(10, 10.0, 3.0, 0.5, default=True),
