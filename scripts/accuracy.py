@@ -260,6 +260,30 @@ def main(argv):
     return 1 if failed_any else 0
 
 
+def summary_table(plans):
+    """One line per knob: today's default, the level the rule chose, and what it saves."""
+    L = ["| knob | today's default | chosen | cost of the chosen / the default's | chosen's error | why |",
+         "|---|---|---|---|---|---|"]
+    whys = {"within": "cheapest level within the rule", "reference-only": "only the finest qualifies",
+            "unresolved": "cheaper levels not shown as accurate", "none": "no level finished"}
+    for p in plans:
+        if "rows" not in p:
+            continue
+        k, rows, ch = p["knob"], p["rows"], p["chosen"]
+        dflt = next((r for r in rows if r["default"]), None)
+        key = "F" if p["kind"] == "grow" else "phi"
+        ratio = "%.2f" % (ch["cost"] / dflt["cost"]) if ch and dflt and dflt.get("cost") and ch.get("cost") else "–"
+        err = "–" if not ch else "0 (the finest)" if ch["reference"] else "%s %s" % (
+            "⟨F⟩" if key == "F" else "Φ", ar.err_text(ch["errors"][key]))
+        why = whys.get(p["why"], p["why"])
+        if k.keep and dflt is not None and ch is not None and ch is not dflt:
+            why += "; the default is kept (see below)"
+        L.append("| %s | %s | %s | %s | %s | %s |" % (
+            k.name, ar.level_text(k, dflt["value"]) if dflt else "–",
+            ar.level_text(k, ch["value"]) if ch else "–", ratio, err, why))
+    return L
+
+
 def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
     # The defaults' runs appear under every set knob: count each run once.
     runs = list({r.get("dir") or id(r): r for p in plans for recs in p.get("data", {}).values()
@@ -328,7 +352,7 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
         L += ["The quick map's scene (200 disks, 2.5 mm) is not the default run's (1500 disks, 30 mm): "
               "where it chooses a level other than today's default, the code's default stays until "
               "the full map (`scripts/rhizodem accuracy`, the reference sample, 10 mm) confirms it.", ""]
-    L += ["## Defaults chosen from the map", ""]
+    L += ["## Defaults chosen from the map", ""] + summary_table(plans) + [""]
     for p in plans:
         if "unavailable" in p:
             L.append("- %s: not available in this build (%s)." % (p["knob"].name, p["unavailable"]))

@@ -157,6 +157,8 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                              "" if dflt["reference"] else ", error %s" % err_text(de))
         if dflt.get("cost") and chosen.get("cost"):
             dtxt += "; %.2f× its cost" % (chosen["cost"] / dflt["cost"])
+    if kind == "grow" and not chosen["reference"] and rmean:
+        reason += ", its whole CI within ±%.0f %% of the finest level's ⟨F⟩" % (100 * am_resolve())
     return "%s: default %s (today's default %s): it is %s (%s, %s)%s." % (name, cv, dtxt, reason, etxt, cost, res)
 
 
@@ -166,7 +168,7 @@ def pareto_figure(knob, rows, chosen, path, kind="grow"):
     import matplotlib.pyplot as plt
 
     key = "F" if kind == "grow" else "phi"
-    fig, ax = plt.subplots(figsize=(5.2, 3.8))
+    fig, ax = plt.subplots(figsize=(5.6, 4.2))
     pts = [r for r in rows if r["cost"] is not None]
     for r in pts:
         e = r["errors"][key] if not r["reference"] else {"diff": 0.0, "ci": r["errors"][key].get("ci")}
@@ -182,6 +184,13 @@ def pareto_figure(knob, rows, chosen, path, kind="grow"):
         ax.annotate(level_text(knob, r["value"]), (r["cost"], y), textcoords="offset points",
                     xytext=(6, 6), fontsize=8)
     ax.axhline(0, color="0.5", lw=0.8)
+    ref = next((r for r in rows if r["reference"]), None)
+    rmean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
+    if kind == "grow" and rmean is not None and math.isfinite(rmean) and rmean:
+        tol = am_resolve() * abs(rmean)
+        ax.axhspan(-tol, tol, color="C2", alpha=0.12, lw=0,
+                   label="±%.0f %% of the finest ⟨F⟩"
+                   % (100 * am_resolve()))
     ax.set_xscale("log")
     ax.set_xlabel("CPU time per run [s] (median over the seeds)" if kind == "grow"
                   else "wall time per sample [s] (median over the seeds)")
@@ -192,7 +201,8 @@ def pareto_figure(knob, rows, chosen, path, kind="grow"):
         ax.set_xlim(lo / 1.6, hi * 1.6)
     h, l = ax.get_legend_handles_labels()
     if h:
-        ax.legend(dict(zip(l, h)).values(), dict(zip(l, h)).keys(), fontsize=8, loc="best")
+        ax.legend(dict(zip(l, h)).values(), dict(zip(l, h)).keys(), fontsize=8, loc="upper center",
+                  bbox_to_anchor=(0.5, -0.2), ncol=3, frameon=False, handletextpad=0.3, columnspacing=1.0)
     fig.tight_layout()
     os.makedirs(os.path.dirname(path), exist_ok=True)
     fig.savefig(path, dpi=110)
