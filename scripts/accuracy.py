@@ -22,6 +22,7 @@ Exit status: 0 the report is written, 1 a run failed (the report lists it), 2 ba
 import argparse
 import datetime
 import os
+import shlex
 import shutil
 import sys
 import time
@@ -254,6 +255,7 @@ def main(argv):
         print("[accuracy] " + p["sentence"], flush=True)
 
     wall = time.monotonic() - t_start
+    a.argv = list(argv)
     write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum)
     print("[accuracy] wrote %s, %s/accuracy.json and %d figure(s) in %s (%.0f s)" % (
         report, out, sum(1 for p in plans if p.get("figure")), figdir, wall))
@@ -300,7 +302,7 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "directory (the runs' own CPU time is below). Every number, figure and default below is "
          "computed by the script (`scripts/accuracy.py`, `scripts/study/accuracy_*.py`) from these "
          "runs." % (
-             " --quick" if mode == "quick" else "", today, machine.cpu_model(), os.cpu_count() or 0, a.jobs, engine, wall),
+             "".join(" " + shlex.quote(x) for x in getattr(a, "argv", [])), today, machine.cpu_model(), os.cpu_count() or 0, a.jobs, engine, wall),
          "",
          "## How big the runs were", "",
          "- mode: %s; sample `%s` (%s disks); grown %.3g mm deep (`root.max_depth`) with the scene "

@@ -274,6 +274,8 @@ class EndToEnd(unittest.TestCase):
         report = read(os.path.join(out, "ACCURACY.md"))
         self.assertIn("| 10 (default) | 1/1 |", report)
         self.assertNotIn("2/2", report)
+        self.assertIn("Made by `scripts/rhizodem accuracy --quick --knobs root.record_interval,root.mass_scale "
+                      "--levels 2 --seeds 0.4 --depth 0.0008 -o %s --jobs 1` on " % out, report)
         self.assertIn("- base point: each knob is varied with every other knob at this build's "
                       "default: time.safety 0.1,", report)
         # Runs made about other defaults are refused, not compared across two base points.
