@@ -107,43 +107,78 @@ def pdf_error(fit, ref_fit, name):
     return {"diff": v - rv, "ci": ci, "significant": bool(abs(v - rv) > ci)}
 
 
-RESOLVE = 0.10  # a level may replace the default only where its error's whole 95 % CI lies
-                # within ±10 % of ⟨F⟩ (shown as accurate, not merely not shown inaccurate)
+RESOLVE = 0.10  # a level may replace the default only where its errors' whole 95 % CIs lie
+                # within ±10 % of the finest level's ⟨F⟩ and std (shown as accurate, not
+                # merely not shown inaccurate)
 GAIN = 0.10     # and only when it saves at least 10 % of the default's cost (the cost's noise
                 # between levels run side by side on a shared machine is a few per cent)
 
 
+def shown_within(e, scale, resolve=RESOLVE):
+    """Whether the error's whole 95 % CI, |diff| + ci, lies within ±resolve·|scale| (the error
+    is shown to be that small, significant or not); None when that cannot be said (no scale,
+    no CI)."""
+    if resolve is None or not scale or not e or e.get("ci") is None or e.get("diff") is None:
+        return None
+    if not (math.isfinite(e["ci"]) and math.isfinite(e["diff"]) and math.isfinite(scale)):
+        return None
+    return abs(e["diff"]) + abs(e["ci"]) <= resolve * abs(scale)
+
+
+def verdict(lv, ref, keys, resolve=RESOLVE):
+    """'ok' (every error in `keys` shown within the tolerance, or not significant where no
+    tolerance can be applied), 'open' (no error significant beyond it, but one not shown within
+    it) or 'bad' (an error significant and not shown within the tolerance). The tolerance of an
+    error is `resolve` times the reference's value of that quantity (⟨F⟩, std)."""
+    out = "ok"
+    for n, key in enumerate(keys):
+        e = lv.get("errors", {}).get(key)
+        if not e:
+            if n == 0:
+                return "bad"  # no primary error: not a candidate
+            continue
+        scale = ((ref or {}).get("values", {}).get("mean" if key == "F" else key) or (None,))[0]
+        within = shown_within(e, scale, resolve)
+        notsig = e.get("significant") is False
+        if within:
+            continue
+        if not notsig:
+            return "bad"
+        if within is False:
+            out = "open"
+    return out
+
+
 def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN, also=("std",)):
-    """The cheapest level whose error, and whose errors named in `also` (the run's std of the
-    cap force: the pdf's width, which ⟨F⟩ alone does not see), are within their CIs (not
-    significant); the reference (error 0
-    by definition) always qualifies. A level other than the default qualifies only when its
-    ⟨F⟩ error's whole CI, |diff| + ci, is at most `resolve` times the reference's mean (None: no
-    such limit): an error not significant in an ensemble too small to tell does not move a
-    default, and only when it costs at most (1 - gain) times
-    the default (a saving within the cost's noise does not move it either). levels: list of dicts with 'value', 'cost'
-    (median s/run, None when no run finished), 'reference' and 'default' (bools), 'values'
-    ({'mean': (m, ci)}) and errors[error_key] (a difference() dict).
-    Returns (level dict or None, why) where why is 'within', 'reference-only', 'unresolved'
-    (a cheaper level's error was not significant, but its CI reaches beyond the tolerance, so
-    the default is kept) or 'none'."""
+    """The default rule. Each level gets a verdict (verdict(): its ⟨F⟩ error and the errors in
+    `also`, the std of the cap force, the pdf's width that ⟨F⟩ alone does not see): 'ok' when
+    every error's whole 95 % CI lies within `resolve` times the finest level's value (shown that
+    accurate; a significant but smaller error is then no error worth its cost), 'open' when none
+    is significant but one is not shown within it (an ensemble too small to tell), 'bad'
+    otherwise. The finest level always qualifies; today's default qualifies unless 'bad' (an
+    ensemble too small to tell does not move it); another level qualifies only when 'ok' and
+    when it costs at most (1 - gain) times the default (a saving within the cost's noise does
+    not move it either). Without a reference value (no 'values') a tolerance cannot be applied
+    and 'not significant' decides. Each level dict gets 'rule' (its verdict). levels: dicts
+    with 'value', 'cost' (median s/run, None when no run finished), 'reference' and 'default'
+    (bools), 'values' ({'mean': (m, ci, n), 'std': ...}) and 'errors' (difference() dicts).
+    Returns (level dict or None, why): why is 'within', 'reference-only', 'unresolved' (a
+    cheaper level was 'open', so today's default or a dearer level stays) or 'none'."""
     ref = next((lv for lv in levels if lv.get("reference")), None)
-    ref_mean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
+    keys = (error_key,) + tuple(also)
     ok, unresolved = [], []
     for lv in levels:
         if lv.get("cost") is None:
             continue
         if lv.get("reference"):
+            lv["rule"] = "ok"
             ok.append(lv)
             continue
-        e = lv.get("errors", {}).get(error_key)
-        if not (e and e.get("significant") is False):
-            continue
-        if any((lv["errors"].get(k) or {}).get("significant") for k in also):
-            continue
-        wide = (resolve is not None and ref_mean and e.get("ci") is not None
-                and abs(e["diff"]) + abs(e["ci"]) > resolve * abs(ref_mean))
-        (unresolved if wide and not lv.get("default") else ok).append(lv)
+        lv["rule"] = verdict(lv, ref, keys, resolve)
+        if lv["rule"] == "ok" or (lv["rule"] == "open" and lv.get("default")):
+            ok.append(lv)
+        elif lv["rule"] == "open":
+            unresolved.append(lv)
     if not ok:
         return None, "none"
     dflt = next((lv for lv in ok if lv.get("default")), None)

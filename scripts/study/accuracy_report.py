@@ -96,70 +96,80 @@ def am_resolve():
     return accuracy_metrics.RESOLVE
 
 
+def am_gain():
+    from study import accuracy_metrics
+    return accuracy_metrics.GAIN
+
+
+def errs_text(r, kind):
+    """A level's errors as the rule reads them: ⟨F⟩ and std (grow), Φ and Z (prep)."""
+    keys = (("⟨F⟩", "F"), ("std", "std")) if kind == "grow" else (("Φ", "phi"), ("Z", "z"))
+    return ", ".join("%s %s" % (label, err_text(r["errors"][k])) for label, k in keys
+                     if r["errors"].get(k))
+
+
 def sentence(knob, rows, chosen, why, kind="grow"):
-    """The default and the reason, from the numbers."""
-    what = "⟨F⟩ and std errors" if kind == "grow" else "Φ and Z errors"
+    """The default and the reason, from the numbers (the rule: accuracy_metrics.choose, and
+    choose_prep for the preparation criterion)."""
     dflt = next((r for r in rows if r["default"]), None)
     ref = next((r for r in rows if r["reference"]), None)
     name = knob.name
     if chosen is None:
         return "%s: no default follows from these runs: no level finished%s." % (
             name, "" if ref and ref["cost"] else " (the finest level did not finish)")
+    tol = 100 * am_resolve()
     cv = level_text(knob, chosen["value"])
-    key = "F" if kind == "grow" else "phi"
-    e = chosen["errors"][key]
     unit = "CPU s/run" if kind == "grow" else "s/sample"
     cost = "%s %s" % (num(chosen["cost"]), unit)
-    if chosen["reference"]:
-        etxt = "the reference itself"
-    else:
-        etxt = "%s error %s" % ("⟨F⟩" if kind == "grow" else "Φ", err_text(e))
-    if why == "reference-only" and not (dflt and dflt is chosen):
-        bad = [r for r in rows if not r["reference"] and r["cost"] is not None]
-        worst = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key])) + (
-            "" if kind != "grow" or not (r["errors"].get("std") or {}).get("significant")
-            else ", std %s" % err_text(r["errors"]["std"])) for r in bad) or "none finished"
-        sig = "⟨F⟩ or std error" if kind == "grow" else "Φ or Z error"
-        return ("%s: default %s (the finest level): every cheaper level that finished has a "
-                "significant %s (%s)." % (name, cv, sig, worst))
-    if why == "unresolved":
-        cheaper = [r for r in rows if r["cost"] is not None and r["cost"] < chosen["cost"]
-                   and not r["reference"] and (r["errors"].get(key) or {}).get("significant") is False
-                   and not (r["errors"].get("std") or {}).get("significant")]
-        txt = ", ".join("%s: %s" % (level_text(knob, r["value"]), err_text(r["errors"][key]))
-                        for r in cheaper)
-        wide = ("the cheaper levels whose errors are not significant (⟨F⟩ error %s) are not shown "
-                "to be within ±%.0f %% of the finest level's ⟨F⟩ either (their 95 %% CIs reach "
-                "beyond it), so these runs cannot tell whether they are as accurate; only more "
-                "seeds can tell" % (txt, 100 * am_resolve()))
-        if dflt is chosen:
-            return "%s: default %s kept (%s, %s): %s." % (name, cv, etxt, cost, wide)
-        return ("%s: %s (today's default %s): it is the cheapest level whose %s are "
-                "within their 95 %% CIs and shown within the tolerance (%s, %s); %s." % (
-                    name, cv, level_text(knob, dflt["value"]) if dflt else "–", what, etxt, cost, wide))
-    reason = "the cheapest level whose %s are within the 95 %% CI of the ensemble difference" % what
-    res = ""
-    ci = e.get("ci") if e else None
+    etxt = "the finest level" if chosen["reference"] else errs_text(chosen, kind)
     rmean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
-    if kind == "grow" and ci is not None and math.isfinite(ci) and rmean and abs(ci) > 0.1 * abs(rmean):
-        res = "; with %d seeds that CI is ±%.2g ⟨m⟩g, %.0f %% of ⟨F⟩, so smaller errors are not resolved" % (
-            (e.get("n") or (0,))[0], ci, 100 * ci / abs(rmean))
-    if dflt is chosen:
-        return "%s: default %s kept: it is %s (%s, %s)%s." % (name, cv, reason, etxt, cost, res)
-    if knob.keep and dflt is not None:
-        return "%s: default %s kept, although %s is %s (%s, %s): %s." % (
-            name, level_text(knob, dflt["value"]), cv, reason, etxt, cost, knob.keep)
+    if kind != "grow":
+        shown = "Φ and Z errors within their 95 % CIs"
+    elif rmean:
+        shown = "errors shown within ±%.0f %% of the finest level's ⟨F⟩ and std (their whole 95 %% CIs)" % tol
+    else:  # no finest-level value to scale a tolerance by
+        shown = "⟨F⟩ and std errors not significant"
+    cheaper = [r for r in rows if r["cost"] is not None and not r["reference"]
+               and r["cost"] < chosen["cost"]]
+    listing = "; ".join("%s: %s" % (level_text(knob, r["value"]), errs_text(r, kind)) for r in cheaper)
+    dflt_bad = ""
+    if dflt is not None and dflt is not chosen and dflt.get("rule") == "bad":
+        dflt_bad = "; today's default %s has an error significant beyond the tolerance (%s)" % (
+            level_text(knob, dflt["value"]), errs_text(dflt, kind))
     dtxt = "–"
     if dflt is not None:
-        de = dflt["errors"][key]
-        dtxt = "%s: %s%s" % (level_text(knob, dflt["value"]),
-                             "%s %s" % (num(dflt["cost"]), unit),
-                             "" if dflt["reference"] else ", error %s" % err_text(de))
+        dtxt = level_text(knob, dflt["value"])
         if dflt.get("cost") and chosen.get("cost"):
-            dtxt += "; %.2f× its cost" % (chosen["cost"] / dflt["cost"])
-    if kind == "grow" and not chosen["reference"] and rmean:
-        reason += ", its whole CI within ±%.0f %% of the finest level's ⟨F⟩" % (100 * am_resolve())
-    return "%s: default %s (today's default %s): it is %s (%s, %s)%s." % (name, cv, dtxt, reason, etxt, cost, res)
+            dtxt += ": %s %s; this level %.2f× its cost" % (num(dflt["cost"]), unit, chosen["cost"] / dflt["cost"])
+    head = ("%s: default %s kept (%s, %s)" % (name, cv, etxt, cost) if dflt is chosen else
+            "%s: default %s (today's default %s)" % (name, cv, dtxt))
+    if why == "reference-only" and dflt is not chosen:
+        return ("%s: every cheaper level that finished has an error significant beyond the "
+                "tolerance (%s)." % (head, listing or "none finished"))
+    if why == "unresolved":
+        open_ = "; ".join("%s: %s" % (level_text(knob, r["value"]), errs_text(r, kind))
+                          for r in cheaper if r.get("rule") == "open")
+        return ("%s: the cheaper levels %s are not shown within ±%.0f %% of the finest level's ⟨F⟩ "
+                "and std (their 95 %% CIs reach beyond it) nor shown to differ, so these runs cannot "
+                "tell whether they are as accurate; only more seeds can tell%s." % (
+                    head, open_, tol, dflt_bad))
+    if dflt is chosen:
+        res = ""
+        e = chosen["errors"].get("F") if kind == "grow" else None
+        if e and e.get("ci") is not None and math.isfinite(e["ci"]) and rmean and \
+                abs(e["ci"]) > am_resolve() * abs(rmean):
+            res = " (with %d seeds its own ⟨F⟩ CI is ±%.2g ⟨m⟩g, %.0f %% of ⟨F⟩)" % (
+                (e.get("n") or (0,))[0], e["ci"], 100 * e["ci"] / abs(rmean))
+        what = "saves ≥ %.0f %% of its cost with %s" % (100 * am_gain(), shown) if kind == "grow" \
+            else "is cheaper with %s" % shown
+        return "%s: no other level %s%s." % (head, what, res)
+    reason = "the cheapest level with %s%s (%s, %s)" % (
+        shown, " that saves ≥ %.0f %% of the default's cost" % (100 * am_gain()) if kind == "grow" else "",
+        etxt, cost)
+    if knob.keep and dflt is not None:
+        return "%s: default %s kept, although %s is %s: %s." % (
+            name, level_text(knob, dflt["value"]), cv, reason, knob.keep)
+    return "%s: it is %s%s." % (head, reason, dflt_bad)
 
 
 def pareto_figure(knob, rows, chosen, path, kind="grow"):

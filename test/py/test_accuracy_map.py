@@ -108,7 +108,8 @@ class DefaultRule(unittest.TestCase):
         text = ar.sentence(ak.BY_NAME["time.safety"], rows, best, why)
         self.assertIn("default 0.2", text)
         self.assertIn("today's default 0.1", text)
-        self.assertIn("cheapest level whose ⟨F⟩ and std errors are within the 95 % CI", text)
+        self.assertIn("the cheapest level with ⟨F⟩ and std errors not significant that saves ≥ 10 % of "
+                      "the default's cost (⟨F⟩ +0.3 ± 0.5, 5 CPU s/run)", text)
         # a level whose std moved significantly does not qualify, however close its <F>
         rows[2]["errors"]["std"] = {"diff": 2.0, "ci": 0.5, "significant": True}
         best, why = am.choose(rows)
@@ -116,8 +117,8 @@ class DefaultRule(unittest.TestCase):
         rows[1]["errors"]["std"] = rows[2]["errors"]["std"]
         best, why = am.choose(rows)
         self.assertEqual((best["value"], why), (0.025, "reference-only"))
-        self.assertIn("significant ⟨F⟩ or std error (0.1: +0.2 ± 0.5, std +2 ± 0.5 *, 0.2: +0.3 ± 0.5, "
-                      "std +2 ± 0.5 *, 0.3: +2 ± 0.5 *)", ar.sentence(ak.BY_NAME["time.safety"], rows, best, why))
+        self.assertIn("an error significant beyond the tolerance (0.1: ⟨F⟩ +0.2 ± 0.5, std +2 ± 0.5 *; "
+                      "0.2: ⟨F⟩ +0.3 ± 0.5, std +2 ± 0.5 *; 0.3: ⟨F⟩ +2 ± 0.5 *)", ar.sentence(ak.BY_NAME["time.safety"], rows, best, why))
 
     def test_default_kept(self):
         rows = [level(200, 40.0, reference=True), level(50, 10.0, 0.2, 0.5, default=True),
@@ -147,8 +148,8 @@ class DefaultRule(unittest.TestCase):
         self.assertEqual((best["value"], why), (0.1, "unresolved"))
         text = ar.sentence(ak.BY_NAME["time.safety"], wide, best, why)
         self.assertIn("default 0.1 kept", text)
-        self.assertIn("are not shown to be within ±10 % of the finest level's ⟨F⟩", text)
-        self.assertIn("(⟨F⟩ error 0.3: +0.5 ± 3)", text)
+        self.assertIn("the cheaper levels 0.3: ⟨F⟩ +0.5 ± 3 are not shown within ±10 % of the finest "
+                      "level's ⟨F⟩ and std", text)
         best, why = am.choose(narrow)
         self.assertEqual((best["value"], why), (0.3, "within"))
         # Not significant, and a CI of 6 %, but the error itself is -5.9 %: its CI reaches -11.9 %,
@@ -159,12 +160,36 @@ class DefaultRule(unittest.TestCase):
         narrow[2]["errors"]["F"] = {"diff": -0.39, "ci": 0.6, "significant": False}  # to -9.9 %
         self.assertEqual(am.choose(narrow)[0]["value"], 0.3)
 
+    def test_a_significant_error_far_within_the_tolerance_is_no_error(self):
+        # root.record_interval in the full map: the same dynamics, sampled differently; the std
+        # differs by 1e-4 <m>g with a narrower CI still. The default stays, and a level that
+        # costs more (another period on a shared machine) is not chosen for it.
+        rows = [level(1, 86.2, reference=True), level(10, 65.7, -5.8e-6, 1.2e-4, default=True),
+                level(1000, 71.5, 0.0018, 0.027)]
+        rows[0]["values"] = {"mean": (6.39, 3.6, 5), "std": (11.2, 4.8, 5)}
+        rows[1]["errors"]["std"] = {"diff": 9e-5, "ci": 5e-5, "significant": True}
+        rows[2]["errors"]["std"] = {"diff": 0.004, "ci": 0.05, "significant": False}
+        best, why = am.choose(rows)
+        self.assertEqual((best["value"], why), (10, "within"))
+        self.assertEqual([r["rule"] for r in rows], ["ok", "ok", "ok"])
+        text = ar.sentence(ak.BY_NAME["root.record_interval"], rows, best, why)
+        self.assertIn("root.record_interval: default 10 kept (⟨F⟩ -5.8e-06 ± 0.00012, std +9e-05 ± 5e-05 *, "
+                      "65.7 CPU s/run): no other level saves ≥ 10 % of its cost with errors shown within "
+                      "±10 % of the finest level's ⟨F⟩ and std", text)
+        # A default whose error is significant and beyond the tolerance is replaced, and the
+        # sentence says why.
+        rows[1]["errors"]["std"] = {"diff": 2.0, "ci": 0.5, "significant": True}
+        best, why = am.choose(rows)
+        self.assertEqual((best["value"], rows[1]["rule"]), (1000, "bad"))
+        self.assertIn("today's default 10 has an error significant beyond the tolerance",
+                      ar.sentence(ak.BY_NAME["root.record_interval"], rows, best, why))
+
     def test_only_reference_and_unfinished(self):
         rows = [level(1, 40.0, reference=True), level(10, 10.0, 3.0, 0.5, default=True),
                 level(100, None, 0.0, 0.5)]  # no run of 100 finished: not a candidate
         best, why = am.choose(rows)
         self.assertEqual((best["value"], why), (1, "reference-only"))
-        self.assertIn("every cheaper level that finished has a significant",
+        self.assertIn("every cheaper level that finished has an error significant beyond the tolerance",
                       ar.sentence(ak.BY_NAME["root.mass_scale"], rows, best, why))
         self.assertEqual(am.choose([level(1, None, reference=True)]), (None, "none"))
 
