@@ -225,7 +225,6 @@ def main(argv):
         if k.kind == "prep":
             data = arun.run_prep(k, p["levels"], cfg["pseeds"], cfg, p["dir"], a.jobs)
             rows = am.evaluate(p["levels"], p["finest"], p["default"], data, kind="prep")
-            chosen, why = am.choose_prep(rows)
             kind = "prep"
         else:
             try:
@@ -245,10 +244,29 @@ def main(argv):
                     data[m] = recs
             rows = am.evaluate(p["levels"], p["finest"], p["default"], data,
                                tip_window_d=cfg["tip_window_d"])
-            chosen, why = am.choose(rows)
             kind = "grow"
-        p.update(rows=rows, chosen=chosen, why=why, kind=kind, data=data)
-        p["sentence"] = ar.sentence(k, rows, chosen, why, kind)
+        p.update(rows=rows, kind=kind, data=data)
+
+    # The cost axis's drift: the defaults' ensemble again, after every knob (the same runs, so
+    # the same results; only the machine's period differs). A saving smaller than that drift
+    # does not move a default.
+    gain = am.GAIN
+    if dspec:
+        again = os.path.join(out, "default_again")
+        aspec = arun.write_default_spec(cfg["seeds"], cfg, again, name="accuracy-default-again")
+        failed_any |= arun.run_sweep(aspec, again, cli, engine, a.jobs) > 0
+        cfg["drift"] = arun.cost_drift(ddir, again, cfg["tip_window_d"])
+        if cfg["drift"]["ratio"] is not None:
+            gain = max(am.GAIN, abs(1.0 - cfg["drift"]["ratio"]))
+        print("[accuracy] " + ar.drift_line(cfg["drift"], gain), flush=True)
+    cfg["gain"] = gain
+    for p in plans:
+        if "rows" not in p:
+            continue
+        k, rows, kind = p["knob"], p["rows"], p["kind"]
+        chosen, why = am.choose_prep(rows) if kind == "prep" else am.choose(rows, gain=gain)
+        p.update(chosen=chosen, why=why)
+        p["sentence"] = ar.sentence(k, rows, chosen, why, kind, gain=gain)
         kept = next((r for r in rows if r["default"]), None) if k.keep else None
         p["figure"] = ar.pareto_figure(k, rows, kept or chosen,
                                        os.path.join(figdir, "pareto_%s.png" % k.short), kind)
@@ -315,7 +333,9 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "- the knobs set in the scene share one ensemble at the defaults (every knob at its default is "
          "the same scene, bit for bit): `default/` in the output directory, run once",
          "- %d grow runs and %d sample preparations in all, %.3g CPU-hours (%.0f s: the growth loops' "
-         "thread CPU time and the preparations' wall time)" % (grows, preps, cpu / 3600, cpu),
+         "thread CPU time and the preparations' wall time)%s" % (
+             grows, preps, cpu / 3600, cpu, "; and the defaults' %d runs made again for the cost's drift"
+             % len(cfg["drift"]["seeds"]) if cfg.get("drift") else ""),
          "- probe run (defaults of this build): δt %s s, %s automatic joint sub-steps, %s steps/s" % (
              psum.get("dt"), psum.get("substeps"), psum.get("steps_per_second")),
          "- code: %s" % (", ".join(versions) or "unknown"), "",
@@ -340,16 +360,22 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "gravitational, contact springs and bonds) and dissipate (damping, sliding); the residual "
          "over the root's work is the integration's error of the budget (0 for exact dynamics). "
          "The table gives it per level (mean ± 95 % CI) and its difference to the finest level's.",
-         "- the default rule: the cheapest level whose ⟨F⟩ and std errors are both within their 95 %% CIs "
-         "(not significant: the mean and the width of the cap force's distribution); the finest level "
-         "always qualifies. The energy residual, α, β and the tip path are reported, not ruled on (the "
-         "residual is the budget's integration error: against the finest level it is significant "
-         "wherever δt differs, however small; the tables show its size). A level other than today's default qualifies only when "
-         "its ⟨F⟩ error's whole 95 %% CI (|difference| + CI) lies within %.0f %% of the finest level's "
-         "⟨F⟩, so that it is shown to be as accurate, not only not shown to differ (else these runs "
-         "cannot tell, and the default stays), and it "
-         "saves at least %.0f %% of the default's cost (else the saving is within the cost's noise)."
-         % (100 * am.RESOLVE, 100 * am.GAIN), ""]
+         "- the default rule (`scripts/study/accuracy_metrics.py: choose`): each level's ⟨F⟩ and std "
+         "errors (the mean and the width of the cap force's distribution) are *shown within* the "
+         "tolerance when their whole 95 %% CI (|difference| + CI) lies within ±%.0f %% of the finest "
+         "level's ⟨F⟩ and std (a significant but smaller error is no error worth its cost), *open* "
+         "when neither is significant but one is not shown within it (these seeds cannot tell), and "
+         "*bad* otherwise. The finest level always qualifies; today's default qualifies unless bad "
+         "(too few seeds to tell do not move it); another level qualifies only when shown within, "
+         "and only when it saves at least %.0f %% of the default's cost (the larger of %.0f %% and the "
+         "cost's drift below: a smaller saving is within the noise of costs measured in different "
+         "periods). The default is the cheapest level that qualifies. The energy residual, α, β and "
+         "the tip path are reported, not ruled on (the residual is the budget's integration error: "
+         "against the finest level it is significant wherever δt differs, however small; the tables "
+         "show its size)." % (100 * am.RESOLVE, 100 * cfg.get("gain", am.GAIN), 100 * am.GAIN)]
+    if cfg.get("drift"):
+        L += ["- " + ar.drift_line(cfg["drift"], cfg.get("gain", am.GAIN))]
+    L += [""]
     if mode == "quick":
         L += ["The quick map's scene (200 disks, 2.5 mm) is not the default run's (1500 disks, 30 mm): "
               "where it chooses a level other than today's default, the code's default stays until "

@@ -101,6 +101,19 @@ def am_gain():
     return accuracy_metrics.GAIN
 
 
+def drift_line(d, gain):
+    """The report's line on the cost axis's drift (accuracy_runs.cost_drift)."""
+    if d.get("ratio") is None:
+        return "the cost's drift: the defaults' ensemble run again at the end did not finish"
+    return ("the cost's drift: the defaults' ensemble, run again after every knob (the same %d "
+            "runs%s), took %.3g× the CPU time of its first run (median; per seed %s): costs "
+            "measured in different periods of this machine differ by that much, so the default "
+            "rule's saving threshold is %.0f %%" % (
+                len(d["seeds"]), ", the same ⟨F⟩ bit for bit" if d["same_results"] else
+                ", but NOT the same ⟨F⟩: the runs are not deterministic",
+                d["ratio"], ", ".join("%.3g" % r for r in d["ratios"]), 100 * gain))
+
+
 def errs_text(r, kind):
     """A level's errors as the rule reads them: ⟨F⟩ and std (grow), Φ and Z (prep)."""
     keys = (("⟨F⟩", "F"), ("std", "std")) if kind == "grow" else (("Φ", "phi"), ("Z", "z"))
@@ -108,7 +121,7 @@ def errs_text(r, kind):
                      if r["errors"].get(k))
 
 
-def sentence(knob, rows, chosen, why, kind="grow"):
+def sentence(knob, rows, chosen, why, kind="grow", gain=None):
     """The default and the reason, from the numbers (the rule: accuracy_metrics.choose, and
     choose_prep for the preparation criterion)."""
     dflt = next((r for r in rows if r["default"]), None)
@@ -118,6 +131,7 @@ def sentence(knob, rows, chosen, why, kind="grow"):
         return "%s: no default follows from these runs: no level finished%s." % (
             name, "" if ref and ref["cost"] else " (the finest level did not finish)")
     tol = 100 * am_resolve()
+    gain = am_gain() if gain is None else gain
     cv = level_text(knob, chosen["value"])
     unit = "CPU s/run" if kind == "grow" else "s/sample"
     cost = "%s %s" % (num(chosen["cost"]), unit)
@@ -160,11 +174,11 @@ def sentence(knob, rows, chosen, why, kind="grow"):
                 abs(e["ci"]) > am_resolve() * abs(rmean):
             res = " (with %d seeds its own ⟨F⟩ CI is ±%.2g ⟨m⟩g, %.0f %% of ⟨F⟩)" % (
                 (e.get("n") or (0,))[0], e["ci"], 100 * e["ci"] / abs(rmean))
-        what = "saves ≥ %.0f %% of its cost with %s" % (100 * am_gain(), shown) if kind == "grow" \
+        what = "saves ≥ %.0f %% of its cost with %s" % (100 * gain, shown) if kind == "grow" \
             else "is cheaper with %s" % shown
         return "%s: no other level %s%s." % (head, what, res)
     reason = "the cheapest level with %s%s (%s, %s)" % (
-        shown, " that saves ≥ %.0f %% of the default's cost" % (100 * am_gain()) if kind == "grow" else "",
+        shown, " that saves ≥ %.0f %% of the default's cost" % (100 * gain) if kind == "grow" else "",
         etxt, cost)
     if knob.keep and dflt is not None:
         return "%s: default %s kept, although %s is %s: %s." % (

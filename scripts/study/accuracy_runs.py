@@ -131,10 +131,10 @@ def write_spec(knob, levels, seeds, cfg, kdir):
     return path, names
 
 
-def write_default_spec(seeds, cfg, ddir):
+def write_default_spec(seeds, cfg, ddir, name="accuracy-default"):
     """The sweep of the defaults alone (every knob at its default: the same scene), one run per
     seed; the set knobs' sweeps leave their default level to it, so that it runs once for all."""
-    spec = {"sweep": "accuracy-default", "scene": cfg["scene"],
+    spec = {"sweep": name, "scene": cfg["scene"],
             "set": {"root.max_depth": cfg["depth"], "diagnostics.energy": 1},
             "samples": {cfg["sample_name"]: cfg["sample"]}, "axes": {"root.seed_x": seeds}}
     path = os.path.join(ddir, "spec.yaml")
@@ -163,6 +163,25 @@ def check_base_point(out, mode, base, write=True):
         plan_mod.atomic_write(path, "# the defaults the runs in this folder were made about "
                               "(scripts/accuracy.py)\n" + yaml.safe_dump(kept, sort_keys=True))
     return None
+
+
+def cost_drift(first_dir, again_dir, tip_window_d):
+    """The defaults' ensemble and the same runs made again later: the median over the seeds of
+    the CPU-time ratio (again / first), each seed's ratio, and whether every run gave the same
+    ⟨F⟩ (it must: same scene, seed and build)."""
+    knob = next(iter(ak_by_name().values()))  # any: every run of these folders is one level
+    first = collect(first_dir, knob, {}, tip_window_d, level="d").get("d", {})
+    again = collect(again_dir, knob, {}, tip_window_d, level="d").get("d", {})
+    both = [s for s in sorted(first) if s in again and "failed" not in first[s]
+            and "failed" not in again[s] and first[s].get("cpu") and again[s].get("cpu")]
+    ratios = [again[s]["cpu"] / first[s]["cpu"] for s in both]
+    return {"ratio": float(np.median(ratios)) if ratios else None, "ratios": ratios, "seeds": both,
+            "same_results": all(first[s]["mean"] == again[s]["mean"] for s in both)}
+
+
+def ak_by_name():
+    from study import accuracy_knobs
+    return accuracy_knobs.BY_NAME
 
 
 def make_plan(spec_path, kdir, cli):

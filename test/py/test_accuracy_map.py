@@ -260,10 +260,14 @@ class EndToEnd(unittest.TestCase):
         self.assertIn("accuracy-default: 2 runs, 0 done already, 2 to run", p.stdout)
         self.assertIn("accuracy-root-record_interval: 2 runs, 0 done already, 2 to run", p.stdout)
         self.assertIn("accuracy-root-mass_scale: 2 runs, 0 done already, 2 to run", p.stdout)
+        # then the defaults again, for the cost's drift: the same runs give the same <F>
+        self.assertIn("accuracy-default-again: 2 runs, 0 done already, 2 to run", p.stdout)
         report = read(os.path.join(out, "ACCURACY.md"))
         self.assertIn("| 1 (finest) | 2/2 |", report)
         self.assertIn("| 10 (default) | 2/2 |", report)
         self.assertIn("energy balance: every run keeps the soil's energy budget", report)
+        self.assertIn("the cost's drift: the defaults' ensemble, run again after every knob (the same 2 "
+                      "runs, the same ⟨F⟩ bit for bit), took ", report)
         self.assertIn("energy residual / root work", report)
         self.assertIn("root.seed_x = 0.4, 0.6", report)
         self.assertTrue(os.path.getsize(os.path.join(out, "figures", "pareto_root-record_interval.png")) > 5000)
