@@ -1,6 +1,6 @@
-"""The accuracy map's report: a table per knob, a Pareto figure per knob (error against wall
-time per run, log x, the default marked) and the default chosen from the numbers, in one
-sentence per knob."""
+"""The accuracy map's report: a table per knob, a Pareto figure per knob (error against CPU
+time per run, log x, the default marked, the tolerance shaded) and the default chosen from the
+numbers, in one sentence per knob."""
 import json
 import math
 import os
@@ -91,16 +91,6 @@ def prep_table(knob, rows):
     return lines
 
 
-def am_resolve():
-    from study import accuracy_metrics
-    return accuracy_metrics.RESOLVE
-
-
-def am_gain():
-    from study import accuracy_metrics
-    return accuracy_metrics.GAIN
-
-
 def drift_line(d, gain):
     """The report's line on the cost axis's drift (accuracy_runs.cost_drift)."""
     if d.get("ratio") is None:
@@ -130,8 +120,8 @@ def sentence(knob, rows, chosen, why, kind="grow", gain=None):
     if chosen is None:
         return "%s: no default follows from these runs: no level finished%s." % (
             name, "" if ref and ref["cost"] else " (the finest level did not finish)")
-    tol = 100 * am_resolve()
-    gain = am_gain() if gain is None else gain
+    tol = 100 * am.RESOLVE
+    gain = am.GAIN if gain is None else gain
     cv = level_text(knob, chosen["value"])
     unit = "CPU s/run" if kind == "grow" else "s/sample"
     cost = "%s %s" % (num(chosen["cost"]), unit)
@@ -171,7 +161,7 @@ def sentence(knob, rows, chosen, why, kind="grow", gain=None):
         res = ""
         e = chosen["errors"].get("F") if kind == "grow" else None
         if e and e.get("ci") is not None and math.isfinite(e["ci"]) and rmean and \
-                abs(e["ci"]) > am_resolve() * abs(rmean):
+                abs(e["ci"]) > am.RESOLVE * abs(rmean):
             res = " (with %d seeds its own ⟨F⟩ CI is ±%.2g ⟨m⟩g, %.0f %% of ⟨F⟩)" % (
                 (e.get("n") or (0,))[0], e["ci"], 100 * e["ci"] / abs(rmean))
         what = "saves ≥ %.0f %% of its cost with %s" % (100 * gain, shown) if kind == "grow" \
@@ -211,10 +201,10 @@ def pareto_figure(knob, rows, chosen, path, kind="grow"):
     ref = next((r for r in rows if r["reference"]), None)
     rmean = ((ref or {}).get("values", {}).get("mean") or (None,))[0]
     if kind == "grow" and rmean is not None and math.isfinite(rmean) and rmean:
-        tol = am_resolve() * abs(rmean)
+        tol = am.RESOLVE * abs(rmean)
         ax.axhspan(-tol, tol, color="C2", alpha=0.12, lw=0,
                    label="±%.0f %% of the finest ⟨F⟩"
-                   % (100 * am_resolve()))
+                   % (100 * am.RESOLVE))
     ax.set_xscale("log")
     ax.set_xlabel("CPU time per run [s] (median over the seeds)" if kind == "grow"
                   else "wall time per sample [s] (median over the seeds)")
