@@ -260,6 +260,18 @@ def main(argv):
             gain = max(am.GAIN, abs(1.0 - cfg["drift"]["ratio"]))
         print("[accuracy] " + ar.drift_line(cfg["drift"], gain), flush=True)
     cfg["gain"] = gain
+    choose_all(plans, gain, figdir)
+
+    wall = time.monotonic() - t_start
+    a.argv = list(argv)
+    write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum)
+    print("[accuracy] wrote %s, %s/accuracy.json and %d figure(s) in %s (%.0f s)" % (
+        report, out, sum(1 for p in plans if p.get("figure")), figdir, wall))
+    return 1 if failed_any else 0
+
+
+def choose_all(plans, gain, figdir):
+    """Each knob's default by the rule, its sentence and its Pareto figure."""
     for p in plans:
         if "rows" not in p:
             continue
@@ -271,13 +283,6 @@ def main(argv):
         p["figure"] = ar.pareto_figure(k, rows, kept or chosen,
                                        os.path.join(figdir, "pareto_%s.png" % k.short), kind)
         print("[accuracy] " + p["sentence"], flush=True)
-
-    wall = time.monotonic() - t_start
-    a.argv = list(argv)
-    write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum)
-    print("[accuracy] wrote %s, %s/accuracy.json and %d figure(s) in %s (%.0f s)" % (
-        report, out, sum(1 for p in plans if p.get("figure")), figdir, wall))
-    return 1 if failed_any else 0
 
 
 def summary_table(plans):
