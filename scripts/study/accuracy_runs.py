@@ -169,19 +169,13 @@ def cost_drift(first_dir, again_dir, tip_window_d):
     """The defaults' ensemble and the same runs made again later: the median over the seeds of
     the CPU-time ratio (again / first), each seed's ratio, and whether every run gave the same
     ⟨F⟩ (it must: same scene, seed and build)."""
-    knob = next(iter(ak_by_name().values()))  # any: every run of these folders is one level
-    first = collect(first_dir, knob, {}, tip_window_d, level="d").get("d", {})
-    again = collect(again_dir, knob, {}, tip_window_d, level="d").get("d", {})
+    first = collect(first_dir, None, {}, tip_window_d, level="d").get("d", {})
+    again = collect(again_dir, None, {}, tip_window_d, level="d").get("d", {})
     both = [s for s in sorted(first) if s in again and "failed" not in first[s]
             and "failed" not in again[s] and first[s].get("cpu") and again[s].get("cpu")]
     ratios = [again[s]["cpu"] / first[s]["cpu"] for s in both]
     return {"ratio": float(np.median(ratios)) if ratios else None, "ratios": ratios, "seeds": both,
             "same_results": all(first[s]["mean"] == again[s]["mean"] for s in both)}
-
-
-def ak_by_name():
-    from study import accuracy_knobs
-    return accuracy_knobs.BY_NAME
 
 
 def make_plan(spec_path, kdir, cli):
@@ -248,7 +242,8 @@ def read_tip(path, s_max, ug):
 
 def collect(kdir, knob, sample_levels, tip_window_d, level=None):
     """level -> seed -> run record (dict); failed runs have 'failed' with the diagnosis. With
-    `level`, every run in KDIR is at that level (the defaults' sweep). Only the runs of KDIR's
+    `level`, every run in KDIR is at that level (the defaults' sweep; `knob` may then be None).
+    Only the runs of KDIR's
     plan count: a run directory left by another map (the quick map's small sample, another
     depth or seed list) in the same folder is not one of this map's levels."""
     runs, problems = runs_io.discover(kdir)
