@@ -111,7 +111,8 @@ RESOLVE = 0.10  # a level may replace the default only where its errors' whole 9
                 # within ±10 % of the finest level's ⟨F⟩ and std (shown as accurate, not
                 # merely not shown inaccurate)
 GAIN = 0.10     # and only when it saves at least 10 % of the default's cost (the cost's noise
-                # between levels run side by side on a shared machine is a few per cent)
+                # between levels run side by side on a shared machine is a few per cent;
+                # scripts/accuracy.py raises it to the measured drift between periods)
 
 
 def shown_within(e, scale, resolve=RESOLVE):
