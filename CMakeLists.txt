@@ -62,13 +62,21 @@ set_target_properties(rhizodem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # is a squared distance, never negative; the values are the same). GCC's
 # gather instructions are slower here than the loads they replace (3.4x
 # slower pass on the Xeon of docs/PERFORMANCE.md: microcode since the
-# "Downfall" fix; AMD's are microcoded too), so it loads lane by lane.
+# "Downfall" fix; AMD's are microcoded too), so the loops load lane by lane (the pair
+# pass gathers its inputs by pairs itself: force_kernels.cpp).
+# Where the CPU has AVX-512, the force pass's lanes are 8 wide rather than
+# GCC's default 4 (its evaluation reads contiguous columns only): the pair part
+# of a step about 13 % faster on that Xeon (docs/PERFORMANCE.md); no effect on
+# a CPU without AVX-512.
 set(RHIZODEM_KERNEL_FLAGS -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND RHIZODEM_NATIVE)
   list(APPEND RHIZODEM_KERNEL_FLAGS "-mtune-ctrl=^use_gather_2parts,^use_gather_4parts,^use_gather")
+  set(RHIZODEM_WIDE_FLAGS -mprefer-vector-width=512)
 endif()
-set_source_files_properties(src/core/force_kernels.cpp src/core/energy_ledger.cpp
+set_source_files_properties(src/core/energy_ledger.cpp
   PROPERTIES COMPILE_OPTIONS "${RHIZODEM_KERNEL_FLAGS}")
+set_source_files_properties(src/core/force_kernels.cpp
+  PROPERTIES COMPILE_OPTIONS "${RHIZODEM_KERNEL_FLAGS};${RHIZODEM_WIDE_FLAGS}")
 
 # Scene YAML and sample files: ROS-free, core + yaml-cpp.
 add_library(rhizodem_io

@@ -10,6 +10,7 @@ set(RHIZODEM_TESTS
   test_hard_cases
   test_neighbor_list
   test_packing
+  test_pair_pass
   test_removal_checkpoint
   test_respa
   test_root

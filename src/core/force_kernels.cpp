@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include "contact_force.h"
 #include "rhizodem/core/contact_law.h"
@@ -15,54 +17,155 @@ namespace {
 
 // Particle pairs (the law of docs/MODEL.md §3.1-3.5, §3.7), for every effect
 // set: one flat loop over the neighbor list (no row ends to mispredict), in
-// blocks of kBlock entries and two passes per block. The first evaluates every
-// entry, touching or not, with selects instead of branches: what flips at
-// random from step to step in a packing at rest (touching or not, approaching
-// or not, sticking or slipping) would defeat the branch predictor with tens of
-// thousands of contacts (docs/PERFORMANCE.md: ~2x at N = 24000), and without
-// branches the compiler vectorizes the pass (the square root and division of 4
-// entries at once). Each lane calls the one law (contact_force.h: contactLaw,
-// in PairArithmetic). Its results go to a small buffer. The second pass adds
-// them to the bodies in entry order, so the sums are those of one loop that
-// adds each touching pair in turn: an entry that does not touch adds −0.0,
-// which changes no value. An effect that is off has no code in either pass:
-// without damping no dashpot (nor √m_eff), without friction no spin,
-// tangential spring or torque. The products are fused (std::fma here and in
-// the law) exactly where the compiler fused them in that one loop, written
-// with branches (-ffp-contract=fast): a vectorized loop would otherwise fuse
-// other ones and change the last bits.
-constexpr std::size_t kBlock = 256;
+// blocks of kBlock entries and three passes per block.
+// - A gather copies each entry's inputs into the block's columns. Four
+//   entries at a time it loads each body's (x, y) and (v_x, v_y) as pairs and
+//   its (R, ω) from a packed copy made at the start of the pass, takes the
+//   differences of a pair at once and transposes the four entries' rows into
+//   columns: the differences the lanes used to take value by value, with a
+//   few loads and shuffles instead of a scalar load and insert per value.
+// - The second pass evaluates every entry, touching or not, from the columns
+//   (contiguous loads only), with selects instead of branches: what flips at
+//   random from step to step in a packing at rest (touching or not,
+//   approaching or not, sticking or slipping) would defeat the branch
+//   predictor with tens of thousands of contacts (docs/PERFORMANCE.md: ~2x at
+//   N = 24000), and without branches the compiler vectorizes the pass (the
+//   square root and division of 4 entries at once). Each lane calls the one
+//   law (contact_force.h: contactLaw, in PairArithmetic). Its results go to
+//   the block.
+// - The third adds them to the bodies in entry order, so the sums are those
+//   of one loop that adds each touching pair in turn: an entry that does not
+//   touch adds −0.0, which changes no value. A body's (f_x, f_y) is one
+//   two-lane vector there (one load, add and store per body; the same sums,
+//   component by component).
+// An effect that is off has no code in the passes: without damping no
+// dashpot (nor √m_eff), without friction no spin, tangential spring or
+// torque. The products are fused (std::fma here and in the law) exactly where
+// the compiler fused them in one loop written with branches
+// (-ffp-contract=fast): a vectorized loop would otherwise fuse other ones and
+// change the last bits.
+constexpr std::size_t kBlock = 128;
 
 struct PairBlock {
-  double fx[kBlock], fy[kBlock], ft[kBlock], gap[kBlock];
+  // The gathered inputs of entry k0 + e (i = pair_i, j = nb).
+  alignas(64) double dx[kBlock], dy[kBlock], dvx[kBlock], dvy[kBlock];
+  alignas(64) double ri[kBlock], rj[kBlock], wi[kBlock], wj[kBlock];
+  // The second pass's results.
+  alignas(64) double fx[kBlock], fy[kBlock], ft[kBlock], gap[kBlock];
 };
 
-template <bool Damp, bool Fric, bool Coh>
-void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficients& c,
-                   std::size_t k0, std::size_t len, PairBlock& out, std::int64_t& contacts,
-                   std::int64_t& sliding) {
-  const double* __restrict x = p.x.data();
-  const double* __restrict v = p.v.data();
-  const double* __restrict w = p.omega.data();
+// Vectors of 2 and 4 doubles (the GCC and Clang vector extensions).
+using Lanes2 = double __attribute__((vector_size(16)));
+using Lanes4 = double __attribute__((vector_size(32)));
+
+template <class V>
+inline V load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <class V>
+inline void store(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// The packed copy of (R, ω), disk i at 2i. `scratch` keeps its capacity
+// from pass to pass.
+const double* packSpins(const Particles& p, std::vector<double>& scratch) {
+  const std::size_t n = p.size();
+  scratch.resize(2 * n);
+  double* __restrict q = scratch.data();
   const double* __restrict r = p.radius.data();
-  const int* __restrict pi = nl.pair_i.data() + k0;
-  const int* __restrict pj = nl.nb.data() + k0;
+  const double* __restrict w = p.omega.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    q[2 * i] = r[i];
+    q[2 * i + 1] = w[i];
+  }
+  return q;
+}
+
+// Four rows of four lanes into four columns: cL holds lane L of r0 … r3.
+inline void transpose4(const Lanes4& r0, const Lanes4& r1, const Lanes4& r2, const Lanes4& r3,
+                       Lanes4& c0, Lanes4& c1, Lanes4& c2, Lanes4& c3) {
+  const Lanes4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);
+  const Lanes4 t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+  const Lanes4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);
+  const Lanes4 t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+  c0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  c1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  c2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  c3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+}
+
+// The inputs of `len` entries (their i in pi, j in pj) into the block.
+void gatherPairs(const double* __restrict x, const double* __restrict v,
+                 const double* __restrict rw, const int* __restrict pi,
+                 const int* __restrict pj, std::size_t len, PairBlock& b) {
+  std::size_t e = 0;
+  for (; e + 4 <= len; e += 4) {
+    Lanes4 d[4], s[4];
+    for (std::size_t l = 0; l < 4; ++l) {
+      const std::size_t i = static_cast<std::size_t>(pi[e + l]);
+      const std::size_t j = static_cast<std::size_t>(pj[e + l]);
+      const Lanes2 dxy = load<Lanes2>(x + 2 * i) - load<Lanes2>(x + 2 * j);
+      const Lanes2 dv = load<Lanes2>(v + 2 * i) - load<Lanes2>(v + 2 * j);
+      d[l] = __builtin_shufflevector(dxy, dv, 0, 1, 2, 3);
+      s[l] = __builtin_shufflevector(load<Lanes2>(rw + 2 * i), load<Lanes2>(rw + 2 * j), 0, 1, 2, 3);
+    }
+    Lanes4 c0, c1, c2, c3;
+    transpose4(d[0], d[1], d[2], d[3], c0, c1, c2, c3);
+    store(b.dx + e, c0);
+    store(b.dy + e, c1);
+    store(b.dvx + e, c2);
+    store(b.dvy + e, c3);
+    transpose4(s[0], s[1], s[2], s[3], c0, c1, c2, c3);
+    store(b.ri + e, c0);
+    store(b.wi + e, c1);
+    store(b.rj + e, c2);
+    store(b.wj + e, c3);
+  }
+  for (; e < len; ++e) {
+    const std::size_t i = static_cast<std::size_t>(pi[e]);
+    const std::size_t j = static_cast<std::size_t>(pj[e]);
+    b.dx[e] = x[2 * i] - x[2 * j];
+    b.dy[e] = x[2 * i + 1] - x[2 * j + 1];
+    b.dvx[e] = v[2 * i] - v[2 * j];
+    b.dvy[e] = v[2 * i + 1] - v[2 * j + 1];
+    b.ri[e] = rw[2 * i];
+    b.wi[e] = rw[2 * i + 1];
+    b.rj[e] = rw[2 * j];
+    b.wj[e] = rw[2 * j + 1];
+  }
+}
+
+template <bool Damp, bool Fric, bool Coh>
+void evaluatePairs(const NeighborList& nl, const ContactCoefficients& c, std::size_t k0,
+                   std::size_t len, PairBlock& b, double* trial_hist_all, std::int64_t& contacts,
+                   std::int64_t& sliding) {
+  const double* __restrict dxs = b.dx;
+  const double* __restrict dys = b.dy;
+  const double* __restrict dvxs = b.dvx;
+  const double* __restrict dvys = b.dvy;
+  const double* __restrict ris = b.ri;
+  const double* __restrict rjs = b.rj;
+  const double* __restrict wis = b.wi;
+  const double* __restrict wjs = b.wj;
   const double* __restrict sm = nl.sqrt_meff.data() + k0;
   const double* __restrict hist = nl.hist.data() + k0;
-  double* __restrict trial_hist = nl.hist_trial.data() + k0;
-  double* __restrict ofx = out.fx;
-  double* __restrict ofy = out.fy;
-  double* __restrict oft = out.ft;
-  double* __restrict ogap = out.gap;
+  double* __restrict trial_hist = trial_hist_all + k0;
+  double* __restrict ofx = b.fx;
+  double* __restrict ofy = b.fy;
+  double* __restrict oft = b.ft;
+  double* __restrict ogap = b.gap;
   const double reach_extra = Coh ? c.debond : 0.0;
   std::int64_t touching = 0, slipping = 0;
-  // The springs written here are not the positions read (restrict is lost
-  // when this function is inlined).
+  // The springs written here are not the inputs read (restrict is lost when
+  // this function is inlined).
 #pragma GCC ivdep
   for (std::size_t k = 0; k < len; ++k) {
-    const int i = pi[k], j = pj[k];
-    const double dx = x[2 * i] - x[2 * j], dy = x[2 * i + 1] - x[2 * j + 1];
-    const double sum_r = r[i] + r[j];
+    const double dx = dxs[k], dy = dys[k];
+    const double sum_r = ris[k] + rjs[k];
     const double reach = sum_r + reach_extra;
     const double d2 = std::fma(dx, dx, dy * dy);
     const bool touch = d2 < reach * reach;
@@ -74,12 +177,12 @@ void evaluatePairs(const Particles& p, NeighborList& nl, const ContactCoefficien
     in.overlap = std::max(-gap, 0.0);
     in.nx = nx;
     in.ny = ny;
-    in.dvx = v[2 * i] - v[2 * j];
-    in.dvy = v[2 * i + 1] - v[2 * j + 1];
-    in.ri = r[i];
-    in.rj = r[j];
-    in.wi = w[i];
-    in.wj = w[j];
+    in.dvx = dvxs[k];
+    in.dvy = dvys[k];
+    in.ri = ris[k];
+    in.rj = rjs[k];
+    in.wi = wis[k];
+    in.wj = wjs[k];
     in.sqrt_meff = sm[k];
     in.mu = c.mu;
     in.hist = hist[k];
@@ -109,28 +212,28 @@ template <bool Damp, bool Fric, bool Coh>
 void pairForces(Particles& p, NeighborList& nl, const ContactCoefficients& c, ForceStats& s) {
   double* __restrict f = p.f.data();
   double* __restrict tq = p.torque.data();
-  const double* __restrict r = p.radius.data();
   const int* __restrict pi = nl.pair_i.data();
   const int* __restrict pj = nl.nb.data();
   const std::size_t m = nl.nb.size();
+  const double* rw = packSpins(p, nl.pack_scratch);
   double min_gap = s.min_gap;
   std::size_t worst = m;
   std::int64_t contacts = 0, sliding = 0;
   PairBlock b;
   for (std::size_t k0 = 0; k0 < m; k0 += kBlock) {
     const std::size_t len = std::min(kBlock, m - k0);
-    evaluatePairs<Damp, Fric, Coh>(p, nl, c, k0, len, b, contacts, sliding);
+    gatherPairs(p.x.data(), p.v.data(), rw, pi + k0, pj + k0, len, b);
+    evaluatePairs<Damp, Fric, Coh>(nl, c, k0, len, b, nl.hist_trial.data(), contacts, sliding);
     for (std::size_t e = 0; e < len; ++e) {
       const std::size_t k = k0 + e;
-      const int i = pi[k], j = pj[k];
-      const double fx = b.fx[e], fy = b.fy[e];
-      f[2 * i] += fx;
-      f[2 * i + 1] += fy;
-      f[2 * j] -= fx;
-      f[2 * j + 1] -= fy;
+      // Unsigned, so that 2i is one address computation (no sign extension).
+      const auto i = static_cast<std::size_t>(pi[k]), j = static_cast<std::size_t>(pj[k]);
+      const Lanes2 fxy = {b.fx[e], b.fy[e]};
+      store(f + 2 * i, load<Lanes2>(f + 2 * i) + fxy);
+      store(f + 2 * j, load<Lanes2>(f + 2 * j) - fxy);
       if constexpr (Fric) {
-        tq[i] = std::fma(-r[i], b.ft[e], tq[i]);
-        tq[j] = std::fma(-r[j], b.ft[e], tq[j]);
+        tq[i] = std::fma(-b.ri[e], b.ft[e], tq[i]);
+        tq[j] = std::fma(-b.rj[e], b.ft[e], tq[j]);
       }
     }
     // The block's most negative gap, in four independent lanes (vectorized:

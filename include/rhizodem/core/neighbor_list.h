@@ -106,6 +106,10 @@ class NeighborList {
   std::int64_t builds = 0;
   std::int64_t dangerous_builds = 0;  // a new pair was already touching
 
+  // The pair pass's packed copy of (R, ω) (force_kernels.cpp), kept
+  // here only for its capacity: not part of the list or its state.
+  std::vector<double> pack_scratch;
+
   // All pairs (i < j) within the list's reach, by brute force: the test oracle.
   static std::vector<std::pair<int, int>> bruteForcePairs(const Particles& p, double reach);
   double reach() const { return skin_ + reach_extra_; }
