@@ -9,8 +9,12 @@ away (damping, friction) — `rhizodem_cli bench-run --sample config/samples/ref
 --root config/grow_default.yaml --effects ...` plants the default root in the reference
 sample's 1500 disks under that effect set, grows it M m deep (untimed), then times S
 steps. The variants alternate within each of R reps; the report gives the median CPU ns per
-particle-step of each (the timed loop's thread CPU time), its ratio to the default set's,
-and the root stage's share.
+particle-step of each (the timed loop's thread CPU time) with every rep's value, its ratio
+to the default set's (the median over the reps of the ratio within a rep, with the range
+of those ratios), the soil's and the root's part of it (by the stages' shares of the
+timed loop) and the root's sub-step count, which the time-step policy takes from the
+effects (without a dashpot the joints' bound is lower). A ratio whose range straddles 1
+is reported as within the machine's noise.
 The soil kernels and the root's contact kernels are compiled per effect combination
 (src/core/force_kernels.cpp, src/core/root_coupling.cpp), so an effect that is off is not
 in the code that runs: the default set with root self-contact and root gravity off costs
@@ -71,19 +75,25 @@ def main():
             print("[root_effects] rep %d/%d %-20s %.1f CPU ns/particle-step (root stage %.0f %%)" % (
                 k + 1, a.reps, name, r["cpu_ns_per_particle_step"],
                 100 * r["root_s"] / r["seconds"]), file=sys.stderr)
-    base = statistics.median(r["cpu_ns_per_particle_step"] for r in results["default"])
+    def ns(r):
+        return r["cpu_ns_per_particle_step"]
+
     lines = [
-        "| effect set | CPU ns / particle-step (median of %d) | ratio to default | root stage share | "
-        "root contacts | sub-steps |" % a.reps,
+        "| effect set | CPU ns / particle-step: median (each rep) | ratio to default: median "
+        "of the reps' (range) | soil / root part [ns] | root contacts | sub-steps |",
         "|---|---|---|---|---|---|",
     ]
     for name, effects in VARIANTS:
         rs = results[name]
-        ns = statistics.median(r["cpu_ns_per_particle_step"] for r in rs)
+        med = statistics.median(ns(r) for r in rs)
+        ratios = [ns(r) / ns(d) for r, d in zip(rs, results["default"])]
         share = statistics.median(r["root_s"] / r["seconds"] for r in rs)
-        lines.append("| %s (%s) | %.1f | %.3f | %.0f %% | %d | %d |" % (
-            name, "+".join(effects), ns, ns / base, 100 * share, rs[-1]["root_contacts"],
-            rs[-1]["substeps"]))
+        lo, hi = min(ratios), max(ratios)
+        ratio = "1" if name == "default" else "%.3f (%.2f–%.2f)%s" % (
+            statistics.median(ratios), lo, hi, ", within the noise" if lo < 1 < hi else "")
+        lines.append("| %s (%s) | %.1f (%s) | %s | %.1f / %.1f | %d | %d |" % (
+            name, "+".join(effects), med, ", ".join("%.1f" % ns(r) for r in rs), ratio,
+            med * (1 - share), med * share, rs[-1]["root_contacts"], rs[-1]["substeps"]))
     head = [
         "Effect costs on the default root run: `bench/root_effects.py --reps %d --steps %d "
         "--depth %g` on %s, %s. Each run: the reference sample's %d disks, the default root "
