@@ -66,8 +66,8 @@ set_target_properties(rhizodem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # pass gathers its inputs by pairs itself: force_kernels.cpp).
 # Where the CPU has AVX-512, the force pass's lanes are 8 wide rather than
 # GCC's default 4 (its evaluation reads contiguous columns only): the pair part
-# of a step about 13 % faster on that Xeon (docs/PERFORMANCE.md); no effect on
-# a CPU without AVX-512.
+# of a step 13–15 % faster on that Xeon (perf shares in the README's
+# Performance section); no effect on a CPU without AVX-512.
 set(RHIZODEM_KERNEL_FLAGS -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND RHIZODEM_NATIVE)
   list(APPEND RHIZODEM_KERNEL_FLAGS "-mtune-ctrl=^use_gather_2parts,^use_gather_4parts,^use_gather")

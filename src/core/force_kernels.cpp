@@ -98,10 +98,14 @@ inline void transpose4(const Lanes4& r0, const Lanes4& r1, const Lanes4& r2, con
   c3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
-// The inputs of `len` entries (their i in pi, j in pj) into the block.
+// The inputs of `len` entries (their i in pi, j in pj) into the block. With
+// friction, (R, ω) come from the packed copy `rw` (disk i at 2i); without it
+// only R is read, from `r`, and the spin columns are left unwritten.
+template <bool Fric>
 void gatherPairs(const double* __restrict x, const double* __restrict v,
-                 const double* __restrict rw, const int* __restrict pi,
-                 const int* __restrict pj, std::size_t len, PairBlock& b) {
+                 const double* __restrict rw, const double* __restrict r,
+                 const int* __restrict pi, const int* __restrict pj, std::size_t len,
+                 PairBlock& b) {
   std::size_t e = 0;
   for (; e + 4 <= len; e += 4) {
     Lanes4 d[4], s[4];
@@ -111,7 +115,13 @@ void gatherPairs(const double* __restrict x, const double* __restrict v,
       const Lanes2 dxy = load<Lanes2>(x + 2 * i) - load<Lanes2>(x + 2 * j);
       const Lanes2 dv = load<Lanes2>(v + 2 * i) - load<Lanes2>(v + 2 * j);
       d[l] = __builtin_shufflevector(dxy, dv, 0, 1, 2, 3);
-      s[l] = __builtin_shufflevector(load<Lanes2>(rw + 2 * i), load<Lanes2>(rw + 2 * j), 0, 1, 2, 3);
+      if constexpr (Fric) {
+        s[l] = __builtin_shufflevector(load<Lanes2>(rw + 2 * i), load<Lanes2>(rw + 2 * j), 0, 1,
+                                       2, 3);
+      } else {
+        b.ri[e + l] = r[i];
+        b.rj[e + l] = r[j];
+      }
     }
     Lanes4 c0, c1, c2, c3;
     transpose4(d[0], d[1], d[2], d[3], c0, c1, c2, c3);
@@ -119,11 +129,13 @@ void gatherPairs(const double* __restrict x, const double* __restrict v,
     store(b.dy + e, c1);
     store(b.dvx + e, c2);
     store(b.dvy + e, c3);
-    transpose4(s[0], s[1], s[2], s[3], c0, c1, c2, c3);
-    store(b.ri + e, c0);
-    store(b.wi + e, c1);
-    store(b.rj + e, c2);
-    store(b.wj + e, c3);
+    if constexpr (Fric) {
+      transpose4(s[0], s[1], s[2], s[3], c0, c1, c2, c3);
+      store(b.ri + e, c0);
+      store(b.wi + e, c1);
+      store(b.rj + e, c2);
+      store(b.wj + e, c3);
+    }
   }
   for (; e < len; ++e) {
     const std::size_t i = static_cast<std::size_t>(pi[e]);
@@ -132,10 +144,15 @@ void gatherPairs(const double* __restrict x, const double* __restrict v,
     b.dy[e] = x[2 * i + 1] - x[2 * j + 1];
     b.dvx[e] = v[2 * i] - v[2 * j];
     b.dvy[e] = v[2 * i + 1] - v[2 * j + 1];
-    b.ri[e] = rw[2 * i];
-    b.wi[e] = rw[2 * i + 1];
-    b.rj[e] = rw[2 * j];
-    b.wj[e] = rw[2 * j + 1];
+    if constexpr (Fric) {
+      b.ri[e] = rw[2 * i];
+      b.wi[e] = rw[2 * i + 1];
+      b.rj[e] = rw[2 * j];
+      b.wj[e] = rw[2 * j + 1];
+    } else {
+      b.ri[e] = r[i];
+      b.rj[e] = r[j];
+    }
   }
 }
 
@@ -181,8 +198,10 @@ void evaluatePairs(const NeighborList& nl, const ContactCoefficients& c, std::si
     in.dvy = dvys[k];
     in.ri = ris[k];
     in.rj = rjs[k];
-    in.wi = wis[k];
-    in.wj = wjs[k];
+    if constexpr (Fric) {
+      in.wi = wis[k];
+      in.wj = wjs[k];
+    }
     in.sqrt_meff = sm[k];
     in.mu = c.mu;
     in.hist = hist[k];
@@ -215,14 +234,14 @@ void pairForces(Particles& p, NeighborList& nl, const ContactCoefficients& c, Fo
   const int* __restrict pi = nl.pair_i.data();
   const int* __restrict pj = nl.nb.data();
   const std::size_t m = nl.nb.size();
-  const double* rw = packSpins(p, nl.pack_scratch);
+  const double* rw = Fric ? packSpins(p, nl.pack_scratch) : nullptr;
   double min_gap = s.min_gap;
   std::size_t worst = m;
   std::int64_t contacts = 0, sliding = 0;
   PairBlock b;
   for (std::size_t k0 = 0; k0 < m; k0 += kBlock) {
     const std::size_t len = std::min(kBlock, m - k0);
-    gatherPairs(p.x.data(), p.v.data(), rw, pi + k0, pj + k0, len, b);
+    gatherPairs<Fric>(p.x.data(), p.v.data(), rw, p.radius.data(), pi + k0, pj + k0, len, b);
     evaluatePairs<Damp, Fric, Coh>(nl, c, k0, len, b, nl.hist_trial.data(), contacts, sliding);
     for (std::size_t e = 0; e < len; ++e) {
       const std::size_t k = k0 + e;
