@@ -74,7 +74,7 @@ std::uint64_t fullHash(const Simulation& sim) {
                      b.t_slow, b.length, b.mass})
       h = mix(h, &v, sizeof v);
   }
-  const NeighborList& nl = sim.neighbors();
+  const NeighborList::State nl = sim.neighbors().state();  // the whole list
   h = mix(h, nl.nb.data(), sizeof(int) * nl.nb.size());
   h = mix(h, nl.hist.data(), sizeof(double) * nl.hist.size());
   h = mix(h, nl.wall_hist.data(), sizeof(double) * nl.wall_hist.size());
@@ -234,7 +234,7 @@ void passOutsideAStepKeepsTheSprings(int respa) {
   ASSERT_GT(nonZero(soil.hist), 0);
   a.computeForces();
   a.computeForces();
-  EXPECT_EQ(a.neighbors().hist, soil.hist);
+  EXPECT_EQ(a.neighbors().state().hist, soil.hist);
   EXPECT_EQ(a.neighbors().wall_hist, soil.wall_hist);
   EXPECT_EQ(a.rootCoupling().state().hist, root.hist);
 }

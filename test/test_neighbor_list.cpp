@@ -22,12 +22,22 @@ Particles randomDisks(int n, double rmin, double rmax, double w, double h, unsig
   return p;
 }
 
-std::vector<std::pair<int, int>> listed(const NeighborList& nl) {
+// The pairs of a CSR list.
+std::vector<std::pair<int, int>> pairsOf(const std::vector<int>& row_start,
+                                         const std::vector<int>& nb) {
   std::vector<std::pair<int, int>> out;
-  for (std::size_t i = 0; i + 1 < nl.row_start.size(); ++i)
-    for (int k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
-      out.emplace_back(static_cast<int>(i), nl.nb[k]);
+  for (std::size_t i = 0; i + 1 < row_start.size(); ++i)
+    for (int k = row_start[i]; k < row_start[i + 1]; ++k) out.emplace_back(static_cast<int>(i), nb[k]);
   return out;
+}
+
+// The whole list (as a checkpoint holds it) and its active entries.
+std::vector<std::pair<int, int>> listed(const NeighborList& nl) {
+  const NeighborList::State s = nl.state();
+  return pairsOf(s.row_start, s.nb);
+}
+std::vector<std::pair<int, int>> active(const NeighborList& nl) {
+  return pairsOf(nl.row_start, nl.nb);
 }
 
 struct Case {
@@ -87,13 +97,58 @@ TEST(NeighborList, HistoriesSurviveARebuild) {
   NeighborList nl;
   nl.configure(4e-4, 0.0, 0.04);
   nl.build(p);
-  for (std::size_t k = 0; k < nl.hist.size(); ++k) nl.hist[k] = 1e-9 * (k + 1);
+  // Springs on the touching pairs (a pair apart has none).
+  std::vector<PairHistory> springs;
+  for (const auto& [i, j] : NeighborList::bruteForcePairs(p, 0.0))
+    springs.push_back({i, j, 1e-9 * (i + 1) + 1e-12 * j});
+  ASSERT_GT(springs.size(), 50u);
+  ASSERT_TRUE(nl.restoreHistories(springs, {}));
   const auto before = listed(nl);
-  const auto hist_before = nl.hist;
   nl.build(p);
   EXPECT_EQ(listed(nl), before);
-  EXPECT_EQ(nl.hist, hist_before);
+  const std::vector<PairHistory> after = nl.pairHistories();
+  ASSERT_EQ(after.size(), springs.size());
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    EXPECT_EQ(after[k].i, springs[k].i);
+    EXPECT_EQ(after[k].j, springs[k].j);
+    EXPECT_EQ(after[k].h, springs[k].h);
+  }
   EXPECT_EQ(nl.dangerous_builds, 0);
+}
+
+// The pairs set aside are listed pairs that do not touch while every disk
+// is within its bound: after each update() the active entries hold every
+// touching pair, active and set aside together are the whole list, and a
+// disk beyond its bound (skin/32 after a build) sets the pairs aside again.
+TEST(NeighborList, PairsSetAsideDoNotTouch) {
+  Particles p = randomDisks(300, 1e-3, 2e-3, 0.05, 0.08, 7);
+  const double skin = 4e-4;
+  NeighborList nl;
+  nl.configure(skin, 0.0, 0.05);
+  nl.build(p);
+  const auto whole = listed(nl);
+  EXPECT_LT(active(nl).size(), whole.size()) << "a build sets the pairs apart aside";
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Particles start = p;
+  for (int step = 1; step <= 40; ++step) {
+    for (std::size_t i = 0; i < p.size(); ++i) {  // disk i drifts at its own speed
+      const double reach = 0.49 * skin / 2 * (i % 7) / 6.0;
+      p.x(0, i) = start.x(0, i) + reach * step / 40.0 * std::cos(1.3 * i);
+      p.x(1, i) = start.x(1, i) + reach * step / 40.0 * std::sin(1.3 * i);
+    }
+    ASSERT_FALSE(nl.update(p, step));
+    EXPECT_EQ(listed(nl), whole) << "step " << step;
+    const auto act = active(nl);
+    for (const auto& pr : NeighborList::bruteForcePairs(p, 0.0))
+      EXPECT_TRUE(std::binary_search(act.begin(), act.end(), pr))
+          << "touching pair " << pr.first << "-" << pr.second << " set aside at step " << step;
+  }
+  EXPECT_GT(nl.set_asides, 0);
+  EXPECT_LT(active(nl).size(), whole.size()) << "the slow disks' pairs stay aside";
+  p.x(0, 17) = start.x(0, 17) + 0.51 * skin;
+  EXPECT_TRUE(nl.update(p, 41));
+  EXPECT_EQ(nl.builds, 2);
 }
 
 // The trial histories follow a rebuild's remap: a commit with no force pass

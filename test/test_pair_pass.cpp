@@ -144,6 +144,9 @@ std::size_t expectPassEqualsReference(int n, std::uint32_t seed) {
   NeighborList nl;
   nl.configure(2e-4, Coh ? c.debond : 0.0, kBox);
   nl.build(p);
+  // The whole list (a build sets the pairs that cannot touch aside): every
+  // entry, touching or not, goes through the pass.
+  nl.setState(nl.state(), p.size(), "the test's list");
   for (double& h : nl.hist) h = 2e-6 * u(rng);  // springs, some past the Coulomb cap
   nl.hist_trial = nl.hist;
   if (nl.nb.empty()) return 0;
@@ -198,6 +201,74 @@ TEST(PairPass, EqualsTheLawEntryByEntryForEveryEffectSet) {
   everySize<true, false, true>();
   everySize<false, true, true>();
   everySize<true, true, true>();
+}
+
+// Setting aside the pairs that cannot touch (NeighborList::update) changes no
+// bit of the forces, torques, contact counts or springs: the same steps with
+// the whole list, while the disks move by various amounts below skin/2, some
+// beyond their first bound (skin/32) and some only at some steps.
+template <bool Damp, bool Fric, bool Coh>
+void expectSettingAsideChangesNoBit() {
+  const ContactCoefficients c = coefficients();
+  const double skin = 4e-4;
+  Particles p = patch(200, 9);
+  NeighborList aside, whole;
+  aside.configure(skin, Coh ? c.debond : 0.0, kBox);
+  aside.build(p);
+  EffectSet e = EffectSet().with(Effect::Elastic);
+  if (Damp) e = e.with(Effect::Damping);
+  if (Fric) e = e.with(Effect::Friction);
+  if (Coh) e = e.with(Effect::Cohesion);
+  const std::string what = e.describe();
+  ASSERT_LT(aside.nb.size(), aside.listed()) << "nothing was set aside, " << what;
+  whole.configure(skin, Coh ? c.debond : 0.0, kBox);
+  whole.setState(aside.state(), p.size(), "the whole list");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Particles start = p;
+  std::int64_t asides = 0;
+  for (int step = 0; step < 60; ++step) {
+    // Disk i drifts at its own speed: by step 60 the fastest have moved
+    // 0.45 skin, the slowest not beyond skin/32.
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double reach = 0.45 * skin * (i % 10) / 9.0;
+      p.x(0, i) = start.x(0, i) + reach * step / 60.0 * std::cos(0.7 * i);
+      p.x(1, i) = start.x(1, i) + reach * step / 60.0 * std::sin(0.7 * i);
+      p.v(0, i) = start.v(0, i) + 0.01 * u(rng);
+      p.f(0, i) = 0.0;
+      p.f(1, i) = 0.0;
+      p.torque(i) = 0.0;
+    }
+    ASSERT_FALSE(aside.update(p, step)) << "moved beyond skin/2, " << what;
+    Particles q = p;
+    ForceStats sa, sw;
+    forceKernelFor(e)(p, aside, c, sa);
+    forceKernelFor(e)(q, whole, c, sw);
+    aside.commitHistories();
+    whole.commitHistories();
+    EXPECT_EQ(sa.pair_contacts, sw.pair_contacts) << "step " << step << ", " << what;
+    EXPECT_EQ(sa.sliding, sw.sliding) << "step " << step << ", " << what;
+    EXPECT_EQ(bits(sa.min_gap), bits(sw.min_gap)) << "step " << step << ", " << what;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_EQ(bits(p.f(0, i)), bits(q.f(0, i))) << "f_x of disk " << i << ", step " << step;
+      EXPECT_EQ(bits(p.f(1, i)), bits(q.f(1, i))) << "f_y of disk " << i << ", step " << step;
+      EXPECT_EQ(bits(p.torque(i)), bits(q.torque(i))) << "torque of disk " << i << ", step " << step;
+    }
+    const NeighborList::State a = aside.state(), w = whole.state();
+    ASSERT_EQ(a.nb, w.nb) << "step " << step << ", " << what;
+    for (std::size_t k = 0; k < a.hist.size(); ++k)
+      EXPECT_EQ(bits(a.hist[k]), bits(w.hist[k])) << "spring of entry " << k << ", step " << step;
+    asides = aside.set_asides;
+  }
+  EXPECT_GT(asides, 0) << "no disk went beyond its bound, " << what;
+  EXPECT_LT(asides, 20) << "the pairs were set aside again at most steps, " << what;
+}
+
+TEST(PairPass, SettingPairsAsideChangesNoBit) {
+  expectSettingAsideChangesNoBit<false, false, false>();
+  expectSettingAsideChangesNoBit<true, true, false>();
+  expectSettingAsideChangesNoBit<true, true, true>();
+  expectSettingAsideChangesNoBit<false, true, true>();
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ std::uint64_t soilHash(const Simulation& sim) {
   h = mix(h, p.f.data(), sizeof(double) * p.f.size());
   h = mix(h, p.torque.data(), sizeof(double) * p.torque.size());
   h = mix(h, p.radius.data(), sizeof(double) * p.radius.size());
-  const NeighborList& nl = sim.neighbors();
+  const NeighborList::State nl = sim.neighbors().state();  // the whole list
   h = mix(h, nl.nb.data(), sizeof(int) * nl.nb.size());
   h = mix(h, nl.hist.data(), sizeof(double) * nl.hist.size());
   h = mix(h, nl.wall_hist.data(), sizeof(double) * nl.wall_hist.size());

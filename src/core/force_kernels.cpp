@@ -16,7 +16,8 @@ namespace rhizodem {
 namespace {
 
 // Particle pairs (the law of docs/MODEL.md §3.1-3.5, §3.7), for every effect
-// set: one flat loop over the neighbor list (no row ends to mispredict), in
+// set: one flat loop over the neighbor list's active entries (the pairs it
+// has not set aside, docs/MODEL.md §4.3; no row ends to mispredict), in
 // blocks of kBlock entries and three passes per block.
 // - A gather copies each entry's inputs into the block's columns. Four
 //   entries at a time it loads each body's (x, y) and (v_x, v_y) as pairs and

@@ -26,6 +26,9 @@ void NeighborList::reset() {
   resetTrialHistories();
   x_ref_.resize(2, 0);
   grid_.clear();
+  reserve_ = Reserve();
+  bound_.clear();
+  set_aside_ = false;
 }
 
 void NeighborList::resetTrialHistories() {
@@ -62,20 +65,170 @@ bool NeighborList::needsRebuild(const Particles& p, std::int64_t step) const {
     beyond += std::fma(dx, dx, dy * dy) <= lim ? 0 : 1;
   }
   if (beyond == 0) return false;
+  checkFinite(p, step);
+  return true;
+}
+
+void NeighborList::checkFinite(const Particles& p, std::int64_t step) const {
+  const Eigen::Index n = p.x.cols();
+  const double* x = p.x.data();
+  const double* r = x_ref_.data();
   for (Eigen::Index i = 0; i < n; ++i) {
     const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
-    const double d2 = std::fma(dx, dx, dy * dy);
-    if (!std::isfinite(d2)) {
+    if (!std::isfinite(std::fma(dx, dx, dy * dy))) {
       std::ostringstream os;
       os << "non-finite position of particle " << i << " at step " << step << " (x = "
          << x[2 * i] << ", y = " << x[2 * i + 1] << ")";
       throw SimulationError(os.str());
     }
   }
-  return true;
+}
+
+bool NeighborList::update(const Particles& p, std::int64_t step) {
+  const Eigen::Index n = p.x.cols();
+  if (x_ref_.cols() != n) {
+    build(p);
+    return true;
+  }
+  if (bound_.size() != static_cast<std::size_t>(n)) bound_.assign(n, kStartBound * skin_);
+  const double* __restrict x = p.x.data();
+  const double* __restrict r = x_ref_.data();
+  const double* __restrict b = bound_.data();
+  // One branch-free pass counts the particles beyond half the skin and those
+  // beyond their own bound (a non-finite position is beyond both).
+  const double outer = 0.25 * skin_ * skin_;
+  std::int64_t beyond_skin = 0, beyond_bound = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
+    const double d2 = std::fma(dx, dx, dy * dy);
+    beyond_skin += d2 <= outer ? 0 : 1;
+    beyond_bound += d2 <= b[i] * b[i] ? 0 : 1;
+  }
+  if (beyond_skin > 0) {
+    checkFinite(p, step);
+    build(p);
+    return true;
+  }
+  if (beyond_bound > 0 || !set_aside_) {
+    // The particles that moved more than half their bound, moving on, would
+    // soon be beyond it: they get skin/2 now too (one setting aside, not one
+    // per particle).
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
+      if (std::fma(dx, dx, dy * dy) > 0.25 * bound_[i] * bound_[i]) bound_[i] = 0.5 * skin_;
+    }
+    takeBack();
+    setAside(p);
+    ++set_asides;
+  }
+  return false;
+}
+
+namespace {
+
+// The entries of two lists of pairs sorted by (i, j), merged in that order
+// (b's springs are 0), into out (CSR over n particles).
+struct PairArrays {
+  std::vector<int>* row_start;
+  std::vector<int>* nb;
+  std::vector<int>* pair_i;
+  std::vector<double>* sqrt_meff;
+  std::vector<double>* hist;
+};
+
+void mergePairs(const std::vector<int>& a_i, const std::vector<int>& a_j,
+                const std::vector<double>& a_sm, const std::vector<double>& a_h,
+                const std::vector<int>& b_i, const std::vector<int>& b_j,
+                const std::vector<double>& b_sm, std::size_t n, PairArrays out) {
+  const std::size_t na = a_i.size(), nb = b_i.size();
+  std::vector<int> oi, oj;
+  std::vector<double> osm, oh;
+  oi.reserve(na + nb);
+  oj.reserve(na + nb);
+  osm.reserve(na + nb);
+  oh.reserve(na + nb);
+  std::size_t ka = 0, kb = 0;
+  while (ka < na || kb < nb) {
+    const bool from_a =
+        kb == nb || (ka < na && (a_i[ka] < b_i[kb] || (a_i[ka] == b_i[kb] && a_j[ka] < b_j[kb])));
+    if (from_a) {
+      oi.push_back(a_i[ka]);
+      oj.push_back(a_j[ka]);
+      osm.push_back(a_sm[ka]);
+      oh.push_back(a_h[ka]);
+      ++ka;
+    } else {
+      oi.push_back(b_i[kb]);
+      oj.push_back(b_j[kb]);
+      osm.push_back(b_sm[kb]);
+      oh.push_back(0.0);
+      ++kb;
+    }
+  }
+  out.row_start->assign(n + 1, 0);
+  for (const int i : oi) ++(*out.row_start)[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < n; ++i) (*out.row_start)[i + 1] += (*out.row_start)[i];
+  *out.pair_i = std::move(oi);
+  *out.nb = std::move(oj);
+  *out.sqrt_meff = std::move(osm);
+  *out.hist = std::move(oh);
+}
+
+}  // namespace
+
+void NeighborList::takeBack() {
+  if (reserve_.nb.empty()) return;
+  const std::size_t n = row_start.empty() ? 0 : row_start.size() - 1;
+  const std::vector<int> a_i = pair_i, a_j = nb;
+  const std::vector<double> a_sm = sqrt_meff, a_h = hist;
+  mergePairs(a_i, a_j, a_sm, a_h, reserve_.pair_i, reserve_.nb, reserve_.sqrt_meff, n,
+             {&row_start, &nb, &pair_i, &sqrt_meff, &hist});
+  reserve_ = Reserve();
+  hist_trial = hist;
+}
+
+void NeighborList::setAside(const Particles& p) {
+  // |x_i − x_j| ≥ |x_i,ref − x_j,ref| − b_i − b_j while each particle is
+  // within its bound: a pair farther apart than R_i + R_j + reach_extra +
+  // b_i + b_j at the reference positions does not touch (with a margin of
+  // 1e-9 for the rounding). Its spring is 0: it did not touch at the last
+  // pass either, or it is a pair the build carried whose first pass would
+  // have reset it.
+  const std::size_t n = p.size(), m = nb.size();
+  const double* xr = x_ref_.data();
+  const double* rad = p.radius.data();
+  std::vector<int> ai, aj;
+  std::vector<double> asm_, ah;
+  Reserve res;
+  for (std::size_t k = 0; k < m; ++k) {
+    const int i = pair_i[k], j = nb[k];
+    const double dx = xr[2 * i] - xr[2 * j], dy = xr[2 * i + 1] - xr[2 * j + 1];
+    const double rc = (rad[i] + rad[j] + reach_extra_ + bound_[i] + bound_[j]) * (1.0 + 1e-9);
+    if (dx * dx + dy * dy < rc * rc) {
+      ai.push_back(i);
+      aj.push_back(j);
+      asm_.push_back(sqrt_meff[k]);
+      ah.push_back(hist[k]);
+    } else {
+      res.pair_i.push_back(i);
+      res.nb.push_back(j);
+      res.sqrt_meff.push_back(sqrt_meff[k]);
+    }
+  }
+  row_start.assign(n + 1, 0);
+  for (const int i : ai) ++row_start[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
+  pair_i = std::move(ai);
+  nb = std::move(aj);
+  sqrt_meff = std::move(asm_);
+  hist = std::move(ah);
+  hist_trial = hist;
+  reserve_ = std::move(res);
+  set_aside_ = true;
 }
 
 void NeighborList::build(const Particles& p) {
+  takeBack();  // the whole last list: its histories and new pairs
   const int n = static_cast<int>(p.size());
   const double rmax = n ? p.maxRadius() : 0.0;
   const double cut_extra = skin_ + reach_extra_;
@@ -152,6 +305,8 @@ void NeighborList::build(const Particles& p) {
   resetTrialHistories();
   x_ref_ = p.x;
   ++builds;
+  bound_.assign(n, kStartBound * skin_);
+  setAside(p);
 }
 
 std::vector<PairHistory> NeighborList::pairHistories() const {
@@ -171,6 +326,8 @@ std::vector<PairHistory> NeighborList::wallHistories() const {
 
 bool NeighborList::restoreHistories(const std::vector<PairHistory>& pairs,
                                     const std::vector<PairHistory>& walls) {
+  takeBack();
+  set_aside_ = false;
   std::fill(hist.begin(), hist.end(), 0.0);
   std::fill(wall_hist.begin(), wall_hist.end(), 0.0);
   bool all = true;
@@ -189,7 +346,11 @@ bool NeighborList::restoreHistories(const std::vector<PairHistory>& pairs,
 }
 
 NeighborList::State NeighborList::state() const {
-  return {row_start, nb, pair_i, sqrt_meff, hist, walls, wall_hist, builds, dangerous_builds, x_ref_};
+  State s{row_start, nb, pair_i, sqrt_meff, hist, walls, wall_hist, builds, dangerous_builds, x_ref_};
+  if (!reserve_.nb.empty())  // the whole list, as it was built
+    mergePairs(pair_i, nb, sqrt_meff, hist, reserve_.pair_i, reserve_.nb, reserve_.sqrt_meff,
+               row_start.size() - 1, {&s.row_start, &s.nb, &s.pair_i, &s.sqrt_meff, &s.hist});
+  return s;
 }
 
 void NeighborList::setState(State s, std::size_t n, const std::string& what) {
@@ -225,6 +386,9 @@ void NeighborList::setState(State s, std::size_t n, const std::string& what) {
   builds = s.builds;
   dangerous_builds = s.dangerous_builds;
   x_ref_ = std::move(s.x_ref);
+  reserve_ = Reserve();
+  bound_.clear();
+  set_aside_ = false;
   if (x_ref_.cols() == static_cast<Eigen::Index>(n) && cell_ > 0.0)
     grid_.bin(x_ref_, cell_, box_width_);
   else

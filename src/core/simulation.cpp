@@ -225,8 +225,7 @@ void Simulation::integrateSecondHalf() {
 }
 
 bool Simulation::updateNeighbors() {
-  const bool rebuild = w_.contacts.needsRebuild(w_.particles, w_.step);
-  if (rebuild) w_.contacts.build(w_.particles);
+  const bool rebuild = w_.contacts.update(w_.particles, w_.step);
   if (w_.root) w_.root_contacts.update(*w_.root, w_.particles, w_.contacts, rebuild);
   return rebuild;
 }

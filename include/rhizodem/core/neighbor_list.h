@@ -3,6 +3,14 @@
 // neighbor.cpp). A half list in CSR form, rows sorted by (i, j), so the force
 // sum order depends only on which pairs touch, not on when the list was built:
 // that is what makes save → load → continue bitwise exact.
+// Between builds the listed pairs that cannot touch yet are set aside (the
+// reserve, docs/MODEL.md §4.3): each particle has a bound on how far it may
+// move from its reference position, and a pair farther apart there than
+// R_i + R_j + the cohesive reach + b_i + b_j does not touch while both are
+// within their bounds. The CSR arrays below hold the other pairs, the active
+// ones, in the same order; the force pass evaluates only those. A pair set
+// aside adds nothing to any sum and its spring is 0, so the forces are those
+// of the whole list to the bit.
 // The tangential spring history of each pair lives beside its entry and is
 // carried over on rebuild. A force pass reads the committed histories and
 // writes the advanced ones into trial buffers; a step commits them once its
@@ -44,6 +52,13 @@ class NeighborList {
   // True when some particle moved more than skin/2 since the last build.
   // Throws SimulationError on a non-finite position.
   bool needsRebuild(const Particles& p, std::int64_t step) const;
+  // What a step does before its force pass: rebuilds the list when some
+  // particle moved more than skin/2 since the last build (true then); else,
+  // when some moved beyond its bound, gives it the bound skin/2 (with every
+  // particle that moved more than half its bound) and sets the pairs aside
+  // again. A build gives every particle the bound skin/32. Throws
+  // SimulationError on a non-finite position.
+  bool update(const Particles& p, std::int64_t step);
 
   // Non-zero histories of listed pairs and of walls.
   std::vector<PairHistory> pairHistories() const;
@@ -93,6 +108,8 @@ class NeighborList {
   // when its arrays do not fit together or do not fit n.
   void setState(State s, std::size_t n, const std::string& what);
 
+  // The active entries (all listed ones after setState and
+  // restoreHistories, until the next update()).
   std::vector<int> row_start;   // size n + 1
   std::vector<int> nb;          // j of each entry (j > i)
   std::vector<int> pair_i;      // i of each entry (the flat form of row_start)
@@ -105,6 +122,8 @@ class NeighborList {
 
   std::int64_t builds = 0;
   std::int64_t dangerous_builds = 0;  // a new pair was already touching
+  std::int64_t set_asides = 0;        // how often update() set the pairs aside again
+  std::size_t listed() const { return nb.size() + reserve_.nb.size(); }
 
   // The pair pass's packed copy of (R, ω) (force_kernels.cpp), kept
   // here only for its capacity: not part of the list or its state.
@@ -122,6 +141,22 @@ class NeighborList {
 
   double box_width_ = 0.0;
   Eigen::Matrix2Xd x_ref_;
+  // The pairs set aside (in (i, j) order; their springs are 0), each
+  // particle's bound [m], and whether the bounds hold (false: nothing is set
+  // aside until the next update()).
+  struct Reserve {
+    std::vector<int> pair_i, nb;
+    std::vector<double> sqrt_meff;
+  };
+  Reserve reserve_;
+  std::vector<double> bound_;
+  bool set_aside_ = false;
+  static constexpr double kStartBound = 1.0 / 32.0;  // × skin
+  // Puts the reserve back into the CSR arrays (in order) / sets the pairs
+  // aside by the current bounds (from the whole list).
+  void takeBack();
+  void setAside(const Particles& p);
+  void checkFinite(const Particles& p, std::int64_t step) const;
   double cell_ = 0.0;  // the smallest cell width of the last build [m]
   CellGrid grid_;
 };
