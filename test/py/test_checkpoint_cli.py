@@ -61,16 +61,18 @@ class CheckpointCliTest(unittest.TestCase):
         return subprocess.run(cmd + list(extra), capture_output=True, text=True, timeout=600)
 
     def interrupted(self, out):
-        """A run stopped by SIGTERM once its first periodic checkpoint is there."""
+        """A run stopped by SIGTERM once its first periodic checkpoint is there. Checkpoints
+        every 0.3 s and the signal 0.15 s after the first: the run (3 mm, 1.4 s on an AMD EPYC
+        of 2026-12-18, 4 times that on the Xeon) is still going."""
         cmd = [CLI, "grow", SCENE, "--sample", self.sample, "-o", out, "--quiet", "--set", DEPTH,
-               "--checkpoint-every", "1", "--resume"]
+               "--checkpoint-every", "0.3", "--resume"]
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         ckpt = os.path.join(out, "checkpoint.bin")
         t0 = time.monotonic()
         while not os.path.exists(ckpt) and proc.poll() is None and time.monotonic() - t0 < 300:
             time.sleep(0.05)
         self.assertIsNone(proc.poll(), "the run ended before its first checkpoint")
-        time.sleep(0.5)
+        time.sleep(0.15)
         proc.send_signal(signal.SIGTERM)
         stdout, stderr = proc.communicate(timeout=120)
         self.assertEqual(proc.returncode, 75, stderr)

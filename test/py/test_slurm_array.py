@@ -137,7 +137,9 @@ class SlurmArrayTest(unittest.TestCase):
         self.assertTrue(os.access(CLI, os.X_OK), "rhizodem_cli not built at %s" % CLI)
         up = self.cluster("up")  # the cluster of the first test, or a new one when run alone
         self.assertEqual(up.returncode, 0, up.stdout + up.stderr)
-        depth, x = "0.004", "0.5"
+        # 6 mm: about 3 s of growth on an AMD EPYC of 2026-12-18 (12 s on the Xeon), so that
+        # the task is still running when each signal comes (checkpoints every 0.3 s).
+        depth, x = "0.006", "0.5"
         ref = os.path.join(self.tmp, "uninterrupted")
         t0 = time.monotonic()
         r = subprocess.run([CLI, "grow", os.path.join(REPO, "config/grow_default.yaml"), "--sample", self.sample,
@@ -155,7 +157,7 @@ class SlurmArrayTest(unittest.TestCase):
         sweep_log = os.path.join(self.tmp, "requeue-sweep.out")
         with open(sweep_log, "w") as f:
             sweep = subprocess.Popen([sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm", "--wait",
-                                      "--checkpoint-every", "1"], env=self.env, stdout=f,
+                                      "--checkpoint-every", "0.3"], env=self.env, stdout=f,
                                      stderr=subprocess.STDOUT, text=True)
 
         def story():
@@ -191,7 +193,7 @@ class SlurmArrayTest(unittest.TestCase):
                 time.sleep(0.1)
             self.assertEqual(self.resumes(log_path), 1, "the requeued task did not start again (sweep exit "
                              "%s)\n%s" % (sweep.poll(), story()))
-            time.sleep(1.0)
+            time.sleep(0.3)
             k = subprocess.run(["scancel", "--batch", "--signal=USR1", task[0]], env=self.env,
                                capture_output=True, text=True)
             self.assertEqual(k.returncode, 0, k.stdout + k.stderr)
