@@ -128,8 +128,6 @@ TEST(NeighborList, PairsSetAsideDoNotTouch) {
   nl.build(p);
   const auto whole = listed(nl);
   EXPECT_LT(active(nl).size(), whole.size()) << "a build sets the pairs apart aside";
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Particles start = p;
   for (int step = 1; step <= 40; ++step) {
     for (std::size_t i = 0; i < p.size(); ++i) {  // disk i drifts at its own speed
