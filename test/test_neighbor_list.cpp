@@ -83,13 +83,13 @@ TEST(NeighborList, StaysValidUntilAParticleMovesHalfTheSkin) {
     Eigen::Vector2d d(u(rng), u(rng));
     p.x.col(i) += 0.49 * skin / 2 * d.normalized();
   }
-  EXPECT_FALSE(nl.needsRebuild(p, 0));
+  EXPECT_FALSE(nl.update(p, 0));
   auto touching = NeighborList::bruteForcePairs(p, 0.0);
   auto got = listed(nl);
   for (const auto& pr : touching)
     EXPECT_TRUE(std::binary_search(got.begin(), got.end(), pr)) << pr.first << "-" << pr.second;
   p.x(0, 17) += 0.51 * skin;
-  EXPECT_TRUE(nl.needsRebuild(p, 0));
+  EXPECT_TRUE(nl.update(p, 0));
 }
 
 TEST(NeighborList, HistoriesSurviveARebuild) {

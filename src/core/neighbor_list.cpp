@@ -49,26 +49,6 @@ double NeighborList::maxDisplacement(const Particles& p) const {
   return std::sqrt(d2);
 }
 
-bool NeighborList::needsRebuild(const Particles& p, std::int64_t step) const {
-  const Eigen::Index n = p.x.cols();
-  if (x_ref_.cols() != n) return true;
-  const double lim = 0.25 * skin_ * skin_;
-  const double* __restrict x = p.x.data();
-  const double* __restrict r = x_ref_.data();
-  // Most steps rebuild nothing: one branch-free (vectorized) pass says whether
-  // any disk moved beyond half the skin or has a non-finite position; only
-  // then the disks are gone through again to name a non-finite one.
-  // (A count, not a bool: GCC 12 vectorizes the one and not the other.)
-  std::int64_t beyond = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
-    beyond += std::fma(dx, dx, dy * dy) <= lim ? 0 : 1;
-  }
-  if (beyond == 0) return false;
-  checkFinite(p, step);
-  return true;
-}
-
 void NeighborList::checkFinite(const Particles& p, std::int64_t step) const {
   const Eigen::Index n = p.x.cols();
   const double* x = p.x.data();
@@ -126,6 +106,13 @@ bool NeighborList::update(const Particles& p, std::int64_t step) {
 
 namespace {
 
+// row_start of a CSR list over n particles from its entries' i (sorted).
+void rowStarts(const std::vector<int>& pair_i, std::size_t n, std::vector<int>& row_start) {
+  row_start.assign(n + 1, 0);
+  for (const int i : pair_i) ++row_start[static_cast<std::size_t>(i) + 1];
+  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
+}
+
 // The entries of two lists of pairs sorted by (i, j), merged in that order
 // (b's springs are 0), into out (CSR over n particles).
 struct PairArrays {
@@ -165,9 +152,7 @@ void mergePairs(const std::vector<int>& a_i, const std::vector<int>& a_j,
       ++kb;
     }
   }
-  out.row_start->assign(n + 1, 0);
-  for (const int i : oi) ++(*out.row_start)[static_cast<std::size_t>(i) + 1];
-  for (std::size_t i = 0; i < n; ++i) (*out.row_start)[i + 1] += (*out.row_start)[i];
+  rowStarts(oi, n, *out.row_start);
   *out.pair_i = std::move(oi);
   *out.nb = std::move(oj);
   *out.sqrt_meff = std::move(osm);
@@ -179,12 +164,11 @@ void mergePairs(const std::vector<int>& a_i, const std::vector<int>& a_j,
 void NeighborList::takeBack() {
   if (reserve_.nb.empty()) return;
   const std::size_t n = row_start.empty() ? 0 : row_start.size() - 1;
-  const std::vector<int> a_i = pair_i, a_j = nb;
-  const std::vector<double> a_sm = sqrt_meff, a_h = hist;
+  const std::vector<int> a_i = std::move(pair_i), a_j = std::move(nb);
+  const std::vector<double> a_sm = std::move(sqrt_meff), a_h = std::move(hist);
   mergePairs(a_i, a_j, a_sm, a_h, reserve_.pair_i, reserve_.nb, reserve_.sqrt_meff, n,
              {&row_start, &nb, &pair_i, &sqrt_meff, &hist});
   reserve_ = Reserve();
-  hist_trial = hist;
 }
 
 void NeighborList::setAside(const Particles& p) {
@@ -215,9 +199,7 @@ void NeighborList::setAside(const Particles& p) {
       res.sqrt_meff.push_back(sqrt_meff[k]);
     }
   }
-  row_start.assign(n + 1, 0);
-  for (const int i : ai) ++row_start[static_cast<std::size_t>(i) + 1];
-  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
+  rowStarts(ai, n, row_start);
   pair_i = std::move(ai);
   nb = std::move(aj);
   sqrt_meff = std::move(asm_);

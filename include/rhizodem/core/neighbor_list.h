@@ -49,9 +49,6 @@ class NeighborList {
   // Rebuilds the list from the current positions, carrying histories over.
   // Masses are read here: after changing one, rebuild.
   void build(const Particles& p);
-  // True when some particle moved more than skin/2 since the last build.
-  // Throws SimulationError on a non-finite position.
-  bool needsRebuild(const Particles& p, std::int64_t step) const;
   // What a step does before its force pass: rebuilds the list when some
   // particle moved more than skin/2 since the last build (true then); else,
   // when some moved beyond its bound, gives it the bound skin/2 (with every
@@ -152,8 +149,9 @@ class NeighborList {
   std::vector<double> bound_;
   bool set_aside_ = false;
   static constexpr double kStartBound = 1.0 / 32.0;  // × skin
-  // Puts the reserve back into the CSR arrays (in order) / sets the pairs
-  // aside by the current bounds (from the whole list).
+  // Puts the reserve back into the CSR arrays (in order; the caller resets
+  // the trial springs) / sets the pairs aside by the current bounds (from
+  // the whole list).
   void takeBack();
   void setAside(const Particles& p);
   void checkFinite(const Particles& p, std::int64_t step) const;
