@@ -82,24 +82,89 @@ TEST(GrowthDriver, AnOutsideDriverWithTheSameRulesGivesTheSameRun) {
   EXPECT_EQ(a.capForce().axial, b.capForce().axial);
 }
 
-TEST(GrowthDriver, APausedStepRefusesAnotherStepUntilAnswered) {
+TEST(GrowthDriver, AMaturationIsAskedBetweenTwoWholeSteps) {
   Simulation sim = bentRootRun();
   const GrowthRequest start = sim.plantRoot(false, Eigen::Vector2d(0.5, 0.5));
   EXPECT_EQ(start.kind, GrowthRequest::Kind::Start);
   EXPECT_THROW(sim.step(), std::logic_error);
+  EXPECT_THROW(sim.state(), std::logic_error) << "planting is not answered";
   sim.answerGrowth(GrowthRules(sim.scene().root).decide(start));
   EXPECT_THROW(sim.answerGrowth(GrowthRules(sim.scene().root).decide(start)), std::logic_error)
       << "no request is open";
   StepEvents e;
   while (!e.growth) e = sim.step();
   EXPECT_EQ(e.growth->kind, GrowthRequest::Kind::Mature);
-  ASSERT_TRUE(sim.openGrowthRequest());
-  EXPECT_THROW(sim.step(), std::logic_error);
-  EXPECT_THROW(sim.state(), std::logic_error) << "no checkpoint of half a step";
+  EXPECT_FALSE(e.stepped);
   const std::int64_t at = sim.stepCount();
+  EXPECT_EQ(e.growth->step, at) << "asked after step `at`, before the next one";
+  EXPECT_GE(sim.root().meristem().length, sim.scene().root.element_length);
+  ASSERT_TRUE(sim.openGrowthRequest());
+  const StepEvents again = sim.step();
+  ASSERT_TRUE(again.growth) << "the same request until it is answered";
+  EXPECT_EQ(again.growth->step, at);
+  EXPECT_EQ(sim.stepCount(), at);
+  const int elements = sim.root().elements();
   e = sim.answerGrowth(GrowthRules(sim.scene().root).decide(*e.growth));
   EXPECT_TRUE(e.stepped);
+  EXPECT_TRUE(e.new_element);
   EXPECT_EQ(sim.stepCount(), at + 1);
+  EXPECT_EQ(sim.root().elements(), elements + 1);
+  EXPECT_NEAR(sim.root().bodies[elements].length, sim.scene().root.element_length, 1e-15);
+  EXPECT_LT(sim.root().meristem().length, sim.scene().root.element_length);
+  EXPECT_FALSE(sim.openGrowthRequest());
+}
+
+// The root's bodies, the cap force and the disks of two runs, bit for bit.
+void expectSameRun(const World& a, const World& b) {
+  ASSERT_EQ(a.step, b.step);
+  ASSERT_EQ(a.root->bodies.size(), b.root->bodies.size());
+  for (std::size_t k = 0; k < a.root->bodies.size(); ++k) {
+    EXPECT_EQ(a.root->bodies[k].alpha, b.root->bodies[k].alpha) << "body " << k;
+    EXPECT_EQ(a.root->bodies[k].c, b.root->bodies[k].c) << "body " << k;
+    EXPECT_EQ(a.root->rest[k], b.root->rest[k]) << "joint " << k;
+  }
+  EXPECT_EQ(a.cap.axial, b.cap.axial);
+  EXPECT_EQ(a.particles.x, b.particles.x);
+  EXPECT_EQ(a.particles.v, b.particles.v);
+}
+
+TEST(GrowthDriver, TheStepperAdvancesAWorldItIsGiven) {
+  Simulation sim = bentRootRun();
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
+  const GrowthRules rules(sim.scene().root);
+  World other = sim.world();
+  int matured = 0;
+  for (int k = 0; k < 30000; ++k) {
+    StepEvents e = sim.step(other);
+    if (e.growth) e = sim.answerGrowth(other, rules.decide(*e.growth));
+    matured += e.new_element;
+  }
+  ASSERT_GE(matured, 2);
+  EXPECT_EQ(sim.stepCount(), 0) << "stepping another World leaves the own one alone";
+  EXPECT_EQ(sim.root().elements(), 1);
+  for (int k = 0; k < 30000; ++k) stepWithRules(sim);
+  expectSameRun(sim.world(), other);
+
+  Simulation soil_only(sim.scene(), test::disksAt({{0.5012, 0.496, 2e-3}}, true), 1.0);
+  World rootless = soil_only.world();
+  EXPECT_THROW(sim.step(rootless), std::invalid_argument);
+}
+
+TEST(GrowthDriver, AStateTakenWhileAMaturationIsDueResumesTheSameRun) {
+  Simulation a = bentRootRun(), b = bentRootRun();
+  addRoot(a, false, Eigen::Vector2d(0.5, 0.5));
+  addRoot(b, false, Eigen::Vector2d(0.5, 0.5));
+  while (!a.step().growth) {
+  }
+  const Simulation::State s = a.state();
+  b.restoreState(s, "state");
+  ASSERT_TRUE(b.openGrowthRequest()) << "the restored run asks again";
+  EXPECT_EQ(b.openGrowthRequest()->step, a.stepCount());
+  for (int k = 0; k < 20000; ++k) {
+    stepWithRules(a);
+    stepWithRules(b);
+  }
+  expectSameRun(a.world(), b.world());
 }
 
 TEST(GrowthDriver, CheckRootThrowsWhatPlantingWouldAndChangesNothing) {

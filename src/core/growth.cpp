@@ -24,7 +24,7 @@ StepEvents stepWithRules(Simulation& sim) {
 }
 
 GrowthRun::GrowthRun(const Simulation& sim, const GrowthStats* resume) : sim_(sim) {
-  if (!sim.hasRoot() || sim.openGrowthRequest())
+  if (!sim.hasRoot() || sim.plantingOpen())
     throw ConfigError("GrowthRun: the simulation has no planted root (plantRoot, answered)");
   const RootOptions& o = sim.scene().root;
   growth_rate_ = sim.root().growthRate();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/geometry.h"
@@ -115,38 +116,44 @@ bool Root::elongate(double dt) {
   RootBody& m = bodies.back();
   const Eigen::Vector2d e = m.axis();
   const Eigen::Vector2d a = m.start();
-  const double len = m.length + excess_ + u_g_ * dt;
+  const double len = m.length + u_g_ * dt;
   const bool fixed = m.inv_mass == 0.0;
-  if (rigid_ || len < opt_.element_length) {
-    const double inv_m = m.inv_mass, inv_i = m.inv_inertia;
-    setMassFromLength(m, len);
-    if (fixed) {
-      m.inv_mass = inv_m;
-      m.inv_inertia = inv_i;
-    }
-    m.c = a + 0.5 * len * e;
-    return false;
+  const double inv_m = m.inv_mass, inv_i = m.inv_inertia;
+  setMassFromLength(m, len);
+  if (fixed) {
+    m.inv_mass = inv_m;
+    m.inv_inertia = inv_i;
   }
-  excess_ = len - opt_.element_length;
-  setMassFromLength(m, opt_.element_length);
-  m.c = a + 0.5 * opt_.element_length * e;
-  return true;
+  m.c = a + 0.5 * len * e;
+  return maturationDue();
+}
+
+bool Root::maturationDue() const {
+  return !rigid_ && bodies.back().length >= opt_.element_length;
 }
 
 void Root::mature(const GrowthCommand& c) {
+  if (!maturationDue())
+    throw std::logic_error("Root::mature: the meristem (" + std::to_string(bodies.back().length) +
+                           " m) is shorter than root.element_length");
   check(c, bodies.size());
-  // The new meristem starts at the mature element's end, in its direction,
-  // moving with that end point.
-  const RootBody& m = bodies.back();
+  // The meristem's first ℓ_g become the mature element; the new meristem is
+  // the rest of it, in its direction, moving with the element's end point.
+  // The last step's contact forces stay with the element: the new meristem
+  // starts without (its first half kick is its joints').
+  RootBody& m = bodies.back();
+  const Eigen::Vector2d e = m.axis(), a = m.start();
+  const double excess = m.length - opt_.element_length;
+  setMassFromLength(m, opt_.element_length);
+  m.c = a + 0.5 * opt_.element_length * e;
   RootBody n = m;
   const Eigen::Vector2d b = m.end();
   n.v = m.pointVelocity(b);
-  setMassFromLength(n, excess_);
-  n.c = b + 0.5 * excess_ * m.axis();
+  setMassFromLength(n, excess);
+  n.c = b + 0.5 * excess * e;
   n.f_slow.setZero();
   n.t_slow = 0;
   bodies.push_back(n);
-  excess_ = 0;
   adopt(c);
 }
 
@@ -245,7 +252,6 @@ void Root::setState(State s, const std::string& what) {
   rest = std::move(s.rest);
   stiffness_ = std::move(s.stiffness);
   u_g_ = s.growth_rate;
-  excess_ = s.excess;
 }
 
 std::vector<Eigen::Vector2d> Root::shape() const {

@@ -117,83 +117,83 @@ double Simulation::relaxationTime() const {
 }
 
 void Simulation::computeForces() {
-  updateNeighbors();
+  updateNeighbors(w_);
   // A force pass advances the tangential springs by δ̇_t·δt in the trial
   // histories only; outside a step nothing commits them, so only the steps
   // change the springs.
   recording_ = record_every_ > 0;
   if (recording_) recorded_ = RecordedContacts();
-  forceStage();
+  forceStage(w_);
   if (recording_) recorded_.step = w_.step;
   recording_ = false;
 }
 
-void Simulation::commitHistories() {
-  w_.contacts.commitHistories();
-  if (w_.root) w_.root_contacts.commitHistories();
+void Simulation::commitHistories(World& w) {
+  w.contacts.commitHistories();
+  if (w.root) w.root_contacts.commitHistories();
 }
 
-void Simulation::forceStage() {
-  soilForces();
-  if (w_.root) {
+void Simulation::forceStage(World& w) {
+  soilForces(w);
+  if (w.root) {
     if (policy_.respa) {
-      rootFastForces();
+      rootFastForces(w);
     } else if (scene_.diagnostics.energy) {
       // The root's share of the disks' forces, kept apart for the budget.
-      if (recording_) recordRootContacts();
-      f_before_root_ = w_.particles.f;
-      t_before_root_ = w_.particles.torque;
-      w_.root_stats = w_.root_contacts.forces(*w_.root, w_.particles);
-      w_.fast_f = w_.particles.f - f_before_root_;
-      w_.fast_t = w_.particles.torque - t_before_root_;
+      if (recording_) recordRootContacts(w);
+      f_before_root_ = w.particles.f;
+      t_before_root_ = w.particles.torque;
+      w.root_stats = w.root_contacts.forces(*w.root, w.particles);
+      w.fast_f = w.particles.f - f_before_root_;
+      w.fast_t = w.particles.torque - t_before_root_;
     } else {
-      if (recording_) recordRootContacts();
-      w_.root_stats = w_.root_contacts.forces(*w_.root, w_.particles);
+      if (recording_) recordRootContacts(w);
+      w.root_stats = w.root_contacts.forces(*w.root, w.particles);
     }
-    updateCapForce();
+    updateCapForce(w);
   }
 }
 
-void Simulation::soilForces() {
+void Simulation::soilForces(World& w) {
   // Gravity is where the sums of the force pass start (a plain loop: GCC
   // vectorizes it, Eigen's strided rows it did not).
-  const Eigen::Index n = static_cast<Eigen::Index>(w_.particles.size());
+  const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
   const double gx = gravity_.x(), gy = gravity_.y();
-  double* __restrict f = w_.particles.f.data();
-  const double* __restrict m = w_.particles.mass.data();
+  double* __restrict f = w.particles.f.data();
+  const double* __restrict m = w.particles.mass.data();
   for (Eigen::Index i = 0; i < n; ++i) {
     f[2 * i] = gx * m[i];
     f[2 * i + 1] = gy * m[i];
   }
-  w_.particles.torque.setZero();
+  w.particles.torque.setZero();
   if (recording_) {
     recorded_.soil.clear();
-    reportSoilContacts(w_.particles, w_.contacts, coef_, scene_.effects, true, recorded_.soil);
+    reportSoilContacts(w.particles, w.contacts, coef_, scene_.effects, true, recorded_.soil);
   }
   ForceStats s;
-  kernel_(w_.particles, w_.contacts, coef_, s);
-  w_.last = s;
-  w_.counters.friction_evals += s.friction_evals;
-  w_.counters.cohesion_evals += s.cohesion_evals;
-  w_.counters.contact_evals += s.pair_contacts + s.wall_contacts;
+  kernel_(w.particles, w.contacts, coef_, s);
+  w.last = s;
+  w.counters.friction_evals += s.friction_evals;
+  w.counters.cohesion_evals += s.cohesion_evals;
+  w.counters.contact_evals += s.pair_contacts + s.wall_contacts;
 }
 
-void Simulation::recordRootContacts() {
+void Simulation::recordRootContacts(const World& w) {
   recorded_.root.clear();
-  w_.root_contacts.report(*w_.root, w_.particles, true, recorded_.root);
+  w.root_contacts.report(*w.root, w.particles, true, recorded_.root);
 }
 
-void Simulation::integrateFirstHalf() {
-  const Eigen::Index n = static_cast<Eigen::Index>(w_.particles.size());
+void Simulation::integrateFirstHalf(World& w) {
+  const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
   const double h = 0.5 * dt_, dt = dt_;
-  double* __restrict x = w_.particles.x.data();
-  double* __restrict v = w_.particles.v.data();
-  const double* __restrict f = w_.particles.f.data();
-  const double* __restrict im = w_.particles.inv_mass.data();
-  double* __restrict th = w_.particles.theta.data();
-  double* __restrict w = w_.particles.omega.data();
-  const double* __restrict tq = w_.particles.torque.data();
-  const double* __restrict ii = w_.particles.inv_inertia.data();
+  double* __restrict x = w.particles.x.data();
+  double* __restrict v = w.particles.v.data();
+  const double* __restrict f = w.particles.f.data();
+  const double* __restrict im = w.particles.inv_mass.data();
+  double* __restrict th = w.particles.theta.data();
+  double* __restrict om = w.particles.omega.data();
+  const double* __restrict tq = w.particles.torque.data();
+  const double* __restrict ii = w.particles.inv_inertia.data();
   // Translation and rotation in two loops: apart, each vectorizes (together
   // the 2×N columns and the N-vectors kept GCC from it). The same operations.
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -203,166 +203,209 @@ void Simulation::integrateFirstHalf() {
     x[2 * i + 1] += dt * v[2 * i + 1];
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    w[i] += h * tq[i] * ii[i];
-    th[i] += dt * w[i];
+    om[i] += h * tq[i] * ii[i];
+    th[i] += dt * om[i];
   }
 }
 
-void Simulation::integrateSecondHalf() {
-  const Eigen::Index n = static_cast<Eigen::Index>(w_.particles.size());
+void Simulation::integrateSecondHalf(World& w) {
+  const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
   const double h = 0.5 * dt_;
-  double* __restrict v = w_.particles.v.data();
-  const double* __restrict f = w_.particles.f.data();
-  const double* __restrict im = w_.particles.inv_mass.data();
-  double* __restrict w = w_.particles.omega.data();
-  const double* __restrict tq = w_.particles.torque.data();
-  const double* __restrict ii = w_.particles.inv_inertia.data();
+  double* __restrict v = w.particles.v.data();
+  const double* __restrict f = w.particles.f.data();
+  const double* __restrict im = w.particles.inv_mass.data();
+  double* __restrict om = w.particles.omega.data();
+  const double* __restrict tq = w.particles.torque.data();
+  const double* __restrict ii = w.particles.inv_inertia.data();
   for (Eigen::Index i = 0; i < n; ++i) {
     v[2 * i] += h * f[2 * i] * im[i];
     v[2 * i + 1] += h * f[2 * i + 1] * im[i];
   }
-  for (Eigen::Index i = 0; i < n; ++i) w[i] += h * tq[i] * ii[i];
+  for (Eigen::Index i = 0; i < n; ++i) om[i] += h * tq[i] * ii[i];
 }
 
-bool Simulation::updateNeighbors() {
-  const bool rebuild = w_.contacts.update(w_.particles, w_.step);
-  if (w_.root) w_.root_contacts.update(*w_.root, w_.particles, w_.contacts, rebuild);
+bool Simulation::updateNeighbors(World& w) {
+  const bool rebuild = w.contacts.update(w.particles, w.step);
+  if (w.root) w.root_contacts.update(*w.root, w.particles, w.contacts, rebuild);
   return rebuild;
 }
 
-StepEvents Simulation::step() {
-  if (awaiting_)
-    throw std::logic_error("Simulation::step: the growth request of step " +
-                           std::to_string(awaiting_->step) + " is not answered (answerGrowth)");
-  if (scene_.diagnostics.energy && !w_.ledger.started()) w_.ledger.start(energyNow());
-  recording_ = record_every_ > 0 && (w_.step + 1) % record_every_ == 0;
-  if (recording_) recorded_ = RecordedContacts();
-  if (w_.root && policy_.respa)
-    moveRespa();
-  else
-    moveStage();
-  if (w_.new_element) return awaitGrowth(GrowthRequest::Kind::Mature);
-  return endStep();
+void Simulation::checkFits(const World& w, const char* who) const {
+  if (&w == &w_) return;
+  if (w.particles.size() != w_.particles.size() || w.root.has_value() != w_.root.has_value())
+    throw std::invalid_argument(std::string(who) + ": the World has " +
+                                std::to_string(w.particles.size()) + " particles and " +
+                                (w.root ? "a root" : "no root") + ", this run's set-up " +
+                                std::to_string(w_.particles.size()) + " and " +
+                                (w_.root ? "a root" : "none"));
+}
+
+StepEvents Simulation::step(World& w) {
+  if (planting_)
+    throw std::logic_error("Simulation::step: the root planted at step " +
+                           std::to_string(planting_->step) + " is not answered (answerGrowth)");
+  checkFits(w, "Simulation::step");
+  if (w.root && w.root->maturationDue()) {
+    StepEvents e;
+    e.growth = growthRequest(w, *w.root, GrowthRequest::Kind::Mature);
+    return e;
+  }
+  return wholeStep(w, false);
 }
 
 StepEvents Simulation::answerGrowth(const GrowthCommand& c) {
-  if (!awaiting_) throw std::logic_error("Simulation::answerGrowth: no growth request is open");
-  if (c.step != awaiting_->step)
+  if (!planting_) return answerGrowth(w_, c);
+  if (c.step != planting_->step)
     throw ConfigError("growth command for step " + std::to_string(c.step) +
-                      " answers the request of step " + std::to_string(awaiting_->step));
-  const GrowthRequest::Kind kind = awaiting_->kind;
-  awaiting_.reset();
-  if (kind == GrowthRequest::Kind::Start) {
-    finishPlanting(c);
-    return {};
-  }
-  const auto t0 = Clock::now();
-  w_.root->mature(c);
-  times_.root += since(t0);
-  return endStep();
+                      " answers the request of step " + std::to_string(planting_->step));
+  finishPlanting(c);
+  planting_.reset();
+  return {};
 }
 
-StepEvents Simulation::awaitGrowth(GrowthRequest::Kind kind) {
-  awaiting_ = growthRequest(*w_.root, kind);
-  StepEvents e;
-  e.growth = awaiting_;
+StepEvents Simulation::answerGrowth(World& w, const GrowthCommand& c) {
+  if (planting_)
+    throw std::logic_error("Simulation::answerGrowth: the root planted at step " +
+                           std::to_string(planting_->step) + " is not answered yet");
+  checkFits(w, "Simulation::answerGrowth");
+  if (!w.root || !w.root->maturationDue())
+    throw std::logic_error("Simulation::answerGrowth: no growth request is open");
+  if (c.step != w.step)
+    throw ConfigError("growth command for step " + std::to_string(c.step) +
+                      " answers the request of step " + std::to_string(w.step));
+  const auto t0 = Clock::now();
+  w.root->mature(c);
+  // The new body gets its pairs now: the root's sub-steps (time.root_respa)
+  // use the list before the step's own update. A disk the new list adds was
+  // beyond reach of the last pass, so its root force there was zero.
+  const std::vector<int> before = w.root_contacts.particles();
+  w.root_contacts.update(*w.root, w.particles, w.contacts, false);
+  if (w.fast_f.cols() == static_cast<Eigen::Index>(w.particles.size())) {
+    std::vector<char> was(w.particles.size(), 0);
+    for (int i : before) was[i] = 1;
+    for (int i : w.root_contacts.particles())
+      if (!was[i]) {
+        w.fast_f.col(i).setZero();
+        w.fast_t[i] = 0.0;
+      }
+  }
+  times_.root += since(t0);
+  return wholeStep(w, true);
+}
+
+std::optional<GrowthRequest> Simulation::openGrowthRequest() const {
+  if (planting_) return planting_;
+  if (w_.root && w_.root->maturationDue())
+    return growthRequest(w_, *w_.root, GrowthRequest::Kind::Mature);
+  return std::nullopt;
+}
+
+StepEvents Simulation::wholeStep(World& w, bool matured) {
+  if (scene_.diagnostics.energy && !w.ledger.started()) w.ledger.start(energyNow(w));
+  recording_ = record_every_ > 0 && (w.step + 1) % record_every_ == 0;
+  if (recording_) recorded_ = RecordedContacts();
+  if (w.root && policy_.respa)
+    moveRespa(w);
+  else
+    moveStage(w);
+  StepEvents e = endStep(w);
+  e.new_element = matured;
   return e;
 }
 
-GrowthRequest Simulation::growthRequest(const Root& root, GrowthRequest::Kind kind) const {
-  GrowthRequest r = root.request(kind, w_.step);
-  r.mean_diameter = w_.particles.meanDiameter();
+GrowthRequest Simulation::growthRequest(const World& w, const Root& root, GrowthRequest::Kind kind) const {
+  GrowthRequest r = root.request(kind, w.step);
+  r.mean_diameter = w.particles.meanDiameter();
   r.relaxation_time = relaxationTime();
   return r;
 }
 
-StepEvents Simulation::endStep() {
-  if (w_.root && policy_.respa)
-    settleRespa();
+StepEvents Simulation::endStep(World& w) {
+  if (w.root && policy_.respa)
+    settleRespa(w);
   else
-    settleStage();
-  ++w_.step;
-  if (recording_) recorded_.step = w_.step;
+    settleStage(w);
+  ++w.step;
+  if (recording_) recorded_.step = w.step;
   recording_ = false;
-  checkStability();
+  checkStability(w);
   if (scene_.diagnostics.energy) {
     const double c0 = threadCpu();
-    w_.ledger.add(energyNow(), dt_);
+    w.ledger.add(energyNow(w), dt_);
     times_.energy += threadCpu() - c0;
   }
   StepEvents e;
   e.stepped = true;
-  if (w_.root) {
+  if (w.root) {
     // The forces were computed at the new positions: they belong to the new step.
-    w_.cap.step = w_.step;
-    w_.cap.time = time();
-    e.new_element = w_.new_element;
-    e.record_due = w_.step % scene_.root.record_interval == 0;
+    w.cap.step = w.step;
+    w.cap.time = timeOf(w);
+    e.record_due = w.step % scene_.root.record_interval == 0;
   }
   return e;
 }
 
-void Simulation::moveStage() {
+void Simulation::moveStage(World& w) {
   auto t0 = Clock::now();
-  integrateFirstHalf();
+  integrateFirstHalf(w);
   times_.integrate += since(t0);
 
-  if (w_.root) {
+  if (w.root) {
     t0 = Clock::now();
-    rootMotionStage();
+    rootMotionStage(w);
     times_.root += since(t0);
   }
 }
 
-void Simulation::settleStage() {
+void Simulation::settleStage(World& w) {
   auto t0 = Clock::now();
-  updateNeighbors();
+  updateNeighbors(w);
   times_.neighbors += since(t0);
 
   t0 = Clock::now();
-  forceStage();
-  commitHistories();  // the step's forces are final
+  forceStage(w);
+  commitHistories(w);  // the step's forces are final
   times_.forces += since(t0);
 
   t0 = Clock::now();
-  integrateSecondHalf();
-  if (w_.root) w_.root->kickSlow(0.5 * dt_);
+  integrateSecondHalf(w);
+  if (w.root) w.root->kickSlow(0.5 * dt_);
   times_.integrate += since(t0);
 }
 
-void Simulation::checkStability() const {
-  const double overlap = -w_.last.min_gap / r_min_;
+void Simulation::checkStability(const World& w) const {
+  const double overlap = -w.last.min_gap / r_min_;
   if (overlap > scene_.diagnostics.max_overlap) {
     std::ostringstream os;
-    os << "unstable run: at step " << w_.step << " (t = " << time() << " s) the overlap of particle "
-       << w_.last.worst_i << " with " << w_.last.worst_j.describe() << " is " << overlap << " R_min, above diagnostics.max_overlap = "
+    os << "unstable run: at step " << w.step << " (t = " << timeOf(w) << " s) the overlap of particle "
+       << w.last.worst_i << " with " << w.last.worst_j.describe() << " is " << overlap << " R_min, above diagnostics.max_overlap = "
        << scene_.diagnostics.max_overlap
        << " (K_n too soft for the load, or δt too large: δt = " << dt_
        << " s, stable bound " << stable_.bound << " s)";
     throw SimulationError(os.str());
   }
-  if (w_.root) checkRootStability();
+  if (w.root) checkRootStability(w);
 }
 
-void Simulation::failNonFinite() const {
-  const auto check = [this](const Eigen::Ref<const Eigen::MatrixXd>& m, const char* what) {
+void Simulation::failNonFinite(const World& w) const {
+  const auto check = [this, &w](const Eigen::Ref<const Eigen::MatrixXd>& m, const char* what) {
     for (Eigen::Index c = 0; c < m.cols(); ++c)
       for (Eigen::Index r = 0; r < m.rows(); ++r)
         if (!std::isfinite(m(r, c))) {
           std::ostringstream os;
           os << "unstable run: non-finite " << what << " of particle " << c << " at step "
-             << w_.step << " (t = " << time() << " s, δt = " << dt_ << " s, stable bound "
+             << w.step << " (t = " << timeOf(w) << " s, δt = " << dt_ << " s, stable bound "
              << stable_.bound << " s)";
           throw SimulationError(os.str());
         }
   };
-  check(w_.particles.x, "position");
-  check(w_.particles.v, "velocity");
-  check(w_.particles.f, "force");
-  check(w_.particles.omega.transpose(), "spin");
-  check(w_.particles.theta.transpose(), "rotation");
+  check(w.particles.x, "position");
+  check(w.particles.v, "velocity");
+  check(w.particles.f, "force");
+  check(w.particles.omega.transpose(), "spin");
+  check(w.particles.theta.transpose(), "rotation");
   throw SimulationError("unstable run: non-finite kinetic energy at step " +
-                        std::to_string(w_.step));
+                        std::to_string(w.step));
 }
 
 void Simulation::run(std::int64_t steps) {
@@ -373,16 +416,16 @@ void Simulation::run(std::int64_t steps) {
                              "needs a driver that answers them (runGrowth, growth.h)");
     if (w_.step % interval == 0) {
       const Diagnostics d = diagnostics();
-      if (!std::isfinite(d.kinetic_energy)) failNonFinite();
+      if (!std::isfinite(d.kinetic_energy)) failNonFinite(w_);
       if (observer_) observer_(d);
     }
   }
 }
 
 Simulation::State Simulation::state() const {
-  if (awaiting_)
-    throw std::logic_error("Simulation::state: a step is paused for the growth request of step " +
-                           std::to_string(awaiting_->step) + " (a state is taken between steps)");
+  if (planting_)
+    throw std::logic_error("Simulation::state: the root planted at step " +
+                           std::to_string(planting_->step) + " is not answered (answerGrowth)");
   State s;
   static_cast<WorldState&>(s) = w_.save();
   s.times = times_;
@@ -395,14 +438,14 @@ void Simulation::restoreState(State s, const std::string& what) {
   times_ = times;
 }
 
-EnergySnapshot Simulation::energyNow() const {
+EnergySnapshot Simulation::energyNow(const World& w) const {
   RootLoad load;
-  if (w_.root) {
-    load.force = &w_.fast_f;
-    load.torque = &w_.fast_t;
-    if (policy_.respa) load.ids = &w_.root_contacts.particles();
+  if (w.root) {
+    load.force = &w.fast_f;
+    load.torque = &w.fast_t;
+    if (policy_.respa) load.ids = &w.root_contacts.particles();
   }
-  return energySnapshot(w_.particles, w_.contacts, coef_, scene_.effects, gravity_, load);
+  return energySnapshot(w.particles, w.contacts, coef_, scene_.effects, gravity_, load);
 }
 
 Diagnostics Simulation::diagnostics() const {

@@ -22,81 +22,80 @@ double since(Clock::time_point t0) {
 
 }  // namespace
 
-void Simulation::rootFastForces() {
-  if (w_.fast_f.cols() != static_cast<Eigen::Index>(w_.particles.size())) {
-    w_.fast_f = Eigen::Matrix2Xd::Zero(2, w_.particles.size());
-    w_.fast_t = Eigen::VectorXd::Zero(w_.particles.size());
+void Simulation::rootFastForces(World& w) {
+  if (w.fast_f.cols() != static_cast<Eigen::Index>(w.particles.size())) {
+    w.fast_f = Eigen::Matrix2Xd::Zero(2, w.particles.size());
+    w.fast_t = Eigen::VectorXd::Zero(w.particles.size());
   }
-  for (int i : w_.root_contacts.particles()) {
-    w_.fast_f.col(i).setZero();
-    w_.fast_t[i] = 0.0;
+  for (int i : w.root_contacts.particles()) {
+    w.fast_f.col(i).setZero();
+    w.fast_t[i] = 0.0;
   }
   // Recording, each sub-step's pass overwrites the last: the one after the
   // soil's pass is the step's (the cap force's).
-  if (recording_) recordRootContacts();
-  w_.root_stats = w_.root_contacts.forces(*w_.root, w_.particles, w_.fast_f, w_.fast_t);
+  if (recording_) recordRootContacts(w);
+  w.root_stats = w.root_contacts.forces(*w.root, w.particles, w.fast_f, w.fast_t);
 }
 
-void Simulation::kickFast(double h) {
-  w_.root->kickSlow(h);
-  for (int i : w_.root_contacts.particles()) {
-    w_.particles.v.col(i) += h * w_.particles.inv_mass[i] * w_.fast_f.col(i);
-    w_.particles.omega[i] += h * w_.particles.inv_inertia[i] * w_.fast_t[i];
+void Simulation::kickFast(World& w, double h) {
+  w.root->kickSlow(h);
+  for (int i : w.root_contacts.particles()) {
+    w.particles.v.col(i) += h * w.particles.inv_mass[i] * w.fast_f.col(i);
+    w.particles.omega[i] += h * w.particles.inv_inertia[i] * w.fast_t[i];
   }
 }
 
-void Simulation::driftListed(double h) {
-  for (int i : w_.root_contacts.particles()) {
-    w_.particles.x.col(i) += h * w_.particles.v.col(i);
-    w_.particles.theta[i] += h * w_.particles.omega[i];
+void Simulation::driftListed(World& w, double h) {
+  for (int i : w.root_contacts.particles()) {
+    w.particles.x.col(i) += h * w.particles.v.col(i);
+    w.particles.theta[i] += h * w.particles.omega[i];
   }
 }
 
-void Simulation::moveRespa() {
+void Simulation::moveRespa(World& w) {
   const double h = dt_ / policy_.contact_substeps;
-  fast_ids_ = w_.root_contacts.particles();
+  fast_ids_ = w.root_contacts.particles();
   const std::vector<int>& listed = fast_ids_;
   auto t0 = Clock::now();
   // Slow half kick of every particle and the drift of the unlisted ones: the
   // listed particles are put back, they drift in the sub-steps.
   fast_save_.resize(3 * listed.size());
   for (std::size_t k = 0; k < listed.size(); ++k) {
-    fast_save_[3 * k] = w_.particles.x(0, listed[k]);
-    fast_save_[3 * k + 1] = w_.particles.x(1, listed[k]);
-    fast_save_[3 * k + 2] = w_.particles.theta[listed[k]];
+    fast_save_[3 * k] = w.particles.x(0, listed[k]);
+    fast_save_[3 * k + 1] = w.particles.x(1, listed[k]);
+    fast_save_[3 * k + 2] = w.particles.theta[listed[k]];
   }
-  integrateFirstHalf();
+  integrateFirstHalf(w);
   for (std::size_t k = 0; k < listed.size(); ++k) {
-    w_.particles.x(0, listed[k]) = fast_save_[3 * k];
-    w_.particles.x(1, listed[k]) = fast_save_[3 * k + 1];
-    w_.particles.theta[listed[k]] = fast_save_[3 * k + 2];
+    w.particles.x(0, listed[k]) = fast_save_[3 * k];
+    w.particles.x(1, listed[k]) = fast_save_[3 * k + 1];
+    w.particles.theta[listed[k]] = fast_save_[3 * k + 2];
   }
   times_.integrate += since(t0);
 
   t0 = Clock::now();
   // The meristem grows with the sub-steps, so that its length keeps time with
-  // the positions the fast forces see; an element that matures in them is
-  // split off after the last one (the step pauses there for the growth rules).
-  w_.new_element = false;
+  // the positions the fast forces see; once it reached ℓ_g it grows on, and
+  // the element matures at the start of the next step.
   const int n = policy_.contact_substeps;
   for (int s = 0; s < n; ++s) {
-    kickFast(0.5 * h);
-    driftListed(h);
-    if (!w_.root->rigid()) w_.root->integrateJoints(h, policy_.joint_substeps);
-    w_.new_element = w_.root->elongate(h) || w_.new_element;
+    kickFast(w, 0.5 * h);
+    driftListed(w, h);
+    if (!w.root->rigid()) w.root->integrateJoints(h, policy_.joint_substeps);
+    w.root->elongate(h);
     if (s + 1 == n) break;  // the last fast forces come after the slow ones
-    rootFastForces();
-    w_.root_contacts.commitHistories();  // the next sub-step's springs start from these
-    kickFast(0.5 * h);
+    rootFastForces(w);
+    w.root_contacts.commitHistories();  // the next sub-step's springs start from these
+    kickFast(w, 0.5 * h);
   }
   times_.root += since(t0);
 }
 
-void Simulation::settleRespa() {
+void Simulation::settleRespa(World& w) {
   const double h = dt_ / policy_.contact_substeps;
   const std::vector<int>& listed = fast_ids_;
   auto t0 = Clock::now();
-  updateNeighbors();
+  updateNeighbors(w);
   times_.neighbors += since(t0);
 
   t0 = Clock::now();
@@ -108,28 +107,28 @@ void Simulation::settleRespa() {
   for (std::size_t k = 0; k < listed.size(); ++k) {
     const int i = listed[k];
     double* v = &fast_save_[3 * listed.size() + 3 * k];
-    v[0] = w_.particles.v(0, i);
-    v[1] = w_.particles.v(1, i);
-    v[2] = w_.particles.omega[i];
-    w_.particles.v(0, i) = (w_.particles.x(0, i) - fast_save_[3 * k]) / dt_;
-    w_.particles.v(1, i) = (w_.particles.x(1, i) - fast_save_[3 * k + 1]) / dt_;
-    w_.particles.omega[i] = (w_.particles.theta[i] - fast_save_[3 * k + 2]) / dt_;
+    v[0] = w.particles.v(0, i);
+    v[1] = w.particles.v(1, i);
+    v[2] = w.particles.omega[i];
+    w.particles.v(0, i) = (w.particles.x(0, i) - fast_save_[3 * k]) / dt_;
+    w.particles.v(1, i) = (w.particles.x(1, i) - fast_save_[3 * k + 1]) / dt_;
+    w.particles.omega[i] = (w.particles.theta[i] - fast_save_[3 * k + 2]) / dt_;
   }
-  soilForces();
+  soilForces(w);
   for (std::size_t k = 0; k < listed.size(); ++k) {
     const double* v = &fast_save_[3 * listed.size() + 3 * k];
-    w_.particles.v(0, listed[k]) = v[0];
-    w_.particles.v(1, listed[k]) = v[1];
-    w_.particles.omega[listed[k]] = v[2];
+    w.particles.v(0, listed[k]) = v[0];
+    w.particles.v(1, listed[k]) = v[1];
+    w.particles.omega[listed[k]] = v[2];
   }
-  rootFastForces();
-  updateCapForce();
-  commitHistories();  // the step's forces are final
+  rootFastForces(w);
+  updateCapForce(w);
+  commitHistories(w);  // the step's forces are final
   times_.forces += since(t0);
 
   t0 = Clock::now();
-  kickFast(0.5 * h);
-  integrateSecondHalf();
+  kickFast(w, 0.5 * h);
+  integrateSecondHalf(w);
   times_.integrate += since(t0);
 }
 

@@ -75,17 +75,18 @@ StepPolicy Simulation::rootStepPolicy(const Root& root) const {
 }
 
 GrowthRequest Simulation::plantRoot(bool rigid, std::optional<Eigen::Vector2d> seed) {
-  if (awaiting_)
-    throw std::logic_error("Simulation::plantRoot: the growth request of step " +
-                           std::to_string(awaiting_->step) + " is not answered (answerGrowth)");
+  if (planting_)
+    throw std::logic_error("Simulation::plantRoot: the root planted at step " +
+                           std::to_string(planting_->step) + " is not answered (answerGrowth)");
   w_.root = seededRoot(rigid, seed, surface_);
-  return *awaitGrowth(GrowthRequest::Kind::Start).growth;
+  planting_ = growthRequest(w_, *w_.root, GrowthRequest::Kind::Start);
+  return *planting_;
 }
 
 void Simulation::checkRoot(bool rigid, std::optional<Eigen::Vector2d> seed) const {
   double surface = 0;
   Root root = seededRoot(rigid, seed, surface);
-  root.apply(GrowthRules(scene_.root).decide(growthRequest(root, GrowthRequest::Kind::Start)));
+  root.apply(GrowthRules(scene_.root).decide(growthRequest(w_, root, GrowthRequest::Kind::Start)));
   rootStepPolicy(root);
 }
 
@@ -105,62 +106,63 @@ void Simulation::finishPlanting(const GrowthCommand& c) {
   computeForces();
 }
 
-// Up to the point where the meristem may need its growth rules (step).
-void Simulation::rootMotionStage() {
-  w_.root->kickSlow(0.5 * dt_);
-  if (!w_.root->rigid()) w_.root->integrateJoints(dt_, substeps_);
-  w_.new_element = w_.root->elongate(dt_);
+// The root's part of the motion: slow half kick, joint sub-steps, growth
+// (an element that reaches ℓ_g matures at the start of the next step).
+void Simulation::rootMotionStage(World& w) {
+  w.root->kickSlow(0.5 * dt_);
+  if (!w.root->rigid()) w.root->integrateJoints(dt_, substeps_);
+  w.root->elongate(dt_);
 }
 
-void Simulation::updateCapForce() {
-  const RootBody& m = w_.root->meristem();
-  w_.cap.step = w_.step;
-  w_.cap.time = time();
-  w_.cap.force = w_.root_stats.cap_force;
-  w_.cap.axial = -w_.root_stats.cap_force.dot(m.axis());
-  w_.cap.contacts = w_.root_stats.cap_contacts;
-  w_.cap.tip = w_.root->tip();
-  w_.cap.depth = surface_ - w_.cap.tip.y();
-  w_.cap.elements = w_.root->elements();
+void Simulation::updateCapForce(World& w) {
+  const RootBody& m = w.root->meristem();
+  w.cap.step = w.step;
+  w.cap.time = timeOf(w);
+  w.cap.force = w.root_stats.cap_force;
+  w.cap.axial = -w.root_stats.cap_force.dot(m.axis());
+  w.cap.contacts = w.root_stats.cap_contacts;
+  w.cap.tip = w.root->tip();
+  w.cap.depth = surface_ - w.cap.tip.y();
+  w.cap.elements = w.root->elements();
 }
 
-void Simulation::checkRootStability() const {
-  for (std::size_t b = 0; b < w_.root->bodies.size(); ++b) {
-    const RootBody& body = w_.root->bodies[b];
+void Simulation::checkRootStability(const World& w) const {
+  for (std::size_t b = 0; b < w.root->bodies.size(); ++b) {
+    const RootBody& body = w.root->bodies[b];
     if (!body.c.allFinite() || !std::isfinite(body.alpha) || !body.v.allFinite() ||
         !std::isfinite(body.w)) {
       std::ostringstream os;
-      os << "unstable run: non-finite state of root body " << b << " of " << w_.root->elements()
-         << " at step " << w_.step << " (δt = " << dt_ << " s with " << substeps_
+      os << "unstable run: non-finite state of root body " << b << " of " << w.root->elements()
+         << " at step " << w.step << " (δt = " << dt_ << " s with " << substeps_
          << " joint sub-steps; joint bound " << joint_.bound << " s)";
       throw SimulationError(os.str());
     }
   }
-  if (!w_.root->rigid()) checkJoints();
-  const double scale = std::min(r_min_, w_.root->radius());
-  const double overlap = -w_.root_stats.min_gap / scale;
+  if (!w.root->rigid()) checkJoints(w);
+  const double scale = std::min(r_min_, w.root->radius());
+  const double overlap = -w.root_stats.min_gap / scale;
   if (overlap > scene_.diagnostics.max_overlap) {
     std::ostringstream os;
-    os << "unstable run: at step " << w_.step << " (t = " << time() << " s) root body "
-       << w_.root_stats.worst_body << " overlaps " << w_.root_stats.worst_other.describe() << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
+    os << "unstable run: at step " << w.step << " (t = " << timeOf(w) << " s) root body "
+       << w.root_stats.worst_body << " overlaps " << w.root_stats.worst_other.describe() << " by " << overlap << " min(R_min, R_r), above diagnostics.max_overlap = "
        << scene_.diagnostics.max_overlap << " (the root pushes harder than K_n can hold: lower "
        << "root.kb or the growth rate, or raise contact.kn)";
     throw SimulationError(os.str());
   }
 }
 
-void Simulation::checkJoints() const {
+void Simulation::checkJoints(const World& w) const {
   // A joint's two points coincide at rest and are K_e (≥ K_n) stiff: a gap of
   // a sizeable fraction of R_r means the joint springs blow up.
-  const double limit = scene_.diagnostics.max_overlap * w_.root->radius();
-  const std::vector<RootBody>& b = w_.root->bodies;
+  const double limit = scene_.diagnostics.max_overlap * w.root->radius();
+  const std::vector<RootBody>& b = w.root->bodies;
   for (std::size_t k = 1; k < b.size(); ++k) {
     const double gap = (b[k - 1].end() - b[k].start()).norm();
     if (gap > limit) {
       std::ostringstream os;
-      os << "unstable run: at step " << w_.step << " (t = " << time() << " s) joint " << k
-         << " (root body " << k - 1 << " to root body " << k << " of " << w_.root->elements()
-         << ") is stretched by " << gap / w_.root->radius()
+      os << "unstable run: at step " << w.step << " (t = " << timeOf(w) << " s) joint " << k
+         << " (root body " << k - 1 << " to root body " << k << " of " << w.root->elements()
+         << ") is stretched by " << gap / w.root->radius()
          << " R_r, above diagnostics.max_overlap = " << scene_.diagnostics.max_overlap
          << " (the joint springs are not resolved: joint step δt/substeps = " << dt_ / substeps_
          << " s, joint bound " << joint_.bound << " s)";

@@ -27,7 +27,6 @@ WorldState World::save() const {
     s.cap = cap;
     s.fast_f = fast_f;
     s.fast_t = fast_t;
-    s.new_element = new_element;
   }
   s.ledger = ledger.state();
   return s;
@@ -53,7 +52,6 @@ void World::restore(WorldState s, const std::string& what) {
     cap = s.cap;
     fast_f = std::move(s.fast_f);
     fast_t = std::move(s.fast_t);
-    new_element = s.new_element;
   }
   contacts.setState(std::move(s.neighbors), particles.size(), what);
   step = s.step;

@@ -261,7 +261,6 @@ void putState(Writer& w, const Simulation::State& s) {
     w.vec(s.root.rest);
     w.vec(s.root.stiffness);
     w.pod(s.root.growth_rate);
-    w.pod(s.root.excess);
     w.vec(s.coupling.body);
     w.vec(s.coupling.part);
     w.vec(s.coupling.listed);
@@ -288,7 +287,6 @@ void putState(Writer& w, const Simulation::State& s) {
     w.pod<std::int32_t>(c.elements);
     w.matrix(s.fast_f);
     w.vector(s.fast_t);
-    w.pod<std::uint8_t>(s.new_element);
   }
 
   w.pod<std::uint32_t>(kTagLedger);
@@ -348,7 +346,6 @@ Simulation::State getState(Reader& r) {
     s.root.rest = r.vec<double>("rest angles");
     s.root.stiffness = r.vec<double>("joint stiffnesses");
     s.root.growth_rate = r.pod<double>("growth rate");
-    s.root.excess = r.pod<double>("growth excess");
     s.coupling.body = r.vec<int>("root pairs");
     s.coupling.part = r.vec<int>("root pairs");
     s.coupling.listed = r.vec<int>("root-listed particles");
@@ -375,7 +372,6 @@ Simulation::State getState(Reader& r) {
     c.elements = r.pod<std::int32_t>("cap force");
     s.fast_f = r.matrix("root forces on the disks");
     s.fast_t = r.vector("root torques on the disks");
-    s.new_element = r.pod<std::uint8_t>("new element") != 0;
   }
 
   r.tag(kTagLedger, "energy budget");

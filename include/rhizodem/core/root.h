@@ -76,13 +76,17 @@ class Root {
   // ConfigError if it does not fit this root or asks for a joint stiffer
   // than the one δt was chosen for (root.kb, root.kb · root.kb_ratio).
   void apply(const GrowthCommand& c);
-  // Elongates the meristem by u_g·dt. Returns true when it reached ℓ_g: it
-  // is then a mature element of length ℓ_g, and `mature` must be called
-  // with the rules' answer to start the new meristem. Called again before
-  // that (the sub-steps of a step), it stays at ℓ_g and the new meristem's
-  // length grows.
+  // Elongates the meristem by u_g·dt. Returns maturationDue(): once the
+  // meristem reached ℓ_g it grows on past it (the rest of its step and its
+  // sub-steps) until `mature` splits it, at the start of the next step
+  // (docs/MODEL.md §7.3).
   bool elongate(double dt);
-  // A Mature command: remodeled rest angles, stiffnesses, the new meristem.
+  // The meristem reached ℓ_g: the next step starts by asking the growth
+  // rules, and `mature` splits it. Never for a penetrometer bar.
+  bool maturationDue() const;
+  // A Mature command (maturationDue() must hold; std::logic_error if not):
+  // the meristem becomes a mature element of length ℓ_g, the length it grew
+  // past ℓ_g starts the new meristem; remodeled rest angles, stiffnesses.
   void mature(const GrowthCommand& c);
   // elongate + mature with this root's own GrowthRules (tests, tools).
   bool grow(double dt);
@@ -106,15 +110,15 @@ class Root {
   double minMass() const;
 
   // The root's dynamic state (a checkpoint): bodies, rest angles, joint
-  // stiffnesses, growth rate and the length grown past ℓ_g that the next
-  // meristem starts with. The options, rigidity, radius and K_e come from
-  // the scene and are not in it.
+  // stiffnesses and growth rate (a meristem longer than ℓ_g is one due to
+  // mature). The options, rigidity, radius and K_e come from the scene and
+  // are not in it.
   struct State {
     std::vector<RootBody> bodies;
     std::vector<double> rest, stiffness;
-    double growth_rate = 0, excess = 0;
+    double growth_rate = 0;
   };
-  State state() const { return {bodies, rest, stiffness_, u_g_, excess_}; }
+  State state() const { return {bodies, rest, stiffness_, u_g_}; }
   // ConfigError (naming `what`) if the state is not one of a root (a seed
   // and at least one element, one rest angle and stiffness per joint).
   void setState(State s, const std::string& what);
@@ -139,7 +143,6 @@ class Root {
   double u_g_;
   double ke_;
   std::vector<double> stiffness_;  // K of joint k (index 0 unused)
-  double excess_ = 0;  // length grown past ℓ_g, for the next meristem
   std::vector<JointDashpot> dashpots_;  // scratch of integrateJoints
 };
 

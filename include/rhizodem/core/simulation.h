@@ -35,13 +35,14 @@ struct StageTimes {
 // What one call of the stepper (step, answerGrowth) reports. The driver acts
 // on it before its next call.
 struct StepEvents {
-  // The step is paused where the root needs its growth rules (the meristem
-  // reached ℓ_g in it; or, from plantRoot, the root was just planted): the
-  // driver answers with answerGrowth(rules.decide(*growth)), which finishes
-  // the step; step() is refused until then.
+  // The root needs its growth rules before the next step (the meristem
+  // reached ℓ_g in the last one; or, from plantRoot, the root was just
+  // planted), and no step was taken: the driver answers with
+  // answerGrowth(rules.decide(*growth)), which matures the element and takes
+  // the step. Until then step() returns the same request again.
   std::optional<GrowthRequest> growth;
   bool stepped = false;      // a step was completed: stepCount() is its number
-  bool new_element = false;  // an element matured in it (the root's shape changed)
+  bool new_element = false;  // an element matured at its start (the root's shape changed)
   bool record_due = false;   // its step is a multiple of root.record_interval: capForce() is a record
 };
 
@@ -65,20 +66,31 @@ class Simulation {
   Simulation(const Scene& scene, Particles particles, double box_width, SavedSoil saved,
              const std::string& what);
 
-  // One velocity-Verlet step, or (with a root) its first part up to the
-  // point where the meristem reached ℓ_g: then events.growth is the request
-  // and answerGrowth finishes the step. Throws SimulationError (step, body,
-  // quantity) on a non-finite state or an overlap above the configured bound;
-  // std::logic_error while a growth request is open.
-  StepEvents step();
-  // Answers the open growth request: a Start command finishes planting the
-  // root (δt, sub-steps, forces; events.stepped false), a Mature command the
-  // paused step. ConfigError if the command answers another step or does not
-  // fit the root (Root::apply, Root::mature); std::logic_error if no request
-  // is open.
+  // One velocity-Verlet step of the own World (world()). When the root's
+  // meristem reached ℓ_g in the last step, no step is taken: events.growth
+  // is the Mature request, between two whole steps, and answerGrowth takes
+  // the step. Throws SimulationError (step, body, quantity) on a non-finite
+  // state or an overlap above the configured bound; std::logic_error while
+  // planting is not answered.
+  StepEvents step() { return step(w_); }
+  // The same for `w`, any World of this run's set-up (a copy of world(), one
+  // restored from a state of it): the stepper keeps nothing of a World
+  // between calls. std::invalid_argument if `w` has another particle count,
+  // or a root where the own World has none (or the other way round).
+  StepEvents step(World& w);
+  // Answers the open growth request of the own World: a Start command
+  // finishes planting the root (δt, sub-steps, forces; events.stepped
+  // false), a Mature command matures the element and takes the step.
+  // ConfigError if the command answers another step or does not fit the root
+  // (Root::apply, Root::mature); std::logic_error if no request is open.
   StepEvents answerGrowth(const GrowthCommand& c);
-  // The open growth request, if any.
-  const std::optional<GrowthRequest>& openGrowthRequest() const { return awaiting_; }
+  // Answers the Mature request of `w` (as step(World&)).
+  StepEvents answerGrowth(World& w, const GrowthCommand& c);
+  // The open growth request of the own World, if any: planting's, or the
+  // maturation that the next step() asks for.
+  std::optional<GrowthRequest> openGrowthRequest() const;
+  // plantRoot was called and its Start request is not answered yet.
+  bool plantingOpen() const { return planting_.has_value(); }
   // `steps` steps of a run without a root (std::logic_error if one asks for
   // growth rules); the observer (if any) sees diagnostics every interval.
   void run(std::int64_t steps);
@@ -178,50 +190,54 @@ class Simulation {
   struct State : WorldState {
     StageTimes times;
   };
-  // Throws std::logic_error while a step is paused for a growth request.
+  // Throws std::logic_error while planting is not answered. A state taken
+  // while a maturation is due holds it: the restored run asks again.
   State state() const;
   // Continues from `s`, a state of this same run (same scene, sample and
   // root); see World::restore for what is refused.
   void restoreState(State s, const std::string& what);
 
  private:
-  // The two parts of a step, either side of the one point where the root may
-  // need its growth rules (after the meristem's elongation, before the forces
-  // that see the new element), then its bookkeeping.
-  void moveStage();
-  void settleStage();
-  StepEvents endStep();
-  StepEvents awaitGrowth(GrowthRequest::Kind kind);
+  // Every stage below advances or reads the World it is given. A whole step:
+  // its two parts (motion; neighbors, forces and the second half kick), then
+  // its bookkeeping.
+  StepEvents wholeStep(World& w, bool matured);
+  void moveStage(World& w);
+  void settleStage(World& w);
+  StepEvents endStep(World& w);
+  // std::invalid_argument unless `w` is a World of this run's set-up.
+  void checkFits(const World& w, const char* who) const;
   void finishPlanting(const GrowthCommand& c);
   Root seededRoot(bool rigid, std::optional<Eigen::Vector2d> seed, double& surface) const;
   StepPolicy rootStepPolicy(const Root& root) const;
-  GrowthRequest growthRequest(const Root& root, GrowthRequest::Kind kind) const;
-  void integrateFirstHalf();
-  void integrateSecondHalf();
+  GrowthRequest growthRequest(const World& w, const Root& root, GrowthRequest::Kind kind) const;
+  double timeOf(const World& w) const { return static_cast<double>(w.step) * dt_; }
+  void integrateFirstHalf(World& w);
+  void integrateSecondHalf(World& w);
   // time.root_respa: the step with the root's contacts and joints sub-stepped
   // (simulation_respa.cpp), in the same two parts.
-  void moveRespa();
-  void settleRespa();
-  void rootFastForces();
-  void recordRootContacts();  // before the root's force pass, when recording_
-  void kickFast(double h);
-  void driftListed(double h);
-  bool updateNeighbors();
-  void forceStage();
+  void moveRespa(World& w);
+  void settleRespa(World& w);
+  void rootFastForces(World& w);
+  void recordRootContacts(const World& w);  // before the root's force pass, when recording_
+  void kickFast(World& w, double h);
+  void driftListed(World& w, double h);
+  bool updateNeighbors(World& w);
+  void forceStage(World& w);
   // Makes the last force pass's trial spring histories (soil and root) the
   // committed ones: a step does, computeForces() does not.
-  void commitHistories();
-  void soilForces();
-  void rootMotionStage();
-  void updateCapForce();
-  void checkStability() const;
-  void checkRootStability() const;
-  void checkJoints() const;
-  [[noreturn]] void failNonFinite() const;
-  EnergySnapshot energyNow() const;
+  void commitHistories(World& w);
+  void soilForces(World& w);
+  void rootMotionStage(World& w);
+  void updateCapForce(World& w);
+  void checkStability(const World& w) const;
+  void checkRootStability(const World& w) const;
+  void checkJoints(const World& w) const;
+  [[noreturn]] void failNonFinite(const World& w) const;
+  EnergySnapshot energyNow(const World& w) const;
 
   Scene scene_;
-  World w_;  // the state this stepper advances
+  World w_;  // the own World: what step() advances and the accessors read
   double box_width_;
   ContactCoefficients coef_;
   ForceKernel kernel_ = nullptr;
@@ -232,12 +248,15 @@ class Simulation {
   StageTimes times_;
   Observer observer_;
 
-  std::optional<GrowthRequest> awaiting_;  // the open growth request
+  std::optional<GrowthRequest> planting_;  // plantRoot's Start request, until answered
   int substeps_ = 0;
   StableStep joint_;
   StepPolicy policy_;
-  std::vector<int> fast_ids_;       // the listed particles at the step's start
-  std::vector<double> fast_save_;   // their x, y, θ there
+  // Scratch of one step, nothing kept between calls: the particles listed for
+  // the root's sub-steps at the step's start, their x, y, θ there and their
+  // velocities in the slow force pass.
+  std::vector<int> fast_ids_;
+  std::vector<double> fast_save_;
   double surface_ = 0;
   Eigen::Matrix2Xd f_before_root_;  // diagnostics.energy, plain step: the soil's share
   Eigen::VectorXd t_before_root_;

@@ -50,7 +50,6 @@ struct WorldState {
   CapForce cap;
   Eigen::Matrix2Xd fast_f;
   Eigen::VectorXd fast_t;
-  bool new_element = false;
   EnergyLedger::State ledger;
 };
 
@@ -65,7 +64,6 @@ struct World {
   // step's first sub-step kick (time.root_respa).
   Eigen::Matrix2Xd fast_f;
   Eigen::VectorXd fast_t;
-  bool new_element = false;  // an element matured in the last step
   ForceStats last;           // what the last soil force pass saw
   RootForceStats root_stats; // ... and the last root force pass
   EffectCounters counters;

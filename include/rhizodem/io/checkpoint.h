@@ -30,7 +30,7 @@
 
 namespace rhizodem {
 
-constexpr std::uint32_t kCheckpointFormat = 1;
+constexpr std::uint32_t kCheckpointFormat = 2;
 
 // What a checkpoint must have been made by: the effective scene (every key,
 // as sceneToYaml writes it, one `section.key: value` per line), the sample's
