@@ -66,7 +66,7 @@ TEST(GrowthDriver, AnOutsideDriverWithTheSameRulesGivesTheSameRun) {
     StepEvents e = b.step();
     if (e.growth) {
       ++asked;
-      EXPECT_FALSE(e.stepped) << "the step is paused for the rules";
+      EXPECT_FALSE(e.stepped) << "no step is taken before the rules answer";
       e = b.answerGrowth(rules.decide(*e.growth));
       EXPECT_TRUE(e.new_element);
     }

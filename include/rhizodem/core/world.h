@@ -2,12 +2,13 @@
 // checkpoint"): the disks, the soil's contact store (the neighbor list with
 // its tangential spring histories), the root with its own contact store, the
 // step counter, and what the last force pass left that the next step reads.
-// Simulation (the stepper) owns one World and advances it; measurements read
-// it through `Simulation::world()` or the accessors; a checkpoint is the
-// World's own saved form (World::save, World::restore: WorldState) with the
-// stepper's timers beside it (Simulation::State). What the scene and set-up
-// give — the coefficients, δt and the sub-step levels, the chosen kernel — is
-// the stepper's, not the world's.
+// Simulation (the stepper) advances a World it is given (step(World&)) or
+// its own; measurements read it through `Simulation::world()` or the
+// accessors; a checkpoint is the World's own saved form (World::save,
+// World::restore: WorldState) with the stepper's timers beside it
+// (Simulation::State). What the scene and set-up give — the coefficients, δt
+// and the sub-step levels, the chosen kernel — is the stepper's, not the
+// world's.
 #pragma once
 
 #include <cstdint>
