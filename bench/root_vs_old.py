@@ -138,3 +138,52 @@ def compare(repo, commit, new_cli, tree_dir, out, reps, depth, env, old_env, say
             "old_ns": med["old"], "new_ns": med["new"], "speedup": med["old"] / med["new"],
             "old_steps": [r["steps"] for r in runs["old"]],
             "new_steps": [r["steps"] for r in runs["new"]]}
+
+
+def main():
+    import argparse
+    import json
+    here = os.path.dirname(os.path.abspath(__file__))
+    repo = os.path.dirname(here)
+    ap = argparse.ArgumentParser(
+        description="The default root run (full depth unless --depth) of the current build "
+                    "against a build of an older commit, alternately; prints "
+                    "root_run_speedup_vs_<commit> <ratio> (old/new of the median ns per "
+                    "particle-step).")
+    ap.add_argument("--commit", default="97f585b", help="the old commit (default 97f585b, "
+                    "the start of issue #11)")
+    ap.add_argument("--depth", type=float, default=0.03,
+                    help="root.max_depth [m] (default 0.03: the default run's own)")
+    ap.add_argument("--reps", type=int, default=3, help="reps of each build (default 3)")
+    ap.add_argument("--cli", default=os.path.join(repo, ".ws", "devel", "lib", "rhizodem",
+                                                   "rhizodem_cli"),
+                    help="the current build's rhizodem_cli (default: the package's build)")
+    ap.add_argument("-o", "--out", default=os.path.join(here, "out", "root_full"),
+                    help="output directory (runs, logs, root_vs_old.json)")
+    a = ap.parse_args()
+    if a.reps < 1 or not a.depth > 0:
+        ap.error("--reps must be >= 1 and --depth > 0")
+    if not os.path.isfile(a.cli):
+        sys.exit(f"root_vs_old: no rhizodem_cli at {a.cli} (scripts/rhizodem build)")
+    os.makedirs(os.path.join(a.out, "logs"), exist_ok=True)
+    env = dict(os.environ)
+    env["PATH"] = "/usr/bin:" + env.get("PATH", "")
+    cli_dir = os.path.dirname(os.path.abspath(a.cli))
+    beside = any(f.startswith("librhizodem") for f in os.listdir(cli_dir))
+    env["LD_LIBRARY_PATH"] = cli_dir if beside else os.path.dirname(cli_dir)
+
+    def say(msg):
+        print(f"[root_vs_old] {msg}", file=sys.stderr, flush=True)
+
+    old_env = dict(env)
+    old_env.pop("LD_LIBRARY_PATH")
+    r = compare(repo, a.commit, a.cli, cache_dir(), a.out, a.reps, a.depth, env, old_env, say)
+    with open(os.path.join(a.out, "root_vs_old.json"), "w") as f:
+        json.dump(r, f, indent=1)
+    say(f"median ns/particle-step (CPU): {r['short']} {r['old_ns']:.2f}, current "
+        f"{r['new_ns']:.2f}; steps {r['old_steps']} vs {r['new_steps']}")
+    print(f"root_run_speedup_vs_{r['short']} {r['speedup']:.3f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -53,7 +53,7 @@ SETTLE_LARGE_SCENE = os.path.join(SCENES, "settle_large.yaml")
 TILED_BED = 24000
 DEFAULT_SIZES = [1500, 6000, 24000, 96000]
 ROOT_VS_DEFAULT = "97f585b"   # the start of issue 11
-ROOT_DEPTH = 0.002            # root.max_depth of the short default root run [m]
+ROOT_DEPTH = 0.03             # root.max_depth of the root runs [m]: the default run's own
 PER_PARTICLE_TARGET = 1.15    # ns/particle-step at the largest N / at the smallest
 
 

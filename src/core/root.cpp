@@ -37,12 +37,6 @@ JointModes jointModes(const RootOptions& o, double radius, double ke) {
 
 }  // namespace
 
-Eigen::Vector2d RootBody::axis() const { return Eigen::Vector2d(std::cos(alpha), std::sin(alpha)); }
-Eigen::Vector2d RootBody::start() const { return c - 0.5 * length * axis(); }
-Eigen::Vector2d RootBody::end() const { return c + 0.5 * length * axis(); }
-Eigen::Vector2d RootBody::pointVelocity(const Eigen::Vector2d& p) const {
-  return v + w * perp(p - c);
-}
 
 Root::Root(const RootOptions& o, bool rigid, const Eigen::Vector2d& seed, double kn, double u_g)
     : opt_(o), rigid_(rigid), radius_(o.diameter / 2), u_g_(u_g), ke_(o.ke_over_kn * kn) {
@@ -181,21 +175,28 @@ void Root::jointDashpots(std::vector<JointDashpot>& out) const {
 
 void Root::jointForces() {
   jointDashpots(dashpots_);
-  jointForces(dashpots_);
+  exactAxes(axes_);
+  jointForces(dashpots_, axes_);
 }
 
-void Root::jointForces(const std::vector<JointDashpot>& dashpots) {
+void Root::exactAxes(std::vector<Eigen::Vector2d>& axes) const {
+  axes.resize(bodies.size());
+  for (std::size_t k = 0; k < bodies.size(); ++k) axes[k] = bodies[k].axis();
+}
+
+void Root::jointForces(const std::vector<JointDashpot>& dashpots,
+                       const std::vector<Eigen::Vector2d>& axes) {
   for (RootBody& b : bodies) {
     b.f_joint.setZero();
     b.t_joint = 0;
   }
   if (rigid_) return;
-  // Each body's axis once: body k's start is on joint k, its end on joint k + 1.
-  Eigen::Vector2d axis_a = bodies[0].axis();
+  // Body k's start is on joint k, its end on joint k + 1.
   for (std::size_t k = 1; k < bodies.size(); ++k) {
     RootBody& a = bodies[k - 1];
     RootBody& b = bodies[k];
-    const Eigen::Vector2d axis_b = b.axis();
+    const Eigen::Vector2d& axis_a = axes[k - 1];
+    const Eigen::Vector2d& axis_b = axes[k];
     const Eigen::Vector2d p = a.c + 0.5 * a.length * axis_a, q = b.c - 0.5 * b.length * axis_b;
     const double ce = dashpots[k].elongational;
     const Eigen::Vector2d f = ke_ * (p - q) + ce * (a.pointVelocity(p) - b.pointVelocity(q));
@@ -208,22 +209,47 @@ void Root::jointForces(const std::vector<JointDashpot>& dashpots) {
     const double moment = kb * (a.alpha - b.alpha - rest[k]) + cb * (a.w - b.w);
     a.t_joint -= moment;
     b.t_joint += moment;
-    axis_a = axis_b;
   }
 }
+
+namespace {
+
+// Turns the unit vector e by the angle d: (cos, sin) of a small d from their
+// series (to below a rounding of 1 for |d| < 1e-3), of a larger one from libm.
+void turn(Eigen::Vector2d& e, double d) {
+  double cd, sd;
+  if (std::fabs(d) < 1e-3) {
+    const double d2 = d * d;
+    cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0));
+    sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0)));
+  } else {
+    cd = std::cos(d);
+    sd = std::sin(d);
+  }
+  e = Eigen::Vector2d(e.x() * cd - e.y() * sd, e.y() * cd + e.x() * sd);
+}
+
+}  // namespace
 
 void Root::integrateJoints(double dt, int n) {
   const double h = dt / n;
   jointDashpots(dashpots_);
-  jointForces(dashpots_);
+  // The axes from the angles once; each sub-step turns them with the angles
+  // (docs/MODEL.md §6.6): a sine and cosine per body per sub-step were a
+  // third of a grown root's step.
+  exactAxes(axes_);
+  jointForces(dashpots_, axes_);
   for (int s = 0; s < n; ++s) {
-    for (RootBody& b : bodies) {
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      RootBody& b = bodies[k];
       b.v += 0.5 * h * b.inv_mass * b.f_joint;
       b.w += 0.5 * h * b.inv_inertia * b.t_joint;
       b.c += h * b.v;
-      b.alpha += h * b.w;
+      const double turned = h * b.w;
+      b.alpha += turned;
+      turn(axes_[k], turned);
     }
-    jointForces(dashpots_);
+    jointForces(dashpots_, axes_);
     for (RootBody& b : bodies) {
       b.v += 0.5 * h * b.inv_mass * b.f_joint;
       b.w += 0.5 * h * b.inv_inertia * b.t_joint;

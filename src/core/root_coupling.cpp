@@ -53,11 +53,13 @@ struct SelfOverlap {
   double gap;
 };
 
-bool selfOverlap(const RootBody& bi, const RootBody& bj, double rr, SelfOverlap& o) {
+// The bodies' end points are ai, ei and aj, ej.
+bool selfOverlap(const RootBody& bi, const RootBody& bj, const Eigen::Vector2d& ai,
+                 const Eigen::Vector2d& ei, const Eigen::Vector2d& aj, const Eigen::Vector2d& ej,
+                 double rr, SelfOverlap& o) {
   const double reach = 2 * rr + 0.5 * (bi.length + bj.length);
   if ((bi.c - bj.c).squaredNorm() >= reach * reach) return false;
   double si, tj;
-  const Eigen::Vector2d ai = bi.start(), ei = bi.end(), aj = bj.start(), ej = bj.end();
   closestSegmentSegment(ai, ei, aj, ej, si, tj);
   o.pi = ai + si * (ei - ai);
   o.pj = aj + tj * (ej - aj);
@@ -106,9 +108,11 @@ void RootCoupling::update(const Root& root, const Particles& p, const NeighborLi
                           bool soil_rebuilt) {
   bool rebuild = soil_rebuilt || ref_a_.size() != root.bodies.size();
   const double lim = 0.25 * skin_ * skin_;
-  for (std::size_t b = 0; !rebuild && b < root.bodies.size(); ++b)
-    rebuild = (root.bodies[b].start() - ref_a_[b]).squaredNorm() > lim ||
-              (root.bodies[b].end() - ref_b_[b]).squaredNorm() > lim;
+  for (std::size_t b = 0; !rebuild && b < root.bodies.size(); ++b) {
+    Eigen::Vector2d a, e;
+    root.bodies[b].ends(a, e);
+    rebuild = (a - ref_a_[b]).squaredNorm() > lim || (e - ref_b_[b]).squaredNorm() > lim;
+  }
   if (rebuild) build(root, p, soil);
 }
 
@@ -214,6 +218,11 @@ void RootCoupling::setState(State s, std::size_t bodies, std::size_t particles,
 RootForceStats RootCoupling::forces(Root& root, const Particles& p, Eigen::Matrix2Xd& f,
                                     Eigen::VectorXd& torque) {
   RootForceStats s;
+  // Each body's end points once for the pass, not once per pair or cap.
+  body_start_.resize(root.bodies.size());
+  body_end_.resize(root.bodies.size());
+  for (std::size_t b = 0; b < root.bodies.size(); ++b)
+    root.bodies[b].ends(body_start_[b], body_end_[b]);
   (this->*start_kernel_)(root);
   (this->*particle_kernel_)(root, p, f, torque, s);
   (this->*wall_kernel_)(root, s);
@@ -294,7 +303,7 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
       const RootBody& bi = root.bodies[i];
       const RootBody& bj = root.bodies[j];
       SelfOverlap o;
-      if (!selfOverlap(bi, bj, rr, o)) continue;
+      if (!selfOverlap(bi, bj, bi.start(), bi.end(), bj.start(), bj.end(), rr, o)) continue;
       const Eigen::Vector2d &pi = o.pi, &pj = o.pj, &n = o.n;
       const double gap = o.gap;
       const Eigen::Vector2d dv = bi.pointVelocity(pi - rr * n) - bj.pointVelocity(pj + rr * n);
@@ -310,13 +319,6 @@ void RootCoupling::particleContacts(Root& root, const Particles& p, Eigen::Matri
                                     Eigen::VectorXd& torque, RootForceStats& s) {
   const double rr = root.radius();
   const std::size_t cap = root.meristemIndex();
-  // Each body's end points once for the pass, not once per pair.
-  body_start_.resize(root.bodies.size());
-  body_end_.resize(root.bodies.size());
-  for (std::size_t b = 0; b < root.bodies.size(); ++b) {
-    body_start_[b] = root.bodies[b].start();
-    body_end_[b] = root.bodies[b].end();
-  }
   const Eigen::Vector2d cap_axis = root.meristem().axis();
   for (std::size_t k = 0; k < part_.size(); ++k) {
     const int i = part_[k];
@@ -401,7 +403,7 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
   // Walls: the two end caps of every movable body, frictionless.
   for (std::size_t b = 1; b < root.bodies.size(); ++b) {
     if (root.bodies[b].inv_mass == 0.0) continue;
-    for (const Eigen::Vector2d& pt : {root.bodies[b].start(), root.bodies[b].end()}) {
+    for (const Eigen::Vector2d& pt : {body_start_[b], body_end_[b]}) {
       const double gaps[3] = {pt.y() - rr, pt.x() - rr, w - pt.x() - rr};
       const Eigen::Vector2d normals[3] = {{0, 1}, {1, 0}, {-1, 0}};
       for (int wall = 0; wall < 3; ++wall)
@@ -417,7 +419,9 @@ void RootCoupling::wallAndSelfContacts(Root& root, RootForceStats& s) {
     for (std::size_t j = i + 2; j < root.bodies.size(); ++j) {
       const RootBody& bj = root.bodies[j];
       SelfOverlap o;
-      if (!selfOverlap(root.bodies[i], bj, rr, o)) continue;
+      if (!selfOverlap(root.bodies[i], bj, body_start_[i], body_end_[i], body_start_[j],
+                       body_end_[j], rr, o))
+        continue;
       const Eigen::Vector2d cj = o.pj + rr * o.n;
       const Eigen::Vector2d f =
           push(i, o.pi, o.n, o.gap, bj.inv_mass, bj.pointVelocity(cj), BodyId::rootBody(static_cast<int>(j)));

@@ -156,8 +156,12 @@ void Simulation::checkJoints(const World& w) const {
   // a sizeable fraction of R_r means the joint springs blow up.
   const double limit = scene_.diagnostics.max_overlap * w.root->radius();
   const std::vector<RootBody>& b = w.root->bodies;
+  Eigen::Vector2d start, end, end_before;
+  b[0].ends(start, end_before);
   for (std::size_t k = 1; k < b.size(); ++k) {
-    const double gap = (b[k - 1].end() - b[k].start()).norm();
+    b[k].ends(start, end);
+    const double gap = (end_before - start).norm();
+    end_before = end;
     if (gap > limit) {
       std::ostringstream os;
       os << "unstable run: at step " << w.step << " (t = " << timeOf(w) << " s) joint " << k

@@ -6,6 +6,7 @@
 // ones. A penetrometer is the same root with one rigid, immobile bar.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,11 +29,20 @@ struct RootBody {
   double length = 0;
   double mass = 0, inertia = 0, inv_mass = 0, inv_inertia = 0;
 
-  Eigen::Vector2d axis() const;
-  Eigen::Vector2d start() const;  // A
-  Eigen::Vector2d end() const;    // B
-  // Velocity of the body's material point at p (rigid motion only).
-  Eigen::Vector2d pointVelocity(const Eigen::Vector2d& p) const;
+  // Defined here, so that the joints' and contacts' loops inline them.
+  Eigen::Vector2d axis() const { return Eigen::Vector2d(std::cos(alpha), std::sin(alpha)); }
+  Eigen::Vector2d start() const { return c - 0.5 * length * axis(); }  // A
+  Eigen::Vector2d end() const { return c + 0.5 * length * axis(); }    // B
+  // Both end points with one axis: the same values as start() and end().
+  void ends(Eigen::Vector2d& a, Eigen::Vector2d& b) const {
+    const Eigen::Vector2d e = axis();
+    a = c - 0.5 * length * e;
+    b = c + 0.5 * length * e;
+  }
+  // Velocity of the body's material point at p (rigid motion only): v + w × (p − c).
+  Eigen::Vector2d pointVelocity(const Eigen::Vector2d& p) const {
+    return v + w * Eigen::Vector2d(-(p.y() - c.y()), p.x() - c.x());
+  }
 };
 
 // Per-step measurement of the cap (docs/MODEL.md §8.1).
@@ -131,7 +141,10 @@ class Root {
     double elongational = 0, torsional = 0;
   };
   void jointDashpots(std::vector<JointDashpot>& out) const;
-  void jointForces(const std::vector<JointDashpot>& dashpots);
+  void jointForces(const std::vector<JointDashpot>& dashpots,
+                   const std::vector<Eigen::Vector2d>& axes);
+  // Every body's axis (cos α, sin α) into axes.
+  void exactAxes(std::vector<Eigen::Vector2d>& axes) const;
   void setMassFromLength(RootBody& b, double length) const;
   // ConfigError unless `c` fits a root of `joints` joints (see apply).
   void check(const GrowthCommand& c, std::size_t joints) const;
@@ -144,6 +157,7 @@ class Root {
   double ke_;
   std::vector<double> stiffness_;  // K of joint k (index 0 unused)
   std::vector<JointDashpot> dashpots_;  // scratch of integrateJoints
+  std::vector<Eigen::Vector2d> axes_;   // ... and the bodies' axes in its sub-steps
 };
 
 }  // namespace rhizodem
