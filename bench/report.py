@@ -22,6 +22,13 @@ def mega(x):
     return None if x is None else x / 1e6
 
 
+def settled_time(b):
+    """The simulated settling time: the saved sample's clock, else the last progress line."""
+    if b.get("settle_time_s") is not None:
+        return f"{fmt(b['settle_time_s'], 3)} ({b['settle_steps']} steps)"
+    return f"≈ {fmt(b.get('settle_time_last_progress_s'), 2)} (last progress line)"
+
+
 def beds_table(beds):
     L = ["How the settled beds were made (rhizodem `bench-run --settle`, its automatic δt = "
          "safety × the stable bound; cached in OUT):\n",
@@ -33,7 +40,7 @@ def beds_table(beds):
                  if b.get("tiled_from") else "")
         L.append(f"| {n} | `{b.get('settle_scene', 'bench/scenes/full.yaml')}`{start} | "
                  f"{st.get('speed_ratio', '?')}, {st.get('hold_tg', '?')} t_g | {b.get('safety', '?')} | "
-                 f"≈ {fmt(b.get('settle_time_last_progress_s'), 2)} (last progress line) | "
+                 f"{settled_time(b)} | "
                  f"{fmt(b.get('settle_wall_s'), 0)} | {b.get('date', '?')} |")
     return "\n".join(L) + "\n"
 

@@ -356,6 +356,8 @@ def make_bed(n, cli, lat_txt, W, out, resettle, tiles=None):
             if meta.get("key") == key:
                 say(f"bed N={n}: cached ({os.path.relpath(sample, REPO)}, settled in "
                     f"{meta.get('settle_wall_s', float('nan')):.0f} s on {meta.get('date', '?')})")
+                if meta.get("settle_time_s") is None:
+                    meta["settle_steps"], meta["settle_time_s"] = sample_clock(sample)
                 return sample, data, txt, meta
         except (ValueError, OSError):
             pass
@@ -377,9 +379,24 @@ def make_bed(n, cli, lat_txt, W, out, resettle, tiles=None):
                  f"{os.path.join(out, 'logs', f'settle_{n}.log')}")
     meta = record_bed(n, out, key, settle_path, time.time() - t, tiles[0] if tiles else None)
     say(f"bed N={n}: settled in {meta['settle_wall_s']:.1f} s (simulated "
-        f"{meta['settle_time_last_progress_s']} s) -> {os.path.relpath(sample, REPO)}, "
+        f"{meta['settle_time_s']} s) -> {os.path.relpath(sample, REPO)}, "
         f"{os.path.relpath(data, REPO)}")
     return sample, data, txt, meta
+
+
+def sample_clock(path):
+    """(step, time [s]) from a sample file's header (None, None if it has none)."""
+    step = t = None
+    with open(path, errors="replace") as f:
+        for _ in range(40):
+            line = f.readline()
+            if not line:
+                break
+            if line.startswith("step:"):
+                step = int(line.split()[1])
+            elif line.startswith("time:"):
+                t = float(line.split()[1])
+    return step, t
 
 
 def record_bed(n, out, key, settle_path, wall, tiled_from=None):
@@ -400,9 +417,11 @@ def record_bed(n, out, key, settle_path, wall, tiled_from=None):
             "n": len(pts), "settle_scene": "bench/scenes/" + os.path.basename(settle_path),
             "settle": sc.get("settle", {}), "safety": sc.get("time", {}).get("safety"),
             "settle_steps_last_progress": int(last.group(1)) if last else None,
+            "settle_steps": None, "settle_time_s": None,
             "settle_time_last_progress_s": float(last.group(2)) if last else None}
     if tiled_from:
         meta["tiled_from"] = tiled_from
+    meta["settle_steps"], meta["settle_time_s"] = sample_clock(os.path.join(out, f"bed{n}.sample"))
     with open(os.path.join(out, f"bed{n}.json"), "w") as f:
         json.dump(meta, f, indent=1)
     return meta
