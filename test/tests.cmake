@@ -21,6 +21,7 @@ set(RHIZODEM_TESTS
   test_scene_yaml
   test_sedimentation
   test_step_stability
+  test_steps
   test_time_step
 )
 foreach(t ${RHIZODEM_TESTS})

@@ -137,7 +137,10 @@ int benchRun(const Args& args) {
   const auto asides0 = sim->neighbors().set_asides;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuSeconds();
-  for (long k = 0; k < steps; ++k) stepWithRules(*sim);
+  if (sim->hasRoot())
+    for (long k = 0; k < steps; ++k) stepWithRules(*sim);
+  else
+    sim->steps(steps);
   const double cpu = threadCpuSeconds() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const StageTimes& st = sim->stageTimes();

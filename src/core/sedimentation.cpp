@@ -37,9 +37,13 @@ SettleResult settle(Simulation& sim, const std::string& phase, const ProgressFn&
   SettleResult res;
   std::int64_t quiet = 0;
   while (res.steps < budget) {
-    for (std::int64_t k = 0; k < check; ++k) {
-      sim.step();
-      ++res.steps;
+    for (std::int64_t k = 0; k < check;) {
+      // As many steps at once as there are to the next progress line.
+      const std::int64_t due = progress ? interval - sim.stepCount() % interval : check - k;
+      const std::int64_t n = std::min(check - k, due);
+      sim.steps(n);
+      k += n;
+      res.steps += n;
       if (progress && sim.stepCount() % interval == 0) {
         Progress pr;
         pr.phase = phase;

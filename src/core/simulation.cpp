@@ -408,6 +408,77 @@ void Simulation::failNonFinite(const World& w) const {
                         std::to_string(w.step));
 }
 
+void Simulation::integrateBetweenSteps(World& w) {
+  const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
+  const double h = 0.5 * dt_, dt = dt_;
+  double* __restrict x = w.particles.x.data();
+  double* __restrict v = w.particles.v.data();
+  const double* __restrict f = w.particles.f.data();
+  const double* __restrict im = w.particles.inv_mass.data();
+  double* __restrict th = w.particles.theta.data();
+  double* __restrict om = w.particles.omega.data();
+  const double* __restrict tq = w.particles.torque.data();
+  const double* __restrict ii = w.particles.inv_inertia.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double vx = v[2 * i], vy = v[2 * i + 1];
+    vx += h * f[2 * i] * im[i];
+    vy += h * f[2 * i + 1] * im[i];
+    vx += h * f[2 * i] * im[i];
+    vy += h * f[2 * i + 1] * im[i];
+    v[2 * i] = vx;
+    v[2 * i + 1] = vy;
+    x[2 * i] += dt * vx;
+    x[2 * i + 1] += dt * vy;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double o = om[i];
+    o += h * tq[i] * ii[i];
+    o += h * tq[i] * ii[i];
+    om[i] = o;
+    th[i] += dt * o;
+  }
+}
+
+void Simulation::steps(std::int64_t k) {
+  if (w_.root || planting_ || scene_.diagnostics.energy || record_every_ > 0) {
+    for (std::int64_t s = 0; s < k; ++s)
+      if (step().growth)
+        throw std::logic_error("Simulation::steps: the root asks for its growth rules; a root "
+                               "run needs a driver that answers them (runGrowth, growth.h)");
+    return;
+  }
+  if (k <= 0) return;
+  World& w = w_;
+  auto t0 = Clock::now();
+  integrateFirstHalf(w);
+  times_.integrate += since(t0);
+  for (std::int64_t s = 0;; ++s) {
+    t0 = Clock::now();
+    updateNeighbors(w);
+    times_.neighbors += since(t0);
+    t0 = Clock::now();
+    forceStage(w);
+    commitHistories(w);
+    times_.forces += since(t0);
+    ++w.step;
+    t0 = Clock::now();
+    if (s + 1 == k) {
+      integrateSecondHalf(w);
+      times_.integrate += since(t0);
+      checkStability(w);
+      return;
+    }
+    try {
+      checkStability(w);
+    } catch (...) {
+      integrateSecondHalf(w);  // a stopped run ends with whole steps, as step() leaves it
+      throw;
+    }
+    integrateBetweenSteps(w);
+    times_.integrate += since(t0);
+  }
+}
+
 void Simulation::run(std::int64_t steps) {
   const int interval = std::max(1, scene_.diagnostics.interval);
   for (std::int64_t k = 0; k < steps; ++k) {

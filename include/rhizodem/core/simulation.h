@@ -94,6 +94,12 @@ class Simulation {
   // `steps` steps of a run without a root (std::logic_error if one asks for
   // growth rules); the observer (if any) sees diagnostics every interval.
   void run(std::int64_t steps);
+  // `k` steps, the same bits as k calls of step(). Without a root, an energy
+  // budget or contact records, each step's second half kick is taken with
+  // the next step's first half kick and drift, in one pass over the disks
+  // (nothing reads the velocities in between); otherwise it is k calls of
+  // step(). std::logic_error if the root asks for its growth rules.
+  void steps(std::int64_t k);
 
   Diagnostics diagnostics() const;
   using Observer = std::function<void(const Diagnostics&)>;
@@ -214,6 +220,10 @@ class Simulation {
   double timeOf(const World& w) const { return static_cast<double>(w.step) * dt_; }
   void integrateFirstHalf(World& w);
   void integrateSecondHalf(World& w);
+  // The last step's second half kick, then the next step's first half kick
+  // and drift: the operations of integrateSecondHalf and integrateFirstHalf,
+  // in one pass.
+  void integrateBetweenSteps(World& w);
   // time.root_respa: the step with the root's contacts and joints sub-stepped
   // (simulation_respa.cpp), in the same two parts.
   void moveRespa(World& w);
