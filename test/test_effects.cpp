@@ -4,7 +4,6 @@
 #include <set>
 
 #include "rhizodem/core/errors.h"
-#include "rhizodem/core/lattice.h"
 #include "test_util.h"
 
 namespace rhizodem {
@@ -14,13 +13,7 @@ using test::effects;
 
 // A small dense heap, so that there are many touching contacts.
 Simulation heap(EffectSet e) {
-  Scene s;
-  s.effects = e.with(Effect::Gravity);
-  s.contact.cohesion_mg = 1.0;
-  s.particles.count = 60;
-  s.particles.columns = 6;
-  Lattice lat = triangularLattice(s.particles);
-  Simulation sim(s, lat.particles, lat.box_width);
+  Simulation sim = test::latticeHeap(e);
   sim.run(20000);
   return sim;
 }

@@ -13,18 +13,6 @@ namespace {
 
 using test::effects;
 
-// A heap of 60 disks falling from their lattice: they move enough for
-// rebuilds and set-asides within a few thousand steps.
-Simulation fallingHeap(EffectSet e) {
-  Scene s;
-  s.effects = e.with(Effect::Gravity);
-  s.contact.cohesion_mg = 1.0;
-  s.particles.count = 60;
-  s.particles.columns = 6;
-  Lattice lat = triangularLattice(s.particles);
-  return Simulation(s, lat.particles, lat.box_width);
-}
-
 void expectSameState(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.stepCount(), b.stepCount());
   EXPECT_EQ(a.particles().x, b.particles().x);
@@ -46,7 +34,7 @@ TEST(Steps, GiveTheBitsOfOneStepAtATime) {
       effects({Effect::Damping, Effect::Friction}), effects({Effect::Damping}),
       effects({Effect::Friction}), effects({Effect::Damping, Effect::Friction, Effect::Cohesion})};
   for (const EffectSet& e : sets) {
-    Simulation a = fallingHeap(e), b = fallingHeap(e);
+    Simulation a = test::latticeHeap(e), b = test::latticeHeap(e);
     for (const std::int64_t k : {1, 2, 777, 4000}) {
       a.steps(k);
       for (std::int64_t s = 0; s < k; ++s) b.step();

@@ -4,9 +4,23 @@
 #include <cstdint>
 #include <cstring>
 
+#include "rhizodem/core/lattice.h"
 #include "rhizodem/core/simulation.h"
 
 namespace rhizodem::test {
+
+// 60 disks released from their triangular lattice under gravity (cohesion
+// 1 ⟨m⟩g where the effect is on): they fall, rebuild their lists and pack
+// within a few thousand steps.
+inline Simulation latticeHeap(EffectSet e) {
+  Scene s;
+  s.effects = e.with(Effect::Gravity);
+  s.contact.cohesion_mg = 1.0;
+  s.particles.count = 60;
+  s.particles.columns = 6;
+  Lattice lat = triangularLattice(s.particles);
+  return Simulation(s, lat.particles, lat.box_width);
+}
 
 inline Scene sceneWith(EffectSet effects) {
   Scene s;

@@ -27,6 +27,41 @@ double threadCpu() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// `Kicks` half kicks of velocity Verlet with the disks' forces (1: a step's
+// first; 2: the last step's second, then the next step's first, in one pass),
+// then the drift by dt. Translation and rotation in two loops: apart, each
+// vectorizes (together the 2×N columns and the N-vectors kept GCC from it).
+template <int Kicks>
+void kickDrift(Particles& p, double dt) {
+  const Eigen::Index n = static_cast<Eigen::Index>(p.size());
+  const double h = 0.5 * dt;
+  double* __restrict x = p.x.data();
+  double* __restrict v = p.v.data();
+  const double* __restrict f = p.f.data();
+  const double* __restrict im = p.inv_mass.data();
+  double* __restrict th = p.theta.data();
+  double* __restrict om = p.omega.data();
+  const double* __restrict tq = p.torque.data();
+  const double* __restrict ii = p.inv_inertia.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double vx = v[2 * i], vy = v[2 * i + 1];
+    for (int k = 0; k < Kicks; ++k) {
+      vx += h * f[2 * i] * im[i];
+      vy += h * f[2 * i + 1] * im[i];
+    }
+    v[2 * i] = vx;
+    v[2 * i + 1] = vy;
+    x[2 * i] += dt * vx;
+    x[2 * i + 1] += dt * vy;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double o = om[i];
+    for (int k = 0; k < Kicks; ++k) o += h * tq[i] * ii[i];
+    om[i] = o;
+    th[i] += dt * o;
+  }
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, Particles particles, double box_width)
@@ -183,30 +218,7 @@ void Simulation::recordRootContacts(const World& w) {
   w.root_contacts.report(*w.root, w.particles, true, recorded_.root);
 }
 
-void Simulation::integrateFirstHalf(World& w) {
-  const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
-  const double h = 0.5 * dt_, dt = dt_;
-  double* __restrict x = w.particles.x.data();
-  double* __restrict v = w.particles.v.data();
-  const double* __restrict f = w.particles.f.data();
-  const double* __restrict im = w.particles.inv_mass.data();
-  double* __restrict th = w.particles.theta.data();
-  double* __restrict om = w.particles.omega.data();
-  const double* __restrict tq = w.particles.torque.data();
-  const double* __restrict ii = w.particles.inv_inertia.data();
-  // Translation and rotation in two loops: apart, each vectorizes (together
-  // the 2×N columns and the N-vectors kept GCC from it). The same operations.
-  for (Eigen::Index i = 0; i < n; ++i) {
-    v[2 * i] += h * f[2 * i] * im[i];
-    v[2 * i + 1] += h * f[2 * i + 1] * im[i];
-    x[2 * i] += dt * v[2 * i];
-    x[2 * i + 1] += dt * v[2 * i + 1];
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    om[i] += h * tq[i] * ii[i];
-    th[i] += dt * om[i];
-  }
-}
+void Simulation::integrateFirstHalf(World& w) { kickDrift<1>(w.particles, dt_); }
 
 void Simulation::integrateSecondHalf(World& w) {
   const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
@@ -408,36 +420,7 @@ void Simulation::failNonFinite(const World& w) const {
                         std::to_string(w.step));
 }
 
-void Simulation::integrateBetweenSteps(World& w) {
-  const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
-  const double h = 0.5 * dt_, dt = dt_;
-  double* __restrict x = w.particles.x.data();
-  double* __restrict v = w.particles.v.data();
-  const double* __restrict f = w.particles.f.data();
-  const double* __restrict im = w.particles.inv_mass.data();
-  double* __restrict th = w.particles.theta.data();
-  double* __restrict om = w.particles.omega.data();
-  const double* __restrict tq = w.particles.torque.data();
-  const double* __restrict ii = w.particles.inv_inertia.data();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double vx = v[2 * i], vy = v[2 * i + 1];
-    vx += h * f[2 * i] * im[i];
-    vy += h * f[2 * i + 1] * im[i];
-    vx += h * f[2 * i] * im[i];
-    vy += h * f[2 * i + 1] * im[i];
-    v[2 * i] = vx;
-    v[2 * i + 1] = vy;
-    x[2 * i] += dt * vx;
-    x[2 * i + 1] += dt * vy;
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double o = om[i];
-    o += h * tq[i] * ii[i];
-    o += h * tq[i] * ii[i];
-    om[i] = o;
-    th[i] += dt * o;
-  }
-}
+void Simulation::integrateBetweenSteps(World& w) { kickDrift<2>(w.particles, dt_); }
 
 void Simulation::steps(std::int64_t k) {
   if (w_.root || planting_ || scene_.diagnostics.energy || record_every_ > 0) {
@@ -481,10 +464,11 @@ void Simulation::steps(std::int64_t k) {
 
 void Simulation::run(std::int64_t steps) {
   const int interval = std::max(1, scene_.diagnostics.interval);
-  for (std::int64_t k = 0; k < steps; ++k) {
-    if (step().growth)
-      throw std::logic_error("Simulation::run: the root asks for its growth rules; a root run "
-                             "needs a driver that answers them (runGrowth, growth.h)");
+  for (std::int64_t k = 0; k < steps;) {
+    // As many steps at once as there are to the next diagnostics.
+    const std::int64_t n = std::min<std::int64_t>(steps - k, interval - w_.step % interval);
+    this->steps(n);
+    k += n;
     if (w_.step % interval == 0) {
       const Diagnostics d = diagnostics();
       if (!std::isfinite(d.kinetic_energy)) failNonFinite(w_);

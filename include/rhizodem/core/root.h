@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rhizodem/core/eigen_abi.h"
+#include "rhizodem/core/geometry.h"
 #include "rhizodem/core/growth_rules.h"
 #include "rhizodem/core/scene.h"
 
@@ -41,7 +42,7 @@ struct RootBody {
   }
   // Velocity of the body's material point at p (rigid motion only): v + w × (p − c).
   Eigen::Vector2d pointVelocity(const Eigen::Vector2d& p) const {
-    return v + w * Eigen::Vector2d(-(p.y() - c.y()), p.x() - c.x());
+    return v + w * perp(p - c);
   }
 };
 
