@@ -346,10 +346,13 @@ def make_bed(n, cli, lat_txt, W, out, resettle, tiles=None):
     txt = os.path.join(out, f"bed{n}.txt")
     meta_path = os.path.join(out, f"bed{n}.json")
     settle_path = settle_scene(n)
-    key = {"lattice": sha(lat_txt), "scene": scene_key(settle_path), "width": W}
+    # "order": the settled disks are renumbered in strips (bench-run --strips), the order the
+    # pair pass reads fastest; beds cached before that are settled again.
+    key = {"lattice": sha(lat_txt), "scene": scene_key(settle_path), "width": W,
+           "order": "strips"}
     if tiles:
         key = {"tiles_of": tiles[0], "bed": sha(tiles[1]), "scene": scene_key(settle_path),
-               "width": 2 * tiles[2]}
+               "width": 2 * tiles[2], "order": "strips"}
     if not resettle and all(os.path.isfile(p) for p in (sample, data, txt, meta_path)):
         try:
             meta = json.load(open(meta_path))
@@ -372,7 +375,7 @@ def make_bed(n, cli, lat_txt, W, out, resettle, tiles=None):
             f"automatic δt; this is done once and cached; N=24000 takes minutes)...")
     t = time.time()
     cmd = [cli, "bench-run", "--scene", settle_path, "--lattice", start, "--width", repr(width),
-           "--settle", "--save", sample, "--export-lammps", data, "--steps", "0"]
+           "--settle", "--strips", "--save", sample, "--export-lammps", data, "--steps", "0"]
     rc, _ = run_streaming(cmd, os.path.join(out, "logs", f"settle_{n}.log"), f"settle N={n}: ")
     if rc != 0:
         sys.exit(f"run_bench: settling N={n} failed (rc {rc}); see "

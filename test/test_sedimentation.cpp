@@ -2,7 +2,9 @@
 // cases (extreme polydispersity, strong cohesion) stay stable.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <random>
 
 #include "rhizodem/core/contact_report.h"
 #include "rhizodem/core/errors.h"
@@ -139,6 +141,82 @@ TEST(Removal, RemovingADiskKeepsEveryOtherContactsSpring) {
     ++kept;
   }
   EXPECT_GT(kept, 100);
+}
+
+TEST(Removal, SortingIntoStripsKeepsEveryDiskAndSpring) {
+  // A settled pile, its disks numbered at random, a few hundred steps on so
+  // that the springs are loaded.
+  const Simulation pile = sediment(smallPile(), nullptr);
+  std::vector<int> shuffle(pile.particles().size());
+  for (std::size_t k = 0; k < shuffle.size(); ++k) shuffle[k] = static_cast<int>(k);
+  std::shuffle(shuffle.begin(), shuffle.end(), std::mt19937(7));
+  Simulation unsorted(pile.scene(), pile.particles().permuted(shuffle), pile.boxWidth());
+  unsorted.run(300);
+  Simulation sim = unsorted;
+  const Particles before = unsorted.particles();
+  const auto hist = sim.neighbors().pairHistories();
+  const auto wall_hist = sim.neighbors().wallHistories();
+  ASSERT_GT(hist.size(), 100u);
+  ASSERT_GT(wall_hist.size(), 5u);
+  sim.sortIntoStrips();
+  const Particles& p = sim.particles();
+  ASSERT_EQ(p.size(), before.size());
+  // Each disk once, with its state and forces; the new number of each old one.
+  std::map<std::pair<double, double>, int> at;
+  for (std::size_t k = 0; k < p.size(); ++k) at[{p.x(0, k), p.x(1, k)}] = static_cast<int>(k);
+  ASSERT_EQ(at.size(), p.size());
+  std::vector<int> now(before.size());
+  int renumbered = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const auto it = at.find({before.x(0, i), before.x(1, i)});
+    ASSERT_TRUE(it != at.end()) << "disk " << i << " lost";
+    const int k = it->second;
+    now[i] = k;
+    renumbered += k != static_cast<int>(i);
+    EXPECT_EQ(p.v.col(k), before.v.col(i));
+    EXPECT_EQ(p.omega[k], before.omega[i]);
+    EXPECT_EQ(p.theta[k], before.theta[i]);
+    EXPECT_EQ(p.radius[k], before.radius[i]);
+    EXPECT_EQ(p.mass[k], before.mass[i]);
+    EXPECT_EQ(p.f.col(k), before.f.col(i));
+    EXPECT_EQ(p.torque[k], before.torque[i]);
+  }
+  EXPECT_GT(renumbered, static_cast<int>(before.size()) * 9 / 10);
+  std::map<std::pair<int, int>, double> springs;
+  for (const PairHistory& h : sim.neighbors().pairHistories()) springs[{h.i, h.j}] = h.h;
+  EXPECT_EQ(springs.size(), hist.size());
+  for (const PairHistory& h : hist) {
+    const int a = std::min(now[h.i], now[h.j]), b = std::max(now[h.i], now[h.j]);
+    const auto it = springs.find({a, b});
+    ASSERT_TRUE(it != springs.end()) << "pair " << h.i << "-" << h.j << " lost its spring";
+    EXPECT_EQ(it->second, h.h);
+  }
+  std::map<std::pair<int, int>, double> walls;
+  for (const PairHistory& h : sim.neighbors().wallHistories()) walls[{h.i, h.j}] = h.h;
+  EXPECT_EQ(walls.size(), wall_hist.size());
+  for (const PairHistory& h : wall_hist) EXPECT_EQ(walls[std::make_pair(now[h.i], h.j)], h.h);
+  // Strips of the neighbor cell's height, bottom to top, each by x: a listed
+  // pair is in one strip or in two neighboring ones.
+  const double strip = 2.0 * p.maxRadius() + sim.neighbors().reach();
+  const auto row = [&](int k) { return std::floor(p.x(1, k) / strip); };
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const int a = static_cast<int>(k) - 1, b = static_cast<int>(k);
+    ASSERT_TRUE(row(a) < row(b) || (row(a) == row(b) && p.x(0, a) <= p.x(0, b))) << "disk " << k;
+  }
+  const NeighborList::State list = sim.neighbors().state();
+  for (std::size_t e = 0; e < list.nb.size(); ++e) {
+    const double d = row(list.nb[e]) - row(list.pair_i[e]);
+    EXPECT_TRUE(d == 0.0 || d == 1.0) << list.pair_i[e] << "-" << list.nb[e];
+  }
+  // The run goes on as the other numbering's, to the rounding of sums taken
+  // in another order.
+  sim.run(2000);
+  unsorted.run(2000);
+  // (Measured: 8e-14 R_min apart after the disks moved 7e-3 R_min.)
+  double far = 0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    far = std::max(far, (sim.particles().x.col(now[i]) - unsorted.particles().x.col(i)).norm());
+  EXPECT_LT(far, 1e-9 * p.minRadius());
 }
 
 TEST(Removal, RecordsPhiAfterEachRemovalAndRelaxation) {

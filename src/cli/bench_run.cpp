@@ -94,7 +94,7 @@ std::unique_ptr<Simulation> plantRoot(const Simulation& sample, const std::strin
 int benchRun(const Args& args) {
   const Parsed a = parse(args, {"scene", "lattice", "width", "sample", "steps", "dt", "save",
                                  "export-lammps", "root", "effects", "depth"},
-                         {"settle"}, 0, "bench-run");
+                         {"settle", "strips"}, 0, "bench-run");
   if (!a.has("scene") && !a.has("sample"))
     throw ConfigError("bench-run: --scene SCENE.yaml (with --lattice) or --sample FILE is required");
   const long steps = static_cast<long>(a.num("steps", 0));
@@ -116,6 +116,7 @@ int benchRun(const Args& args) {
     settle(*sim, "settle", std::ref(progress));
     progress.finish();
   }
+  if (a.has("strips")) sim->sortIntoStrips();
   if (a.has("save")) saveSample(*sim, a.get("save"));
   if (a.has("export-lammps")) exportLammps(*sim, a.get("export-lammps"));
   if (steps <= 0) return 0;

@@ -80,12 +80,14 @@ std::string usage() {
          "                                           every S wall seconds and on SIGTERM/SIGUSR1 (then exit 75);\n"
          "                                           --resume continues from it\n"
          "  bench-run --scene SCENE.yaml (--lattice TXT --width W | --sample FILE)\n"
-         "            --steps S [--dt DT] [--settle] [--save FILE] [--export-lammps DATA]\n"
+         "            --steps S [--dt DT] [--settle] [--strips] [--save FILE] [--export-lammps DATA]\n"
          "            [--root GROW.yaml [--effects E1,E2,...] [--depth M]]\n"
          "                                           time S steps, print one JSON line; with\n"
          "                                           --root, of the sample's disks under the\n"
          "                                           effects E (default: the grow scene's) with\n"
-         "                                           the root grown M (0.003) m deep first\n";
+         "                                           the root grown M (0.003) m deep first;\n"
+         "                                           --strips renumbers the disks in strips\n"
+         "                                           (Simulation::sortIntoStrips) before saving\n";
 }
 
 int prepare(const Args& args) {

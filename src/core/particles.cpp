@@ -48,6 +48,25 @@ void Particles::removeSwapLast(std::size_t i) {
   resize(size() - 1);
 }
 
+Particles Particles::permuted(const std::vector<int>& order) const {
+  Particles q;
+  q.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto o = static_cast<Eigen::Index>(order[k]), n = static_cast<Eigen::Index>(k);
+    q.x.col(n) = x.col(o);
+    q.v.col(n) = v.col(o);
+    q.f.col(n) = f.col(o);
+    q.theta[n] = theta[o];
+    q.omega[n] = omega[o];
+    q.torque[n] = torque[o];
+    q.radius[n] = radius[o];
+    q.mass[n] = mass[o];
+    q.inv_mass[n] = inv_mass[o];
+    q.inv_inertia[n] = inv_inertia[o];
+  }
+  return q;
+}
+
 double Particles::meanMass() const { return size() ? mass.mean() : 0.0; }
 double Particles::meanDiameter() const { return size() ? 2.0 * radius.mean() : 0.0; }
 double Particles::minRadius() const { return size() ? radius.minCoeff() : 0.0; }

@@ -1,5 +1,6 @@
 #include "rhizodem/core/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -123,24 +124,57 @@ void Simulation::setFriction(double mu, double mu_wall) {
 }
 
 void Simulation::removeParticle(std::size_t i) {
-  // Keep every other contact's spring: the last particle takes index i, so
-  // its pairs are renumbered (δ_t does not depend on the pair's order).
+  // Keep every other contact's spring: the last particle takes index i.
   const int gone = static_cast<int>(i), last = static_cast<int>(w_.particles.size()) - 1;
-  const auto renumber = [&](int k) { return k == last ? gone : k; };
+  std::vector<int> renumber(w_.particles.size());
+  for (int k = 0; k <= last; ++k) renumber[k] = k == gone ? -1 : (k == last ? gone : k);
+  Particles next = w_.particles;
+  next.removeSwapLast(i);
+  carrySpringsOver(std::move(next), renumber);
+}
+
+void Simulation::sortIntoStrips() {
+  if (w_.root) throw std::logic_error("Simulation::sortIntoStrips: not with a root");
+  const Particles& p = w_.particles;
+  const int n = static_cast<int>(p.size());
+  const double strip = 2.0 * p.maxRadius() + w_.contacts.reach();
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  const auto row = [&](int i) { return std::floor(p.x(1, i) / strip); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double ra = row(a), rb = row(b);
+    if (ra != rb) return ra < rb;
+    if (p.x(0, a) != p.x(0, b)) return p.x(0, a) < p.x(0, b);
+    return a < b;
+  });
+  std::vector<int> renumber(n);
+  for (int k = 0; k < n; ++k) renumber[order[k]] = k;
+  Particles next = p.permuted(order);
+  const Eigen::Matrix2Xd f = next.f;
+  const Eigen::VectorXd torque = next.torque;
+  carrySpringsOver(std::move(next), renumber);
+  // Only the numbering changed: the forces the next step starts from are the
+  // last step's (a pass now would advance the springs' trial once more).
+  w_.particles.f = f;
+  w_.particles.torque = torque;
+}
+
+void Simulation::carrySpringsOver(Particles next, const std::vector<int>& renumber) {
+  // δ_t does not depend on the pair's order: a pair renumbered j < i swaps.
   std::vector<PairHistory> pairs, walls;
   for (PairHistory h : w_.contacts.pairHistories()) {
-    if (h.i == gone || h.j == gone) continue;
-    h.i = renumber(h.i);
-    h.j = renumber(h.j);
+    if (renumber[h.i] < 0 || renumber[h.j] < 0) continue;
+    h.i = renumber[h.i];
+    h.j = renumber[h.j];
     if (h.i > h.j) std::swap(h.i, h.j);
     pairs.push_back(h);
   }
   for (PairHistory h : w_.contacts.wallHistories()) {
-    if (h.i == gone) continue;
-    h.i = renumber(h.i);
+    if (renumber[h.i] < 0) continue;
+    h.i = renumber[h.i];
     walls.push_back(h);
   }
-  w_.particles.removeSwapLast(i);
+  w_.particles = std::move(next);
   w_.contacts.reset();
   w_.contacts.build(w_.particles);
   w_.contacts.restoreHistories(pairs, walls);

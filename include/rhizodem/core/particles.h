@@ -29,6 +29,9 @@ struct Particles {
   void setDisk(std::size_t i, double r, double density);
   // Removes particle i; the last particle takes index i.
   void removeSwapLast(std::size_t i);
+  // The same disks renumbered: disk k of the result is disk order[k] here
+  // (order: a permutation of 0 … n − 1).
+  Particles permuted(const std::vector<int>& order) const;
 
   double meanMass() const;
   double meanDiameter() const;

@@ -100,6 +100,12 @@ class Simulation {
   // (nothing reads the velocities in between); otherwise it is k calls of
   // step(). std::logic_error if the root asks for its growth rules.
   void steps(std::int64_t k);
+  // Renumbers the disks in horizontal strips, bottom to top, each strip by
+  // x (a strip is as high as a cell of the neighbor list: 2 R_max + skin +
+  // cohesive reach), carrying every spring and the forces over. A disk's pairs are then within about one strip of it in number:
+  // the pair pass reads disks close to those it writes (docs/MODEL.md §4.3).
+  // std::logic_error with a root.
+  void sortIntoStrips();
 
   Diagnostics diagnostics() const;
   using Observer = std::function<void(const Diagnostics&)>;
@@ -214,6 +220,9 @@ class Simulation {
   // std::invalid_argument unless `w` is a World of this run's set-up.
   void checkFits(const World& w, const char* who) const;
   void finishPlanting(const GrowthCommand& c);
+  // The disks become `next`, disk k of the old numbering disk renumber[k]
+  // (−1: gone), with the springs of every pair and wall contact that stays.
+  void carrySpringsOver(Particles next, const std::vector<int>& renumber);
   Root seededRoot(bool rigid, std::optional<Eigen::Vector2d> seed, double& surface) const;
   StepPolicy rootStepPolicy(const Root& root) const;
   GrowthRequest growthRequest(const World& w, const Root& root, GrowthRequest::Kind kind) const;
