@@ -29,6 +29,23 @@ def settled_time(b):
     return f"≈ {fmt(b.get('settle_time_last_progress_s'), 2)} (last progress line)"
 
 
+def perContact(summary, n0, n1, case):
+    """Contacts per second at n0 ÷ at n1 for each code, and touching pairs per disk at n0, n1
+    (rhizodem's count), from the summary; None without the counts."""
+    a, b = summary.get(str(n0), {}).get(case), summary.get(str(n1), {}).get(case)
+    if not a or not b:
+        return None
+    out = {}
+    for code in ("rhizodem", "lammps"):
+        c0, c1 = a.get(f"{code}_contacts_per_s"), b.get(f"{code}_contacts_per_s")
+        if not c0 or not c1:
+            return None
+        out[code] = c0 / c1
+    out["z"] = [a["rhizodem_contacts_per_s"] * a["rhizodem_ns"] * 1e-9,
+                b["rhizodem_contacts_per_s"] * b["rhizodem_ns"] * 1e-9]
+    return out
+
+
 def beds_table(beds):
     L = ["How the settled beds were made (rhizodem `bench-run --settle`, its automatic δt = "
          "safety × the stable bound; cached in OUT):\n",
@@ -192,6 +209,13 @@ def report(R, effect_variants):
                 L.append(f"Per-particle cost ratio (issue 11: at most {t:g} at N=96000/1500): "
                          f"rhizodem {fmt(sc['rhizodem'])} at N={sc['n_large']}/{sc['n_small']}; "
                          f"{met}.\n")
+                per = perContact(R["summary"], sc["n_small"], sc["n_large"], case)
+                if per:
+                    L.append(f"The same per touching pair (contacts per second at N={sc['n_small']} "
+                             f"÷ at N={sc['n_large']}): rhizodem {fmt(per['rhizodem'])}, "
+                             f"LAMMPS {fmt(per['lammps'])}; the larger bed has "
+                             f"{fmt(per['z'][1] / per['z'][0])}× the touching pairs per disk "
+                             f"({fmt(per['z'][0])} against {fmt(per['z'][1])}).\n")
     L.append("## Same work?\n")
     L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
              "(static: from the bed's geometry; sediment: the lattice has none) and at the end of "
