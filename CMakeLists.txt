@@ -184,6 +184,7 @@ add_executable(rhizodem_cli
   src/cli/main.cpp
   src/cli/progress.cpp
   src/cli/commands.cpp
+  src/cli/bench_ab.cpp
   src/cli/bench_run.cpp
   src/cli/grow.cpp
   src/cli/snapshots.cpp

@@ -87,7 +87,12 @@ std::string usage() {
          "                                           effects E (default: the grow scene's) with\n"
          "                                           the root grown M (0.003) m deep first;\n"
          "                                           --strips renumbers the disks in strips\n"
-         "                                           (Simulation::sortIntoStrips) before saving\n";
+         "                                           (Simulation::sortIntoStrips) before saving\n"
+         "  bench-ab --samples A[:strips],B[:strips],... [--dt DT] [--chunk K] [--rounds R]\n"
+         "                                           step the beds in turn in one process, K (48)\n"
+         "                                           steps each per round, R (25) rounds, at DT\n"
+         "                                           (3e-7 s); :strips renumbers a bed first;\n"
+         "                                           one JSON line per bed: ns per particle-step\n";
 }
 
 int prepare(const Args& args) {

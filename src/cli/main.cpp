@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
       {"removal", cli::removal},
       {"summary", cli::summary},
       {"bench-run", cli::benchRun},
+      {"bench-ab", cli::benchAb},
       {"grow", cli::grow},
   };
   if (argc < 2 || !commands.count(argv[1])) {

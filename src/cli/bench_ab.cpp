@@ -1,0 +1,61 @@
+// bench-ab: several settled beds stepped in turn in one process, a few steps
+// each per round, so that a shared machine's slow and quick spells fall on
+// all of them alike (separate processes minutes apart do not compare to a
+// few per cent there). Prints one JSON line per bed.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "args.h"
+#include "commands.h"
+#include "rhizodem/core/errors.h"
+#include "rhizodem/io/cpu_time.h"
+#include "rhizodem/io/sample_file.h"
+
+namespace rhizodem::cli {
+
+int benchAb(const Args& args) {
+  const Parsed a = parse(args, {"samples", "dt", "chunk", "rounds"}, {}, 0, "bench-ab");
+  if (!a.has("samples")) throw ConfigError("bench-ab: --samples A[:strips],B[:strips],... is required");
+  const double dt = a.num("dt", 3e-7), chunk = a.num("chunk", 48), rounds = a.num("rounds", 25);
+  if (!(dt > 0)) throw ConfigError("bench-ab: --dt " + a.get("dt") + ": must be > 0 s");
+  if (!(chunk >= 1) || !(rounds >= 1))
+    throw ConfigError("bench-ab: --chunk and --rounds must be >= 1 (got " + a.get("chunk", "48") +
+                      ", " + a.get("rounds", "25") + ")");
+  std::vector<std::string> names;
+  std::vector<Simulation> beds;
+  std::stringstream in(a.get("samples"));
+  for (std::string item; std::getline(in, item, ',');) {
+    const bool strips = item.size() > 7 && item.compare(item.size() - 7, 7, ":strips") == 0;
+    const std::string path = strips ? item.substr(0, item.size() - 7) : item;
+    const Simulation sample = loadSample(path);
+    Scene s = sample.scene();
+    s.time.dt = dt;
+    beds.emplace_back(s, sample.particles(), sample.boxWidth());
+    if (strips) beds.back().sortIntoStrips();
+    names.push_back(item);
+  }
+  const auto k = static_cast<std::int64_t>(chunk);
+  std::vector<std::vector<double>> ns(beds.size());
+  for (int r = 0; r < static_cast<int>(rounds); ++r)
+    for (std::size_t b = 0; b < beds.size(); ++b) {
+      const double t0 = threadCpuSeconds();
+      beds[b].steps(k);
+      const double n = static_cast<double>(beds[b].particles().size());
+      ns[b].push_back(1e9 * (threadCpuSeconds() - t0) / (n * static_cast<double>(k)));
+    }
+  for (std::size_t b = 0; b < beds.size(); ++b) {
+    std::vector<double> v = ns[b];
+    std::sort(v.begin(), v.end());
+    double mean = 0;
+    for (double x : v) mean += x / static_cast<double>(v.size());
+    std::printf("{\"sample\": \"%s\", \"n\": %zu, \"rounds\": %d, \"steps_per_round\": %lld, "
+                "\"median_ns_per_particle_step\": %.3f, \"min\": %.3f, \"mean\": %.3f}\n",
+                names[b].c_str(), beds[b].particles().size(), static_cast<int>(rounds),
+                static_cast<long long>(k), v[v.size() / 2], v.front(), mean);
+  }
+  return 0;
+}
+
+}  // namespace rhizodem::cli

@@ -1,0 +1,46 @@
+"""rhizodem_cli bench-ab: beds stepped in turn in one process, one JSON line per
+bed (the bed renumbered in strips when its name ends in :strips), and clear
+errors for bad input."""
+import json
+import os
+import subprocess
+import unittest
+
+REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
+    os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
+SAMPLE = os.path.join(REPO, "config/samples/reference.sample")
+
+
+def run(*args):
+    return subprocess.run([CLI, "bench-ab", *args], capture_output=True, text=True, timeout=300)
+
+
+class BenchAb(unittest.TestCase):
+    def test_one_line_per_bed(self):
+        r = run("--samples", f"{SAMPLE},{SAMPLE}:strips", "--chunk", "5", "--rounds", "3")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = [json.loads(l) for l in r.stdout.splitlines()]
+        self.assertEqual([l["sample"] for l in lines], [SAMPLE, SAMPLE + ":strips"])
+        for l in lines:
+            self.assertEqual((l["rounds"], l["steps_per_round"]), (3, 5))
+            self.assertGreater(l["n"], 100)
+            self.assertTrue(0 < l["min"] <= l["median_ns_per_particle_step"])
+
+    def test_bad_input_is_named(self):
+        r = run("--samples", SAMPLE, "--rounds", "0")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--rounds", r.stderr)
+        r = run("--samples", SAMPLE, "--dt", "-1")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--dt -1", r.stderr)
+        r = run("--samples", "/no/such.sample")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("/no/such.sample", r.stderr)
+        r = run()
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--samples", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
