@@ -3,6 +3,7 @@
 // all of them alike (separate processes minutes apart do not compare to a
 // few per cent there). Prints one JSON line per bed.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -20,9 +21,10 @@ int benchAb(const Args& args) {
   if (!a.has("samples")) throw ConfigError("bench-ab: --samples A[:strips],B[:strips],... is required");
   const double dt = a.num("dt", 3e-7), chunk = a.num("chunk", 48), rounds = a.num("rounds", 25);
   if (!(dt > 0)) throw ConfigError("bench-ab: --dt " + a.get("dt") + ": must be > 0 s");
-  if (!(chunk >= 1) || !(rounds >= 1))
-    throw ConfigError("bench-ab: --chunk and --rounds must be >= 1 (got " + a.get("chunk", "48") +
-                      ", " + a.get("rounds", "25") + ")");
+  const auto count = [](double v) { return v >= 1 && v <= 1e9 && v == std::floor(v); };
+  if (!count(chunk) || !count(rounds))
+    throw ConfigError("bench-ab: --chunk and --rounds must be integers >= 1 (got " +
+                      a.get("chunk", "48") + ", " + a.get("rounds", "25") + ")");
   std::vector<std::string> names;
   std::vector<Simulation> beds;
   std::stringstream in(a.get("samples"));

@@ -102,8 +102,9 @@ class Simulation {
   void steps(std::int64_t k);
   // Renumbers the disks in horizontal strips, bottom to top, each strip by
   // x (a strip is as high as a cell of the neighbor list: 2 R_max + skin +
-  // cohesive reach), carrying every spring and the forces over. A disk's pairs are then within about one strip of it in number:
-  // the pair pass reads disks close to those it writes (docs/MODEL.md §4.3).
+  // cohesive reach), carrying every spring and the forces over. A disk's
+  // pairs are then within about one strip of it in number: the pair pass
+  // reads disks close to those it writes (docs/MODEL.md §4.3).
   // std::logic_error with a root.
   void sortIntoStrips();
 
