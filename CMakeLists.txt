@@ -75,6 +75,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND RHIZODEM_NATIVE)
 endif()
 set_source_files_properties(src/core/energy_ledger.cpp
   PROPERTIES COMPILE_OPTIONS "${RHIZODEM_KERNEL_FLAGS}")
+# The drift's and the neighbor check's reductions (a sum of v², largest
+# distances) vectorize by `omp simd` (no OpenMP runtime, no threads).
+set_source_files_properties(src/core/neighbor_list.cpp src/core/simulation.cpp
+  PROPERTIES COMPILE_OPTIONS -fopenmp-simd)
 set_source_files_properties(src/core/force_kernels.cpp
   PROPERTIES COMPILE_OPTIONS "${RHIZODEM_KERNEL_FLAGS};${RHIZODEM_WIDE_FLAGS}")
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "rhizodem/core/neighbor_list.h"
@@ -90,6 +91,50 @@ TEST(NeighborList, StaysValidUntilAParticleMovesHalfTheSkin) {
     EXPECT_TRUE(std::binary_search(got.begin(), got.end(), pr)) << pr.first << "-" << pr.second;
   p.x(0, 17) += 0.51 * skin;
   EXPECT_TRUE(nl.update(p, 0));
+}
+
+// update(p, step, travel) skips its check only while the travels it was told
+// add up to less than what the last check found every particle may still
+// move; a check that acts, or a travel that is not finite, ends that.
+TEST(NeighborList, SkipsTheCheckOnlyWhileNoParticleCanBeBeyondItsBound) {
+  Particles p = randomDisks(300, 1e-3, 2e-3, 0.05, 0.08, 7);
+  const double skin = 4e-4;
+  NeighborList nl;
+  nl.configure(skin, 0.0, 0.05);
+  nl.build(p);
+  EXPECT_FALSE(nl.update(p, 0));  // the first setting aside after the build
+  EXPECT_FALSE(nl.update(p, 1));  // nothing to do: every particle may move skin/32
+  const std::int64_t asides = nl.set_asides;
+  // Told the truth: 31 moves of skin/1024 each stay within skin/32.
+  for (int k = 0; k < 31; ++k) {
+    p.x(0, 5) += skin / 1024;
+    EXPECT_FALSE(nl.update(p, 2 + k, skin / 1024));
+  }
+  EXPECT_EQ(nl.checks_skipped, 31);
+  EXPECT_EQ(nl.set_asides, asides);
+  // The next move could take particle 5 beyond skin/32: the list checks and
+  // gives it the bound skin/2.
+  p.x(0, 5) += skin / 1024;
+  EXPECT_FALSE(nl.update(p, 33, skin / 1024));
+  EXPECT_EQ(nl.checks_skipped, 31);
+  EXPECT_EQ(nl.set_asides, asides + 1);
+  // After a check that acted, the next one checks too, and finds nothing.
+  EXPECT_FALSE(nl.update(p, 34, 0.0));
+  EXPECT_EQ(nl.checks_skipped, 31);
+  EXPECT_FALSE(nl.update(p, 35, 0.0));
+  EXPECT_EQ(nl.checks_skipped, 32);
+  // A travel that is not finite makes it check: the move beyond half the
+  // skin rebuilds.
+  p.x(0, 5) += skin;
+  const std::int64_t builds = nl.builds;
+  EXPECT_TRUE(nl.update(p, 36, std::nan("")));
+  EXPECT_EQ(nl.builds, builds + 1);
+  // A travel of exactly what was left checks (the skip needs less).
+  EXPECT_FALSE(nl.update(p, 37, 0.0));
+  EXPECT_FALSE(nl.update(p, 38, 0.0));
+  const std::int64_t skipped = nl.checks_skipped;
+  EXPECT_FALSE(nl.update(p, 39, skin / 32));
+  EXPECT_EQ(nl.checks_skipped, skipped);
 }
 
 TEST(NeighborList, HistoriesSurviveARebuild) {

@@ -45,6 +45,36 @@ TEST(Steps, GiveTheBitsOfOneStepAtATime) {
   }
 }
 
+// A settled heap, one disk kicked: steps(k) skips the neighbor checks that
+// could find nothing (NeighborList::update with the drift's travel), and the
+// kicked disk's way beyond its bound and half the skin gives the same
+// set-asides, rebuilds and bits as k calls of step().
+TEST(Steps, SkipOnlyTheNeighborChecksThatFindNothing) {
+  const EffectSet e = effects({Effect::Damping, Effect::Friction});
+  Simulation a = test::latticeHeap(e);
+  a.steps(60000);
+  const double skin = a.neighbors().skin();
+  const std::int64_t skipped0 = a.neighbors().checks_skipped;
+  a.steps(2000);
+  EXPECT_GT(a.neighbors().checks_skipped - skipped0, 1000) << "the settled heap skips most checks";
+  // A kick that takes the top disk skin/32 in ~20 steps, skin/2 in ~300.
+  int top = 0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    if (a.particles().x(1, i) > a.particles().x(1, top)) top = static_cast<int>(i);
+  a.mutableParticles().v(0, top) = skin / (32 * 20 * a.dt());
+  a.stateChanged();
+  Simulation b = a;
+  const std::int64_t skipped1 = a.neighbors().checks_skipped;
+  const std::int64_t builds = a.neighbors().builds, asides = a.neighbors().set_asides;
+  a.steps(3000);
+  for (int s = 0; s < 3000; ++s) b.step();
+  expectSameState(a, b);
+  EXPECT_GT(a.neighbors().checks_skipped - skipped1, 0);
+  EXPECT_EQ(b.neighbors().checks_skipped, skipped1) << "step() checks every time";
+  EXPECT_GT(a.neighbors().set_asides, asides);
+  EXPECT_GT(a.neighbors().builds, builds);
+}
+
 TEST(Steps, AnUnstableRunStopsWithWholeSteps) {
   Scene s;
   s.effects = effects({Effect::Damping, Effect::Friction, Effect::Gravity});

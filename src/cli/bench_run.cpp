@@ -136,6 +136,7 @@ int benchRun(const Args& args) {
   const StageTimes before = sim->stageTimes();
   const auto builds0 = sim->neighbors().builds;
   const auto asides0 = sim->neighbors().set_asides;
+  const auto skipped0 = sim->neighbors().checks_skipped;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = threadCpuSeconds();
   if (sim->hasRoot())
@@ -158,7 +159,8 @@ int benchRun(const Args& args) {
       "\"effects\": \"%s\", \"root_elements\": %d, \"root_contacts\": %lld, "
       "\"substeps\": %d, \"root_s\": %.6f, \"cpu_seconds\": %.6f, "
       "\"cpu_ns_per_particle_step\": %.3f, \"kinetic_energy\": %.9g, "
-      "\"list_entries\": %zu, \"active_entries\": %zu, \"set_asides\": %lld}\n",
+      "\"list_entries\": %zu, \"active_entries\": %zu, \"set_asides\": %lld, "
+      "\"checks_skipped\": %lld}\n",
       n, steps, sim->dt(), wall, wall / (steps * n) * 1e9, st.integrate - before.integrate,
       st.neighbors - before.neighbors, st.forces - before.forces,
       static_cast<long long>(sim->lastForceStats().pair_contacts),
@@ -167,7 +169,8 @@ int benchRun(const Args& args) {
       static_cast<long long>(sim->hasRoot() ? sim->lastRootStats().particle_contacts : 0),
       sim->hasRoot() ? sim->rootSubsteps() : 0, st.root - before.root, cpu,
       cpu / (steps * n) * 1e9, ke, sim->neighbors().listed(), sim->neighbors().nb.size(),
-      static_cast<long long>(sim->neighbors().set_asides - asides0));
+      static_cast<long long>(sim->neighbors().set_asides - asides0),
+      static_cast<long long>(sim->neighbors().checks_skipped - skipped0));
   return 0;
 }
 

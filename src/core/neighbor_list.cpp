@@ -29,6 +29,7 @@ void NeighborList::reset() {
   reserve_ = Reserve();
   bound_.clear();
   set_aside_ = false;
+  quiet_ = 0.0;
 }
 
 void NeighborList::resetTrialHistories() {
@@ -64,7 +65,20 @@ void NeighborList::checkFinite(const Particles& p, std::int64_t step) const {
   }
 }
 
+bool NeighborList::update(const Particles& p, std::int64_t step, double travel) {
+  // The rounding of each drift and of the distances below: far less than a
+  // skin while the positions stay within 10⁵ skins of the origin.
+  moved_ += travel * (1.0 + 1e-9) + 1e-9 * skin_;
+  if (set_aside_ && moved_ < quiet_ && x_ref_.cols() == p.x.cols()) {
+    ++checks_skipped;
+    return false;
+  }
+  return update(p, step);
+}
+
 bool NeighborList::update(const Particles& p, std::int64_t step) {
+  quiet_ = 0.0;
+  moved_ = 0.0;
   const Eigen::Index n = p.x.cols();
   if (x_ref_.cols() != n) {
     build(p);
@@ -75,14 +89,25 @@ bool NeighborList::update(const Particles& p, std::int64_t step) {
   const double* __restrict r = x_ref_.data();
   const double* __restrict b = bound_.data();
   // One branch-free pass counts the particles beyond half the skin and those
-  // beyond their own bound (a non-finite position is beyond both).
+  // beyond their own bound (a non-finite position is beyond both), and finds
+  // how close the particles came to their bounds: the largest squared
+  // distance among those whose bound is below half the skin, with the least
+  // such bound, and among the others (half the skin binds them).
   const double outer = 0.25 * skin_ * skin_;
+  const double half_skin = 0.5 * skin_;
   std::int64_t beyond_skin = 0, beyond_bound = 0;
+  double start_d2 = 0.0, wide_d2 = 0.0, start_bound = half_skin;
+#pragma omp simd reduction(+ : beyond_skin, beyond_bound) reduction(max : start_d2, wide_d2) \
+    reduction(min : start_bound)
   for (Eigen::Index i = 0; i < n; ++i) {
     const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
     const double d2 = std::fma(dx, dx, dy * dy);
     beyond_skin += d2 <= outer ? 0 : 1;
     beyond_bound += d2 <= b[i] * b[i] ? 0 : 1;
+    const bool wide = b[i] >= half_skin;
+    start_d2 = std::max(start_d2, wide ? 0.0 : d2);
+    wide_d2 = std::max(wide_d2, wide ? d2 : 0.0);
+    start_bound = std::min(start_bound, wide ? half_skin : b[i]);
   }
   if (beyond_skin > 0) {
     checkFinite(p, step);
@@ -100,7 +125,11 @@ bool NeighborList::update(const Particles& p, std::int64_t step) {
     takeBack();
     setAside(p);
     ++set_asides;
+    return false;
   }
+  // Nothing to do: each particle may still move this far before a check
+  // could find one beyond its bound or half the skin.
+  quiet_ = std::min(start_bound - std::sqrt(start_d2), half_skin - std::sqrt(wide_d2)) * (1.0 - 1e-9);
   return false;
 }
 
@@ -287,6 +316,7 @@ void NeighborList::build(const Particles& p) {
   resetTrialHistories();
   x_ref_ = p.x;
   ++builds;
+  quiet_ = 0.0;
   bound_.assign(n, kStartBound * skin_);
   setAside(p);
 }
@@ -310,6 +340,7 @@ bool NeighborList::restoreHistories(const std::vector<PairHistory>& pairs,
                                     const std::vector<PairHistory>& walls) {
   takeBack();
   set_aside_ = false;
+  quiet_ = 0.0;
   std::fill(hist.begin(), hist.end(), 0.0);
   std::fill(wall_hist.begin(), wall_hist.end(), 0.0);
   bool all = true;
@@ -371,6 +402,7 @@ void NeighborList::setState(State s, std::size_t n, const std::string& what) {
   reserve_ = Reserve();
   bound_.clear();
   set_aside_ = false;
+  quiet_ = 0.0;
   if (x_ref_.cols() == static_cast<Eigen::Index>(n) && cell_ > 0.0)
     grid_.bin(x_ref_, cell_, box_width_);
   else

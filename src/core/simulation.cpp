@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,7 +34,7 @@ double threadCpu() {
 // then the drift by dt. Translation and rotation in two loops: apart, each
 // vectorizes (together the 2×N columns and the N-vectors kept GCC from it).
 template <int Kicks>
-void kickDrift(Particles& p, double dt) {
+double kickDrift(Particles& p, double dt) {
   const Eigen::Index n = static_cast<Eigen::Index>(p.size());
   const double h = 0.5 * dt;
   double* __restrict x = p.x.data();
@@ -44,6 +45,8 @@ void kickDrift(Particles& p, double dt) {
   double* __restrict om = p.omega.data();
   const double* __restrict tq = p.torque.data();
   const double* __restrict ii = p.inv_inertia.data();
+  double v2_sum = 0.0, v2_max = 0.0;
+#pragma omp simd reduction(+ : v2_sum) reduction(max : v2_max)
   for (Eigen::Index i = 0; i < n; ++i) {
     double vx = v[2 * i], vy = v[2 * i + 1];
     for (int k = 0; k < Kicks; ++k) {
@@ -54,6 +57,9 @@ void kickDrift(Particles& p, double dt) {
     v[2 * i + 1] = vy;
     x[2 * i] += dt * vx;
     x[2 * i + 1] += dt * vy;
+    const double v2 = vx * vx + vy * vy;
+    v2_sum += v2;
+    v2_max = std::max(v2_max, v2);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     double o = om[i];
@@ -61,6 +67,9 @@ void kickDrift(Particles& p, double dt) {
     om[i] = o;
     th[i] += dt * o;
   }
+  // No disk drifted farther than this; NaN if a velocity is not finite (the
+  // sum keeps a NaN or an overflow, a largest value need not).
+  return std::isfinite(v2_sum) ? dt * std::sqrt(v2_max) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -454,7 +463,7 @@ void Simulation::failNonFinite(const World& w) const {
                         std::to_string(w.step));
 }
 
-void Simulation::integrateBetweenSteps(World& w) { kickDrift<2>(w.particles, dt_); }
+double Simulation::integrateBetweenSteps(World& w) { return kickDrift<2>(w.particles, dt_); }
 
 void Simulation::steps(std::int64_t k) {
   if (w_.root || planting_ || scene_.diagnostics.energy || record_every_ > 0) {
@@ -469,9 +478,12 @@ void Simulation::steps(std::int64_t k) {
   auto t0 = Clock::now();
   integrateFirstHalf(w);
   times_.integrate += since(t0);
+  // How far a disk drifted since the last step's neighbor check (unknown
+  // before the first: it checks).
+  double travel = std::numeric_limits<double>::infinity();
   for (std::int64_t s = 0;; ++s) {
     t0 = Clock::now();
-    updateNeighbors(w);
+    w.contacts.update(w.particles, w.step, travel);
     times_.neighbors += since(t0);
     t0 = Clock::now();
     forceStage(w);
@@ -491,7 +503,7 @@ void Simulation::steps(std::int64_t k) {
       integrateSecondHalf(w);  // a stopped run ends with whole steps, as step() leaves it
       throw;
     }
-    integrateBetweenSteps(w);
+    travel = integrateBetweenSteps(w);
     times_.integrate += since(t0);
   }
 }

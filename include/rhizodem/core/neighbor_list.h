@@ -56,6 +56,13 @@ class NeighborList {
   // again. A build gives every particle the bound skin/32. Throws
   // SimulationError on a non-finite position.
   bool update(const Particles& p, std::int64_t step);
+  // The same, told that no particle moved farther than `travel` [m] since the
+  // last call (a bound: δt·√Σv² of a drift). A check that finds nothing to do
+  // also finds how far every particle may still move before one could be
+  // beyond its bound or half the skin; while the travels since then add up to
+  // less, the check is skipped (it would find nothing: the same list, the
+  // same bits). A non-finite travel makes the next call check.
+  bool update(const Particles& p, std::int64_t step, double travel);
 
   // Non-zero histories of listed pairs and of walls.
   std::vector<PairHistory> pairHistories() const;
@@ -74,7 +81,10 @@ class NeighborList {
   }
 
   // Changes the skin; the next build carries the histories over.
-  void setSkin(double skin) { skin_ = skin; }
+  void setSkin(double skin) {
+    skin_ = skin;
+    quiet_ = 0.0;
+  }
 
   // Forgets every list and history (after particles were added or removed).
   void reset();
@@ -120,6 +130,7 @@ class NeighborList {
   std::int64_t builds = 0;
   std::int64_t dangerous_builds = 0;  // a new pair was already touching
   std::int64_t set_asides = 0;        // how often update() set the pairs aside again
+  std::int64_t checks_skipped = 0;    // update(p, step, travel) calls that needed no check
   std::size_t listed() const { return nb.size() + reserve_.nb.size(); }
 
   // The pair pass's packed copy of (R, ω) (force_kernels.cpp), kept
@@ -148,6 +159,11 @@ class NeighborList {
   Reserve reserve_;
   std::vector<double> bound_;
   bool set_aside_ = false;
+  // How far every particle may move from where the last check that did
+  // nothing found it, and how far they may have moved since (update with a
+  // travel) [m].
+  double quiet_ = 0.0;
+  double moved_ = 0.0;
   static constexpr double kStartBound = 1.0 / 32.0;  // × skin
   // Puts the reserve back into the CSR arrays (in order; the caller resets
   // the trial springs) / sets the pairs aside by the current bounds (from

@@ -232,8 +232,8 @@ class Simulation {
   void integrateSecondHalf(World& w);
   // The last step's second half kick, then the next step's first half kick
   // and drift: the operations of integrateSecondHalf and integrateFirstHalf,
-  // in one pass.
-  void integrateBetweenSteps(World& w);
+  // in one pass. Returns a bound on how far a disk drifted [m].
+  double integrateBetweenSteps(World& w);
   // time.root_respa: the step with the root's contacts and joints sub-stepped
   // (simulation_respa.cpp), in the same two parts.
   void moveRespa(World& w);
