@@ -216,6 +216,16 @@ def report(R, effect_variants):
                              f"LAMMPS {fmt(per['lammps'])}; the larger bed has "
                              f"{fmt(per['z'][1] / per['z'][0])}× the touching pairs per disk "
                              f"({fmt(per['z'][0])} against {fmt(per['z'][1])}).\n")
+                ip = R.get("scaling_in_process")
+                if ip:
+                    ns = ip["ns"]
+                    L.append(f"Measured in one process (`rhizodem_cli bench-ab`: the beds stepped in "
+                             f"turn, about {ip['work']:.3g} particle-steps each per round, "
+                             f"{ip['rounds']} rounds, medians; every size sees the same spells of "
+                             f"the machine): " + ", ".join(f"{fmt(ns[str(n)])} ns at N={n}"
+                                                         for n in ip["sizes"]) +
+                             f"; N={ip['n_large']}/{ip['n_small']}: rhizodem "
+                             f"{fmt(ip['rhizodem'])}.\n")
     L.append("## Same work?\n")
     L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
              "(static: from the bed's geometry; sediment: the lattice has none) and at the end of "
@@ -318,6 +328,10 @@ def report(R, effect_variants):
     sc = R["scaling"].get("static")
     if sc:
         L.append(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
+    ip = R.get("scaling_in_process")
+    if ip:
+        L.append(f"per_particle_cost_ratio_in_process N={ip['n_large']}/{ip['n_small']} "
+                 f"{ip['rhizodem']:.2f}")
     if R.get("root_vs"):
         L.append(f"root_run_speedup_vs_{R['root_vs']['short']} {R['root_vs']['speedup']:.2f}")
     for n in sizes:

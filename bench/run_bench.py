@@ -55,6 +55,8 @@ DEFAULT_SIZES = [1500, 6000, 24000, 96000]
 ROOT_VS_DEFAULT = "97f585b"   # the start of issue 11
 ROOT_DEPTH = 0.03             # root.max_depth of the root runs [m]: the default run's own
 PER_PARTICLE_TARGET = 1.15    # ns/particle-step at the largest N / at the smallest
+IN_PROCESS_WORK = 4.8e6       # particle-steps per bed per round of bench-ab (50 steps at 96000)
+IN_PROCESS_ROUNDS = 25
 
 
 def find_gen_lattice():
@@ -450,6 +452,27 @@ def run_rhizodem(cli, scene, src_args, steps, log_path):
 
 LOOP_RE = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 SPLIT_RE = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$")
+
+
+def scaling_in_process(cli, sizes, out, work, rounds):
+    """The settled beds of every size stepped in turn in one process (bench-ab,
+    about `work` particle-steps each per round): the per-particle cost of each
+    size under the same spells of the machine."""
+    samples = [os.path.join(out, f"bed{n}.sample") for n in sizes]
+    cmd = [cli, "bench-ab", "--samples", ",".join(samples), "--dt", repr(DT),
+           "--work", repr(work), "--rounds", str(rounds)]
+    log = os.path.join(out, "logs", "in_process.log")
+    rc, text = run_streaming(cmd, log, "bench-ab: ")
+    if rc != 0:
+        sys.exit(f"run_bench: bench-ab failed (rc {rc}); see {log}")
+    lines = [json.loads(l) for l in text.splitlines() if l.strip().startswith("{")]
+    if len(lines) != len(sizes):
+        sys.exit(f"run_bench: bench-ab gave {len(lines)} lines for {len(sizes)} beds; see {log}")
+    n0, n1 = min(sizes), max(sizes)
+    ns = {str(n): l["median_ns_per_particle_step"] for n, l in zip(sizes, lines)}
+    return {"sizes": list(sizes), "work": work, "rounds": rounds, "ns": ns,
+            "steps_per_round": {str(n): l["steps_per_round"] for n, l in zip(sizes, lines)},
+            "n_small": n0, "n_large": n1, "rhizodem": ns[str(n1)] / ns[str(n0)]}
 
 
 def run_lammps(lmp, data, steps, par, log_path):
@@ -848,6 +871,13 @@ def main():
                 f"N={n0} bed {control[n]['tiled_ns']:.1f} ns/ps (N={n0} itself: "
                 f"{control[n]['small_ns']:.1f})")
 
+    in_process = None
+    if len(sizes) > 1 and "static" in cases:
+        say(f"in-process: the beds of N = {', '.join(map(str, sizes))} stepped in turn (bench-ab) ...")
+        in_process = scaling_in_process(cli, sizes, out, IN_PROCESS_WORK, IN_PROCESS_ROUNDS)
+        say("in-process: " + ", ".join(f"N={n} {in_process['ns'][str(n)]:.2f} ns/ps" for n in sizes)
+            + f"; N={in_process['n_large']}/{in_process['n_small']} {in_process['rhizodem']:.2f}")
+
     root = None
     if root_vs:
         root = root_vs_old.compare(REPO, root_vs, cli, root_vs_old.cache_dir(), out,
@@ -872,7 +902,8 @@ def main():
                "summary": {str(n): v for n, v in summary.items()},
                "checks": {str(n): v for n, v in checks.items()},
                "effects": {str(n): v for n, v in effects.items()},
-               "scaling": scaling, "control": {str(n): v for n, v in control.items()},
+               "scaling": scaling, "scaling_in_process": in_process,
+               "control": {str(n): v for n, v in control.items()},
                "beds": {str(n): v for n, v in bed_metas.items()},
                "same_work": same_work.check({str(n): v for n, v in checks.items()}),
                "root_vs": root, "per_particle_target": PER_PARTICLE_TARGET,
@@ -898,6 +929,9 @@ def main():
     if len(sizes) > 1:
         sc = scaling["static"]
         print(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
+    if in_process:
+        print(f"per_particle_cost_ratio_in_process N={in_process['n_large']}/{in_process['n_small']} "
+              f"{in_process['rhizodem']:.2f}")
     if root:
         print(f"root_run_speedup_vs_{root['short']} {root['speedup']:.2f}")
     for n in sizes:

@@ -88,9 +88,10 @@ std::string usage() {
          "                                           the root grown M (0.003) m deep first;\n"
          "                                           --strips renumbers the disks in strips\n"
          "                                           (Simulation::sortIntoStrips) before saving\n"
-         "  bench-ab --samples A[:strips],B[:strips],... [--dt DT] [--chunk K] [--rounds R]\n"
+         "  bench-ab --samples A[:strips],B[:strips],... [--dt DT] [--chunk K | --work P] [--rounds R]\n"
          "                                           step the beds in turn in one process, K (48)\n"
-         "                                           steps each per round, R (25) rounds, at DT\n"
+         "                                           steps each per round (or P / N steps: about\n"
+         "                                           P particle-steps), R (25) rounds, at DT\n"
          "                                           (3e-7 s); :strips renumbers a bed first;\n"
          "                                           one JSON line per bed: ns per particle-step\n";
 }

@@ -27,6 +27,12 @@ class BenchAb(unittest.TestCase):
             self.assertGreater(l["n"], 100)
             self.assertTrue(0 < l["min"] <= l["median_ns_per_particle_step"])
 
+    def test_work_sets_the_steps_per_round_by_size(self):
+        r = run("--samples", SAMPLE, "--work", "3000", "--rounds", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        line = json.loads(r.stdout.splitlines()[0])
+        self.assertEqual(line["steps_per_round"], max(1, round(3000 / line["n"])))
+
     def test_bad_input_is_named(self):
         r = run("--samples", SAMPLE, "--rounds", "0")
         self.assertNotEqual(r.returncode, 0)
@@ -37,6 +43,12 @@ class BenchAb(unittest.TestCase):
         r = run("--samples", SAMPLE, "--dt", "-1")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("--dt -1", r.stderr)
+        r = run("--samples", SAMPLE, "--work", "0")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--work 0", r.stderr)
+        r = run("--samples", SAMPLE, "--work", "100", "--chunk", "4")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("give one", r.stderr)
         r = run("--samples", "/no/such.sample")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("/no/such.sample", r.stderr)
