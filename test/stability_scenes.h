@@ -80,8 +80,7 @@ inline Simulation soilContactAt(double fraction, bool damping) {
   s.time.dt = fraction * soilContactBound(damping);
   s.time.unsafe = 1;
   Simulation sim(s, squeezedDisk(), 1.0);
-  sim.mutableParticles().v(0, 1) = 0.01;  // the kick that starts the oscillation
-  sim.stateChanged();
+  sim.edit([](Particles& p, Root*) { p.v(0, 1) = 0.01; });  // the kick that starts the oscillation
   return sim;
 }
 
@@ -110,7 +109,7 @@ inline Simulation jointAt(double fraction) {
   Simulation sim(s, parkedDisk(), 1.0);
   addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
   while (sim.root().elements() < 5) stepWithRules(sim);
-  sim.mutableRoot().bodies[2].w = 1.0;  // the kick that starts the oscillation
+  sim.edit([](Particles&, Root* root) { root->bodies[2].w = 1.0; });  // the kick that starts the oscillation
   return sim;
 }
 
@@ -163,7 +162,11 @@ inline Simulation rootContactAt(double fraction, bool respa) {
   if (respa) s.root.contact_substeps = 1;
   Simulation sim(s, disksBesideTheSeed(s.root), 1.0);
   addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
-  sim.mutableRoot().bodies.back().v.x() = 0.01;  // the kick that starts the oscillation
+  // The kick that starts the oscillation: 5 mm/s grows to the guard within a
+  // few steps at 1.5 × the bound, and the contact's overlap gets there before
+  // the joint's stretch (with 10 mm/s and the forces of the kicked state,
+  // edit's, the joint's stretch got there first, at step 6).
+  sim.edit([](Particles&, Root* root) { root->bodies.back().v.x() = 0.005; });
   return sim;
 }
 

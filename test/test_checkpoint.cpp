@@ -344,8 +344,7 @@ TEST(Checkpoint, RefusesAnotherRunsOrABrokenFileNamingWhatDiffers) {
   // Another sample with the same scene: one disk moved by a nanometre.
   {
     Simulation s = sample();
-    s.mutableParticles().x(0, 7) += 1e-9;
-    s.stateChanged();
+    s.edit([](Particles& p, Root*) { p.x(0, 7) += 1e-9; });
     Scene run = a.scene();
     s.adoptRunScene(run);
     addRoot(s, false);

@@ -70,9 +70,8 @@ TEST(EnergyLedger, FrictionTakesTheKineticEnergyOfASlidingBlock) {
   p.inv_inertia[0] = 0.0;  // a block: it slides, it does not roll
   Simulation sim(s, p, kBox);
   sim.run(static_cast<std::int64_t>(0.02 / sim.dt()));  // settle on the floor
-  Particles& q = sim.mutableParticles();
-  const double v0 = 0.05, x0 = q.x(0, 0);
-  q.v(0, 0) = v0;
+  const double v0 = 0.05, x0 = sim.particles().x(0, 0);
+  sim.edit([&](Particles& q, Root*) { q.v(0, 0) = v0; });
   const EnergyLedger before = *sim.energyLedger();
   sim.run(static_cast<std::int64_t>(0.03 / sim.dt()));
   const EnergyLedger& l = *sim.energyLedger();

@@ -165,9 +165,10 @@ TEST_P(FiredParticle, BouncesOffTheRoot) {
   const Eigen::Vector2d aim = sim.root().bodies[target].c;
   const double speed = 10 * std::sqrt(scene.gravity * sim.particles().meanDiameter());
   const double gap = 1e-3;
-  sim.mutableParticles().x.col(0) = aim - Eigen::Vector2d(sim.root().radius() + r + gap, 0.0);
-  sim.mutableParticles().v.col(0) = Eigen::Vector2d(speed, 0.0);
-  sim.stateChanged();
+  sim.edit([&](Particles& p, Root*) {
+    p.x.col(0) = aim - Eigen::Vector2d(sim.root().radius() + r + gap, 0.0);
+    p.v.col(0) = Eigen::Vector2d(speed, 0.0);
+  });
 
   int contacts = 0;
   const std::int64_t steps = stepsFor(sim, 4 * gap / speed);

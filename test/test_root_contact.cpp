@@ -208,5 +208,36 @@ TEST(RootPairList, EqualsTheScanOfEveryParticleAgainstEveryBody) {
   EXPECT_EQ(got.body, body);
 }
 
+// Simulation::edit: a disk placed by hand beside the root is in the root's
+// pair list and pushed at once (the lists and forces follow the change); a
+// change of the disk count is refused and undone.
+TEST(RootContact, ADiskPlacedByEditIsListedAndPushedAtOnce) {
+  const double r = 1.5e-3;
+  Scene scene = test::rootScene(1.0, 0.05);
+  Simulation sim(scene, test::disks({{0.9, 0.9, r}}), 1.0);
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
+  EXPECT_TRUE(sim.rootCoupling().particles().empty());
+  const Eigen::Vector2d c = sim.root().bodies[sim.root().meristemIndex()].c;
+  // Against the root a disk has its reduced radius R_p − d_gap/2
+  // (docs/MODEL.md §6.4).
+  const double reduced = r - sim.root().radius() / scene.root.gap_ratio, overlap = 1e-5;
+  sim.edit([&](Particles& p, Root* root) {
+    ASSERT_NE(root, nullptr);
+    p.x.col(0) = c + Eigen::Vector2d(sim.root().radius() + reduced - overlap, 0.0);
+  });
+  ASSERT_EQ(sim.rootCoupling().particles().size(), 1u);
+  EXPECT_GE(sim.lastRootStats().particle_contacts, 1);
+  EXPECT_LT(sim.capForce().force.x(), 0.0) << "the disk pushes the meristem along -x";
+  const Eigen::Vector2d x = sim.particles().x.col(0);
+  try {
+    sim.edit([](Particles& p, Root*) { p.removeSwapLast(0); });
+    FAIL() << "a change of the disk count was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("removeParticle"), std::string::npos) << e.what();
+  }
+  ASSERT_EQ(sim.particles().size(), 1u);
+  EXPECT_EQ(Eigen::Vector2d(sim.particles().x.col(0)), x);
+}
+
 }  // namespace
 }  // namespace rhizodem

@@ -96,7 +96,7 @@ Simulation rootAboveTheFloor(double kb) {
   // buckle to (its imperfections are below the resolution of x = 0.5 m): a
   // small spin of the meristem when it meets the floor breaks the symmetry.
   while (sim.lastRootStats().wall_contacts == 0) stepWithRules(sim);
-  sim.mutableRoot().bodies.back().w = 0.1;
+  sim.edit([](Particles&, Root* root) { root->bodies.back().w = 0.1; });
   return sim;
 }
 

@@ -61,8 +61,7 @@ TEST(Steps, SkipOnlyTheNeighborChecksThatFindNothing) {
   int top = 0;
   for (std::size_t i = 0; i < a.particles().size(); ++i)
     if (a.particles().x(1, i) > a.particles().x(1, top)) top = static_cast<int>(i);
-  a.mutableParticles().v(0, top) = skin / (32 * 20 * a.dt());
-  a.stateChanged();
+  a.edit([&](Particles& p, Root*) { p.v(0, top) = skin / (32 * 20 * a.dt()); });
   Simulation b = a;
   const std::int64_t skipped1 = a.neighbors().checks_skipped;
   const std::int64_t builds = a.neighbors().builds, asides = a.neighbors().set_asides;

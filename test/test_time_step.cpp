@@ -83,9 +83,10 @@ TEST(TimeStep, AnUnstableRunStopsWithADiagnosisInsteadOfNaNs) {
   s.effects = effects({Effect::Friction});
   Particles p = disks({{0.5, 0.5, 1.5e-3}, {0.5 + 3e-3 - 1e-5, 0.5, 1.5e-3}});
   Simulation sim(s, p, 1.0);
-  sim.mutableParticles().inv_mass[1] *= 1e6;
-  sim.mutableParticles().inv_inertia[1] *= 1e6;
-  sim.stateChanged();
+  sim.edit([](Particles& q, Root*) {
+    q.inv_mass[1] *= 1e6;
+    q.inv_inertia[1] *= 1e6;
+  });
   try {
     sim.run(100000);
     FAIL() << "the unstable run did not stop";
@@ -103,7 +104,7 @@ TEST(TimeStep, ANonFinitePositionIsNamed) {
   Scene s;
   Particles p = disks({{0.5, 0.5, 1e-3}, {0.7, 0.5, 1e-3}});
   Simulation sim(s, p, 1.0);
-  sim.mutableParticles().v(1, 1) = std::nan("");
+  sim.edit([](Particles& q, Root*) { q.v(1, 1) = std::nan(""); });
   try {
     sim.run(10);
     FAIL() << "no error";

@@ -120,8 +120,22 @@ Simulation::Simulation(const Scene& scene, Particles particles, double box_width
   w_.step = saved.step;
 }
 
-void Simulation::stateChanged() {
+void Simulation::edit(const std::function<void(Particles&, Root*)>& change) {
+  if (planting_)
+    throw std::logic_error("Simulation::edit: the root planted at step " +
+                           std::to_string(planting_->step) + " is not answered (answerGrowth)");
+  const std::size_t n = w_.particles.size();
+  Particles before = w_.particles;
+  change(w_.particles, w_.root ? &*w_.root : nullptr);
+  if (w_.particles.size() != n) {
+    const std::size_t made = w_.particles.size();
+    w_.particles = std::move(before);
+    throw std::invalid_argument("Simulation::edit: the change made " + std::to_string(n) +
+                                " disks " + std::to_string(made) +
+                                " (undone); disks are removed by removeParticle");
+  }
   w_.contacts.build(w_.particles);
+  if (w_.root) w_.root_contacts.build(*w_.root, w_.particles, w_.contacts);
   computeForces();
 }
 

@@ -116,10 +116,14 @@ class Simulation {
   // The state this stepper advances (world.h): what every accessor below reads.
   const World& world() const { return w_; }
   const Particles& particles() const { return w_.particles; }
-  // Mutable access for set-up and tests; call `stateChanged()` after
-  // changing positions by hand.
-  Particles& mutableParticles() { return w_.particles; }
-  void stateChanged();
+  // Changes the disks (and the root, null without one) by hand between two
+  // steps, for set-up and tests: a disk placed or kicked, a mass changed, a
+  // root body spun. Then what derives from them follows: the neighbor list
+  // is rebuilt (it reads the masses), the root's pair list with it, and the
+  // forces are recomputed as computeForces() does (no spring changes).
+  // std::invalid_argument if the change adds or removes disks
+  // (removeParticle does), std::logic_error while planting is not answered.
+  void edit(const std::function<void(Particles&, Root*)>& change);
   const NeighborList& neighbors() const { return w_.contacts; }
 
   std::int64_t stepCount() const { return w_.step; }
@@ -181,7 +185,6 @@ class Simulation {
   void checkRoot(bool rigid, std::optional<Eigen::Vector2d> seed = std::nullopt) const;
   bool hasRoot() const { return w_.root.has_value(); }
   const Root& root() const { return *w_.root; }
-  Root& mutableRoot() { return *w_.root; }
   const CapForce& capForce() const { return w_.cap; }
   const RootForceStats& lastRootStats() const { return w_.root_stats; }
   const RootCoupling& rootCoupling() const { return w_.root_contacts; }
