@@ -103,7 +103,9 @@ TEST(NeighborList, SkipsTheCheckOnlyWhileNoParticleCanBeBeyondItsBound) {
   nl.configure(skin, 0.0, 0.05);
   nl.build(p);
   EXPECT_FALSE(nl.update(p, 0));  // the first setting aside after the build
-  EXPECT_FALSE(nl.update(p, 1));  // nothing to do: every particle may move skin/32
+  EXPECT_FALSE(nl.update(p, 1));  // a check without a travel finds no margin:
+  EXPECT_FALSE(nl.update(p, 1, 0.0));  // the next one checks, and finds skin/32
+  EXPECT_EQ(nl.checks_skipped, 0);
   const std::int64_t asides = nl.set_asides;
   // Told the truth: 31 moves of skin/1024 each stay within skin/32.
   for (int k = 0; k < 31; ++k) {

@@ -65,36 +65,35 @@ void NeighborList::checkFinite(const Particles& p, std::int64_t step) const {
   }
 }
 
-bool NeighborList::update(const Particles& p, std::int64_t step, double travel) {
-  // The rounding of each drift and of the distances below: far less than a
-  // skin while the positions stay within 10⁵ skins of the origin.
-  moved_ += travel * (1.0 + 1e-9) + 1e-9 * skin_;
-  if (set_aside_ && moved_ < quiet_ && x_ref_.cols() == p.x.cols()) {
-    ++checks_skipped;
-    return false;
+namespace {
+
+// What a neighbor check counts: the particles beyond half the skin and those
+// beyond their own bound (a non-finite position is beyond both).
+struct Beyond {
+  std::int64_t skin = 0, bound = 0;
+};
+
+Beyond countBeyond(const double* __restrict x, const double* __restrict r,
+                   const double* __restrict b, Eigen::Index n, double skin) {
+  const double outer = 0.25 * skin * skin;
+  std::int64_t beyond_skin = 0, beyond_bound = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double dx = x[2 * i] - r[2 * i], dy = x[2 * i + 1] - r[2 * i + 1];
+    const double d2 = std::fma(dx, dx, dy * dy);
+    beyond_skin += d2 <= outer ? 0 : 1;
+    beyond_bound += d2 <= b[i] * b[i] ? 0 : 1;
   }
-  return update(p, step);
+  return {beyond_skin, beyond_bound};
 }
 
-bool NeighborList::update(const Particles& p, std::int64_t step) {
-  quiet_ = 0.0;
-  moved_ = 0.0;
-  const Eigen::Index n = p.x.cols();
-  if (x_ref_.cols() != n) {
-    build(p);
-    return true;
-  }
-  if (bound_.size() != static_cast<std::size_t>(n)) bound_.assign(n, kStartBound * skin_);
-  const double* __restrict x = p.x.data();
-  const double* __restrict r = x_ref_.data();
-  const double* __restrict b = bound_.data();
-  // One branch-free pass counts the particles beyond half the skin and those
-  // beyond their own bound (a non-finite position is beyond both), and finds
-  // how close the particles came to their bounds: the largest squared
-  // distance among those whose bound is below half the skin, with the least
-  // such bound, and among the others (half the skin binds them).
-  const double outer = 0.25 * skin_ * skin_;
-  const double half_skin = 0.5 * skin_;
+// The same counts, and how far every particle may still move before it could
+// be beyond its bound or half the skin (a bound is at most skin/2): from the
+// largest distance among the particles whose bound is below half the skin,
+// with the least such bound, and among the others. Its reductions cost about
+// as much as the counting, so only the calls with a travel take it.
+Beyond countBeyond(const double* __restrict x, const double* __restrict r,
+                   const double* __restrict b, Eigen::Index n, double skin, double& quiet) {
+  const double outer = 0.25 * skin * skin, half_skin = 0.5 * skin;
   std::int64_t beyond_skin = 0, beyond_bound = 0;
   double start_d2 = 0.0, wide_d2 = 0.0, start_bound = half_skin;
 #pragma omp simd reduction(+ : beyond_skin, beyond_bound) reduction(max : start_d2, wide_d2) \
@@ -109,6 +108,40 @@ bool NeighborList::update(const Particles& p, std::int64_t step) {
     wide_d2 = std::max(wide_d2, wide ? d2 : 0.0);
     start_bound = std::min(start_bound, wide ? half_skin : b[i]);
   }
+  quiet = std::min(start_bound - std::sqrt(start_d2), half_skin - std::sqrt(wide_d2)) * (1.0 - 1e-9);
+  return {beyond_skin, beyond_bound};
+}
+
+}  // namespace
+
+bool NeighborList::update(const Particles& p, std::int64_t step, double travel) {
+  // The rounding of each drift and of the distances: far less than a skin
+  // while the positions stay within 10⁵ skins of the origin.
+  moved_ += travel * (1.0 + 1e-9) + 1e-9 * skin_;
+  if (set_aside_ && moved_ < quiet_ && x_ref_.cols() == p.x.cols()) {
+    ++checks_skipped;
+    return false;
+  }
+  return check(p, step, true);
+}
+
+bool NeighborList::update(const Particles& p, std::int64_t step) { return check(p, step, false); }
+
+bool NeighborList::check(const Particles& p, std::int64_t step, bool margins) {
+  quiet_ = 0.0;
+  moved_ = 0.0;
+  const Eigen::Index n = p.x.cols();
+  if (x_ref_.cols() != n) {
+    build(p);
+    return true;
+  }
+  if (bound_.size() != static_cast<std::size_t>(n)) bound_.assign(n, kStartBound * skin_);
+  const double* __restrict x = p.x.data();
+  const double* __restrict r = x_ref_.data();
+  double quiet = 0.0;
+  const Beyond beyond = margins ? countBeyond(x, r, bound_.data(), n, skin_, quiet)
+                                : countBeyond(x, r, bound_.data(), n, skin_);
+  const std::int64_t beyond_skin = beyond.skin, beyond_bound = beyond.bound;
   if (beyond_skin > 0) {
     checkFinite(p, step);
     build(p);
@@ -127,9 +160,7 @@ bool NeighborList::update(const Particles& p, std::int64_t step) {
     ++set_asides;
     return false;
   }
-  // Nothing to do: each particle may still move this far before a check
-  // could find one beyond its bound or half the skin.
-  quiet_ = std::min(start_bound - std::sqrt(start_d2), half_skin - std::sqrt(wide_d2)) * (1.0 - 1e-9);
+  quiet_ = quiet;  // nothing to do: each particle may still move this far
   return false;
 }
 

@@ -171,6 +171,9 @@ class NeighborList {
   void takeBack();
   void setAside(const Particles& p);
   void checkFinite(const Particles& p, std::int64_t step) const;
+  // update's check; with `margins` it also finds how far the particles may
+  // still move (quiet_) when it has nothing to do.
+  bool check(const Particles& p, std::int64_t step, bool margins);
   double cell_ = 0.0;  // the smallest cell width of the last build [m]
   CellGrid grid_;
 };
