@@ -224,7 +224,7 @@ double Simulation::relaxationTime() const {
 }
 
 void Simulation::computeForces() {
-  updateNeighbors(w_);
+  updateNeighbors(w_, true);
   // A force pass advances the tangential springs by δ̇_t·δt in the trial
   // histories only; outside a step nothing commits them, so only the steps
   // change the springs.
@@ -290,7 +290,7 @@ void Simulation::recordRootContacts(const World& w) {
   w.root_contacts.report(*w.root, w.particles, true, recorded_.root);
 }
 
-void Simulation::integrateFirstHalf(World& w) { kickDrift<1, false>(w.particles, dt_); }
+double Simulation::integrateFirstHalf(World& w) { return kickDrift<1, true>(w.particles, dt_); }
 
 void Simulation::integrateSecondHalf(World& w) {
   const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
@@ -308,8 +308,10 @@ void Simulation::integrateSecondHalf(World& w) {
   for (Eigen::Index i = 0; i < n; ++i) om[i] += h * tq[i] * ii[i];
 }
 
-bool Simulation::updateNeighbors(World& w) {
-  const bool rebuild = w.contacts.update(w.particles, w.step);
+bool Simulation::updateNeighbors(World& w, bool whole) {
+  const bool rebuild = whole || !scene_.neighbor.skip_checks
+                           ? w.contacts.update(w.particles, w.step)
+                           : w.contacts.update(w.particles, w.step, travel_);
   if (w.root) w.root_contacts.update(*w.root, w.particles, w.contacts, rebuild);
   return rebuild;
 }
@@ -431,7 +433,7 @@ StepEvents Simulation::endStep(World& w) {
 
 void Simulation::moveStage(World& w) {
   auto t0 = Clock::now();
-  integrateFirstHalf(w);
+  travel_ = integrateFirstHalf(w);
   times_.integrate += since(t0);
 
   if (w.root) {
@@ -512,7 +514,10 @@ void Simulation::steps(std::int64_t k) {
   double travel = std::numeric_limits<double>::infinity();
   for (std::int64_t s = 0;; ++s) {
     t0 = Clock::now();
-    w.contacts.update(w.particles, w.step, travel);
+    if (scene_.neighbor.skip_checks)
+      w.contacts.update(w.particles, w.step, travel);
+    else
+      w.contacts.update(w.particles, w.step);
     times_.neighbors += since(t0);
     t0 = Clock::now();
     forceStage(w);

@@ -8,7 +8,9 @@
 // (Root::integrateJoints, as in the plain step). The other particles feel no
 // fast force, so they drift once by δt. The light root bodies then no longer
 // set the δt of every disk.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "rhizodem/core/simulation.h"
 
@@ -65,7 +67,7 @@ void Simulation::moveRespa(World& w) {
     fast_save_[3 * k + 1] = w.particles.x(1, listed[k]);
     fast_save_[3 * k + 2] = w.particles.theta[listed[k]];
   }
-  integrateFirstHalf(w);
+  travel_ = integrateFirstHalf(w);  // the unlisted disks' drift (and the listed ones', undone)
   for (std::size_t k = 0; k < listed.size(); ++k) {
     w.particles.x(0, listed[k]) = fast_save_[3 * k];
     w.particles.x(1, listed[k]) = fast_save_[3 * k + 1];
@@ -88,6 +90,18 @@ void Simulation::moveRespa(World& w) {
     w.root_contacts.commitHistories();  // the next sub-step's springs start from these
     kickFast(w, 0.5 * h);
   }
+  // How far the listed disks moved in the sub-steps (NaN if a position is not
+  // finite): with the others' drift, the step's travel for the neighbor check.
+  double listed_d2 = 0.0;
+  bool finite = true;
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    const double dx = w.particles.x(0, listed[k]) - fast_save_[3 * k];
+    const double dy = w.particles.x(1, listed[k]) - fast_save_[3 * k + 1];
+    const double d2 = dx * dx + dy * dy;
+    finite = finite && std::isfinite(d2);
+    listed_d2 = std::max(listed_d2, d2);
+  }
+  travel_ = finite ? std::max(travel_, std::sqrt(listed_d2)) : std::nan("");
   times_.root += since(t0);
 }
 

@@ -101,6 +101,9 @@ const std::vector<Field>& fields() {
        RHZ_REF(time.root_respa)},
 
       {"neighbor", "skin", Type::Real, 0, 1, true, false, 0, "m", RHZ_REF(neighbor.skin)},
+      {"neighbor", "skip_checks", Type::Int, 0, 1, false, false, 0,
+       "- (1: skip the neighbor checks that could find nothing; 0: check every step)",
+       RHZ_REF(neighbor.skip_checks)},
 
       {"diagnostics", "interval", Type::Int, 1, 1e9, false, false, 0, "steps",
        RHZ_REF(diagnostics.interval)},

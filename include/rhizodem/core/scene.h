@@ -46,6 +46,10 @@ struct TimeOptions {
 
 struct NeighborOptions {
   double skin = 4e-4;     // Verlet skin [m]
+  // 1: skip the neighbor checks that could find nothing (the drifts since the
+  // last one add up to less than every disk's distance to its bound); 0:
+  // check every step. The same results either way (docs/MODEL.md §4.3).
+  int skip_checks = 1;
 };
 
 struct DiagnosticOptions {

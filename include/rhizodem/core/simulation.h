@@ -231,7 +231,8 @@ class Simulation {
   StepPolicy rootStepPolicy(const Root& root) const;
   GrowthRequest growthRequest(const World& w, const Root& root, GrowthRequest::Kind kind) const;
   double timeOf(const World& w) const { return static_cast<double>(w.step) * dt_; }
-  void integrateFirstHalf(World& w);
+  // Returns a bound on how far a disk drifted [m] (kickDrift).
+  double integrateFirstHalf(World& w);
   void integrateSecondHalf(World& w);
   // The last step's second half kick, then the next step's first half kick
   // and drift: the operations of integrateSecondHalf and integrateFirstHalf,
@@ -245,7 +246,10 @@ class Simulation {
   void recordRootContacts(const World& w);  // before the root's force pass, when recording_
   void kickFast(World& w, double h);
   void driftListed(World& w, double h);
-  bool updateNeighbors(World& w);
+  // The step's neighbor check, told how far a disk moved since the last one
+  // (travel_; the check is skipped when it could find nothing,
+  // neighbor.skip_checks), or a whole check (computeForces).
+  bool updateNeighbors(World& w, bool whole = false);
   void forceStage(World& w);
   // Makes the last force pass's trial spring histories (soil and root) the
   // committed ones: a step does, computeForces() does not.
@@ -279,6 +283,7 @@ class Simulation {
   // the root's sub-steps at the step's start, their x, y, θ there and their
   // velocities in the slow force pass.
   std::vector<int> fast_ids_;
+  double travel_ = 0.0;  // how far a disk moved in this step's first part [m]
   std::vector<double> fast_save_;
   double surface_ = 0;
   Eigen::Matrix2Xd f_before_root_;  // diagnostics.energy, plain step: the soil's share
