@@ -70,12 +70,18 @@ INSTANTIATE_TEST_SUITE_P(Sizes, NeighborsEqualBruteForce,
                                            Case{500, 0.2e-3, 2e-3, 1e-4},   // ratio 10
                                            Case{200, 1.5e-3, 1.5e-3, 0.0}));  // monodisperse, no skin
 
-TEST(NeighborList, StaysValidUntilAParticleMovesHalfTheSkin) {
-  Particles p = randomDisks(300, 1e-3, 2e-3, 0.05, 0.08, 7);
-  const double skin = 4e-4;
+// A list built on p in a box 0.05 m wide.
+NeighborList builtOn(const Particles& p, double skin) {
   NeighborList nl;
   nl.configure(skin, 0.0, 0.05);
   nl.build(p);
+  return nl;
+}
+
+TEST(NeighborList, StaysValidUntilAParticleMovesHalfTheSkin) {
+  Particles p = randomDisks(300, 1e-3, 2e-3, 0.05, 0.08, 7);
+  const double skin = 4e-4;
+  NeighborList nl = builtOn(p, skin);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   // Move every particle by less than skin/2: no rebuild needed, and every
@@ -99,9 +105,7 @@ TEST(NeighborList, StaysValidUntilAParticleMovesHalfTheSkin) {
 TEST(NeighborList, SkipsTheCheckOnlyWhileNoParticleCanBeBeyondItsBound) {
   Particles p = randomDisks(300, 1e-3, 2e-3, 0.05, 0.08, 7);
   const double skin = 4e-4;
-  NeighborList nl;
-  nl.configure(skin, 0.0, 0.05);
-  nl.build(p);
+  NeighborList nl = builtOn(p, skin);
   EXPECT_FALSE(nl.update(p, 0));  // the first setting aside after the build
   EXPECT_FALSE(nl.update(p, 1));  // a check without a travel finds no margin:
   EXPECT_FALSE(nl.update(p, 1, 0.0));  // the next one checks, and finds skin/32
