@@ -34,6 +34,7 @@ time:
 
 neighbor:
   skin: 4.0e-4               # Verlet-list skin [m]
+  skip_checks: 1             # 1: skip the neighbor checks that could find nothing (same results) [-]
 
 diagnostics:
   interval: 2000             # steps between diagnostics [steps]
