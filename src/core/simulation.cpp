@@ -29,32 +29,13 @@ double threadCpu() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// `Kicks` half kicks of velocity Verlet with the disks' forces and the drift
-// by dt of disk i; returns its |v|² after them.
-template <int Kicks>
-inline double kickDriftOne(Eigen::Index i, double dt, double* __restrict x, double* __restrict v,
-                           const double* __restrict f, const double* __restrict im) {
-  const double h = 0.5 * dt;
-  double vx = v[2 * i], vy = v[2 * i + 1];
-  for (int k = 0; k < Kicks; ++k) {
-    vx += h * f[2 * i] * im[i];
-    vy += h * f[2 * i + 1] * im[i];
-  }
-  v[2 * i] = vx;
-  v[2 * i + 1] = vy;
-  x[2 * i] += dt * vx;
-  x[2 * i + 1] += dt * vy;
-  return vx * vx + vy * vy;
-}
-
 // `Kicks` half kicks of velocity Verlet with the disks' forces (1: a step's
 // first; 2: the last step's second, then the next step's first, in one pass),
 // then the drift by dt. Translation and rotation in two loops: apart, each
 // vectorizes (together the 2×N columns and the N-vectors kept GCC from it).
-// With `Travel`, returns how far a disk drifted at most (dt·max|v|; NaN if a
-// velocity is not finite: the sum keeps a NaN or an overflow, a largest value
-// need not); else 0, without the reductions.
-template <int Kicks, bool Travel>
+// Returns how far a disk drifted at most (dt·max|v|; NaN if a velocity is not
+// finite: the sum keeps a NaN or an overflow, a largest value need not).
+template <int Kicks>
 double kickDrift(Particles& p, double dt) {
   const Eigen::Index n = static_cast<Eigen::Index>(p.size());
   const double h = 0.5 * dt;
@@ -67,15 +48,20 @@ double kickDrift(Particles& p, double dt) {
   const double* __restrict tq = p.torque.data();
   const double* __restrict ii = p.inv_inertia.data();
   double v2_sum = 0.0, v2_max = 0.0;
-  if constexpr (Travel) {
 #pragma omp simd reduction(+ : v2_sum) reduction(max : v2_max)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double v2 = kickDriftOne<Kicks>(i, dt, x, v, f, im);
-      v2_sum += v2;
-      v2_max = std::max(v2_max, v2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double vx = v[2 * i], vy = v[2 * i + 1];
+    for (int k = 0; k < Kicks; ++k) {
+      vx += h * f[2 * i] * im[i];
+      vy += h * f[2 * i + 1] * im[i];
     }
-  } else {
-    for (Eigen::Index i = 0; i < n; ++i) kickDriftOne<Kicks>(i, dt, x, v, f, im);
+    v[2 * i] = vx;
+    v[2 * i + 1] = vy;
+    x[2 * i] += dt * vx;
+    x[2 * i + 1] += dt * vy;
+    const double v2 = vx * vx + vy * vy;
+    v2_sum += v2;
+    v2_max = std::max(v2_max, v2);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     double o = om[i];
@@ -83,7 +69,6 @@ double kickDrift(Particles& p, double dt) {
     om[i] = o;
     th[i] += dt * o;
   }
-  if constexpr (!Travel) return 0.0;
   return std::isfinite(v2_sum) ? dt * std::sqrt(v2_max) : std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -290,7 +275,7 @@ void Simulation::recordRootContacts(const World& w) {
   w.root_contacts.report(*w.root, w.particles, true, recorded_.root);
 }
 
-double Simulation::integrateFirstHalf(World& w) { return kickDrift<1, true>(w.particles, dt_); }
+double Simulation::integrateFirstHalf(World& w) { return kickDrift<1>(w.particles, dt_); }
 
 void Simulation::integrateSecondHalf(World& w) {
   const Eigen::Index n = static_cast<Eigen::Index>(w.particles.size());
@@ -494,7 +479,7 @@ void Simulation::failNonFinite(const World& w) const {
                         std::to_string(w.step));
 }
 
-double Simulation::integrateBetweenSteps(World& w) { return kickDrift<2, true>(w.particles, dt_); }
+double Simulation::integrateBetweenSteps(World& w) { return kickDrift<2>(w.particles, dt_); }
 
 void Simulation::steps(std::int64_t k) {
   if (w_.root || planting_ || scene_.diagnostics.energy || record_every_ > 0) {
@@ -507,11 +492,8 @@ void Simulation::steps(std::int64_t k) {
   if (k <= 0) return;
   World& w = w_;
   auto t0 = Clock::now();
-  integrateFirstHalf(w);
+  double travel = integrateFirstHalf(w);  // how far a disk drifted since the last check
   times_.integrate += since(t0);
-  // How far a disk drifted since the last step's neighbor check (unknown
-  // before the first: it checks).
-  double travel = std::numeric_limits<double>::infinity();
   for (std::int64_t s = 0;; ++s) {
     t0 = Clock::now();
     if (scene_.neighbor.skip_checks)

@@ -57,7 +57,7 @@ class NeighborList {
   // SimulationError on a non-finite position.
   bool update(const Particles& p, std::int64_t step);
   // The same, told that no particle moved farther than `travel` [m] since the
-  // last call (a bound: δt·√Σv² of a drift). A check that finds nothing to do
+  // last call (a bound: δt·max|v| of a drift). A check that finds nothing to do
   // also finds how far every particle may still move before one could be
   // beyond its bound or half the skin; while the travels since then add up to
   // less, the check is skipped (it would find nothing: the same list, the
