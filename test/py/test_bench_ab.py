@@ -34,28 +34,20 @@ class BenchAb(unittest.TestCase):
         self.assertEqual(line["steps_per_round"], max(1, round(3000 / line["n"])))
 
     def test_bad_input_is_named(self):
-        r = run("--samples", SAMPLE, "--rounds", "0")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--rounds", r.stderr)
-        r = run("--samples", SAMPLE, "--chunk", "2.5")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("2.5", r.stderr)
-        r = run("--samples", SAMPLE, "--dt", "-1")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--dt -1", r.stderr)
-        r = run("--samples", SAMPLE, "--work", "0")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--work 0", r.stderr)
-        r = run("--samples", SAMPLE, "--work", "100", "--chunk", "4")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("give one", r.stderr)
-        r = run("--samples", "/no/such.sample")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("/no/such.sample", r.stderr)
-        r = run()
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--samples", r.stderr)
-
+        cases = [
+            (("--samples", SAMPLE, "--rounds", "0"), "--rounds"),
+            (("--samples", SAMPLE, "--chunk", "2.5"), "2.5"),
+            (("--samples", SAMPLE, "--dt", "-1"), "--dt -1"),
+            (("--samples", SAMPLE, "--work", "0"), "--work 0"),
+            (("--samples", SAMPLE, "--work", "100", "--chunk", "4"), "give one"),
+            (("--samples", "/no/such.sample"), "/no/such.sample"),
+            ((), "--samples"),
+        ]
+        for args, named in cases:
+            with self.subTest(args=args):
+                r = run(*args)
+                self.assertNotEqual(r.returncode, 0)
+                self.assertIn(named, r.stderr)
 
 if __name__ == "__main__":
     unittest.main()
