@@ -46,6 +46,36 @@ def perContact(summary, n0, n1, case):
     return out
 
 
+def structure_table(beds):
+    """The settled beds' contacts by height (bed_structure in run_bench.py), with what they
+    say about touching pairs per disk growing with N; None for results without them."""
+    rows = {n: b["structure"] for n, b in beds.items() if b.get("structure")}
+    if not rows:
+        return None
+    L = ["The settled beds as the timed runs start (from `bedN.data`; Z = 2 × touching pairs / N, "
+         "bands by the height of a disk's centre):\n",
+         "| N | bed height [m] | Z | Z, bottom quarter | Z, top quarter | mean overlap 1 − d/(R_i+R_j) |",
+         "|---|---|---|---|---|---|"]
+    for n, s in rows.items():
+        L.append(f"| {n} | {fmt(s['height_m'], 3)} | {fmt(s['z'], 3)} | "
+                 f"{fmt(s['z_bottom_quarter'], 3)} | {fmt(s['z_top_quarter'], 3)} | "
+                 f"{s['mean_overlap']:.2e} |")
+    ns = sorted(rows, key=int)
+    lo, hi = rows[ns[0]], rows[ns[-1]]
+    if len(ns) > 1 and hi["z"] > lo["z"]:
+        deeper = (hi["height_m"] > lo["height_m"] and hi["mean_overlap"] > lo["mean_overlap"]
+                  and hi["z_bottom_quarter"] > hi["z_top_quarter"])
+        why = (" The larger bed is deeper, its contacts overlap more and its bottom quarter has "
+               "more contacts per disk than its top: the weight above presses it into more "
+               "contacts, so each of its disks has more work than in the small bed (the same "
+               "beds in both codes)." if deeper else "")
+        L.append(f"\nZ grows from {fmt(lo['z'], 3)} at N={ns[0]} to {fmt(hi['z'], 3)} at "
+                 f"N={ns[-1]} ({fmt(hi['z'] / lo['z'])}×).{why}\n")
+    else:
+        L.append("")
+    return "\n".join(L)
+
+
 def beds_table(beds):
     L = ["How the settled beds were made (rhizodem `bench-run --settle`, its automatic δt = "
          "safety × the stable bound; cached in OUT):\n",
@@ -154,6 +184,9 @@ def report(R, effect_variants):
         "the timed `run`. ns per particle-step = time / (steps · N).\n")
     if R.get("beds"):
         L.append(beds_table(R["beds"]))
+        st = structure_table(R["beds"])
+        if st:
+            L.append(st)
     for case, title in (("static", "Settled bed (static)"), ("sediment", "Sedimentation from the lattice")):
         if not any(case in S[str(n)] for n in sizes):
             continue
@@ -328,6 +361,9 @@ def report(R, effect_variants):
     sc = R["scaling"].get("static")
     if sc:
         L.append(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
+        per = perContact(R["summary"], sc["n_small"], sc["n_large"], "static")
+        if per:
+            L.append(f"per_contact_cost_ratio N={sc['n_large']}/{sc['n_small']} {per['rhizodem']:.2f}")
     ip = R.get("scaling_in_process")
     if ip:
         L.append(f"per_particle_cost_ratio_in_process N={ip['n_large']}/{ip['n_small']} "

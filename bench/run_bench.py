@@ -10,6 +10,7 @@ run against a build of an older commit (bench/root_vs_old.py). Writes
 OUT/results.json and OUT/PERFORMANCE.md and ends with
 
     per_particle_cost_ratio N=<largest>/<smallest> <ratio>
+    per_contact_cost_ratio N=<largest>/<smallest> <ratio>
     root_run_speedup_vs_<commit> <ratio>
     speedup_vs_lammps N=<n> <ratio>          (one line per size)
 
@@ -199,14 +200,18 @@ def read_lammps_data(path):
     return W, pts
 
 
-def count_contacts(pts, W):
-    """Touching particle pairs (d < ri + rj) and wall contacts, by cells."""
+def bed_structure(pts, W):
+    """Touching particle pairs (d < ri + rj, by cells) and wall contacts of a bed, and how
+    they sit in it: its height (top of the highest disk), touching pairs per disk counted
+    at both ends (Z = 2 · pairs / N) in all and in the bottom and top quarter of the height,
+    and the mean overlap of a touching pair, 1 − d / (ri + rj)."""
     rmax = max(p[2] for p in pts)
     cs = 2 * rmax
     cells = {}
     for k, (x, y, r) in enumerate(pts):
         cells.setdefault((int(x // cs), int(y // cs)), []).append(k)
-    pairs = 0
+    z = [0] * len(pts)
+    pairs, overlap = 0, 0.0
     for (cx, cy), ks in cells.items():
         for dx in (-1, 0, 1):
             for dy in (-1, 0, 1):
@@ -220,10 +225,23 @@ def count_contacts(pts, W):
                             continue
                         xj, yj, rj = pts[j]
                         rs = ri + rj
-                        if (xi - xj) ** 2 + (yi - yj) ** 2 < rs * rs:
+                        d2 = (xi - xj) ** 2 + (yi - yj) ** 2
+                        if d2 < rs * rs:
                             pairs += 1
+                            z[i] += 1
+                            z[j] += 1
+                            overlap += 1.0 - math.sqrt(d2) / rs
     walls = sum((y < r) + (x < r) + (W - x < r) for x, y, r in pts)
-    return pairs, walls
+    height = max(y + r for _, y, r in pts)
+
+    def band_z(lo, hi):
+        ks = [k for k, (_, y, _) in enumerate(pts) if lo <= y / height < hi]
+        return sum(z[k] for k in ks) / len(ks) if ks else None
+
+    return {"pairs": pairs, "walls": walls, "height_m": height,
+            "z": 2.0 * pairs / len(pts), "z_bottom_quarter": band_z(0.0, 0.25),
+            "z_top_quarter": band_z(0.75, 1.01),
+            "mean_overlap": overlap / pairs if pairs else 0.0}
 
 
 def gen_lattice(n, out, gen):
@@ -686,7 +704,9 @@ def main():
         mean_r2 = sum(p[2] ** 2 for p in bed_pts) / len(bed_pts)
         par = lammps_params(scene, mean_r2)
         params_by_n[n] = par
-        pairs0, walls0 = count_contacts(bed_pts, Wb)
+        structure = bed_structure(bed_pts, Wb)
+        bed_meta["structure"] = structure
+        pairs0, walls0 = structure["pairs"], structure["walls"]
         steps = steps_for(n, pstep, a.steps)
         summary[n] = {}
         for case in cases:
@@ -929,6 +949,9 @@ def main():
     if len(sizes) > 1:
         sc = scaling["static"]
         print(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
+        per = report_md.perContact(results["summary"], sc["n_small"], sc["n_large"], "static")
+        if per:
+            print(f"per_contact_cost_ratio N={sc['n_large']}/{sc['n_small']} {per['rhizodem']:.2f}")
     if in_process:
         print(f"per_particle_cost_ratio_in_process N={in_process['n_large']}/{in_process['n_small']} "
               f"{in_process['rhizodem']:.2f}")

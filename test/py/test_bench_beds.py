@@ -1,0 +1,81 @@
+"""The bench's measure of a settled bed (bench/run_bench.py bed_structure) on beds small
+enough to count by hand, and the report's table of it (bench/report.py structure_table),
+which says why a larger bed has more work per disk only when its numbers show it.
+No build or LAMMPS needed."""
+import importlib.util
+import os
+import sys
+import unittest
+
+REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
+    os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(REPO, "bench"))  # run_bench's own modules (report, same_work)
+_spec = importlib.util.spec_from_file_location("run_bench", os.path.join(REPO, "bench", "run_bench.py"))
+run_bench = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(run_bench)
+import report  # noqa: E402  (bench/, put on the path above)
+
+R = 1.0e-3
+
+
+def column(n, overlap, x=0.01):
+    """n disks of radius R stacked on the floor, each pair of neighbours overlapping by
+    `overlap` × 2R (the lowest one just touching the floor: y = R − 1e-9)."""
+    step = 2 * R * (1.0 - overlap)
+    return [(x, R - 1e-9 + k * step, R) for k in range(n)]
+
+
+class BedStructure(unittest.TestCase):
+    def test_a_column_counts_its_pairs_walls_and_overlap(self):
+        pts = column(8, 0.01)
+        s = run_bench.bed_structure(pts, 0.02)
+        self.assertEqual(s["pairs"], 7)
+        self.assertEqual(s["walls"], 1)  # the floor; the side walls are 9 R away
+        self.assertAlmostEqual(s["z"], 2 * 7 / 8)
+        self.assertAlmostEqual(s["mean_overlap"], 0.01, places=12)
+        self.assertAlmostEqual(s["height_m"], pts[-1][1] + R)
+        # The top disk has one neighbour, every other disk two or one (the lowest).
+        self.assertAlmostEqual(s["z_top_quarter"], (2 + 1) / 2)
+        self.assertAlmostEqual(s["z_bottom_quarter"], (1 + 2) / 2)
+
+    def test_disks_that_only_nearly_touch_are_not_contacts(self):
+        pts = column(4, -1e-6)  # gaps of 2e-9 m
+        s = run_bench.bed_structure(pts, 0.02)
+        self.assertEqual((s["pairs"], s["z"], s["mean_overlap"]), (0, 0.0, 0.0))
+
+    def test_side_walls_count(self):
+        s = run_bench.bed_structure([(R / 2, 0.5, R), (0.02 - R / 2, 0.5, R)], 0.02)
+        self.assertEqual(s["walls"], 2)
+
+
+def beds(small, large):
+    return {"1500": {"structure": run_bench.bed_structure(small, 0.02)},
+            "96000": {"structure": run_bench.bed_structure(large, 0.04)}}
+
+
+class StructureTable(unittest.TestCase):
+    def test_a_deeper_more_compressed_bed_is_explained(self):
+        # Two columns apart (Z = 2·7/8) against a deeper bed: two columns pressed side by
+        # side at the bottom, one column on top of them, squeezed less.
+        small = column(8, 0.01) + column(8, 0.01, x=0.015)
+        bottom = column(6, 0.03) + column(6, 0.03, x=0.01 + 1.9 * R)
+        large = bottom + [(0.01, y + 6 * 2 * R * 0.97, R) for _, y, _ in column(14, 0.005)]
+        text = report.structure_table(beds(small, large))
+        self.assertIn("| 1500 |", text)
+        self.assertIn("| 96000 |", text)
+        self.assertIn("Z grows from", text)
+        self.assertIn("the weight above presses it", text)
+
+    def test_no_explanation_when_the_numbers_do_not_show_it(self):
+        small = column(8, 0.05)
+        large = column(32, 0.001)  # deeper but less compressed
+        text = report.structure_table(beds(small, large))
+        self.assertIn("Z grows from", text)
+        self.assertNotIn("the weight above", text)
+
+    def test_results_without_the_measure_have_no_table(self):
+        self.assertIsNone(report.structure_table({"1500": {"n": 1500}}))
+
+
+if __name__ == "__main__":
+    unittest.main()
