@@ -76,6 +76,28 @@ def structure_table(beds):
     return "\n".join(L)
 
 
+def perParticleVerdict(sc, ip, target):
+    """The per-particle target of issue 11 (N=96000 against 1500), judged on the figure
+    measured in one process when the run has it: the separately timed sizes run minutes
+    apart and may see different spells of a shared machine."""
+    if sc["n_large"] < 96000:
+        return (f"Per-particle cost ratio (issue 11: at most {target:g} at N=96000/1500): rhizodem "
+                f"{fmt(sc['rhizodem'])} at N={sc['n_large']}/{sc['n_small']}; the target is for "
+                f"N=96000/1500, which this run does not have.\n")
+    same = ip and ip["n_large"] == sc["n_large"] and ip["n_small"] == sc["n_small"]
+    judged = ip["rhizodem"] if same else sc["rhizodem"]
+    text = (f"Per-particle cost ratio (issue 11: at most {target:g} at N=96000/1500): rhizodem "
+            f"{fmt(sc['rhizodem'])} timed size by size")
+    if same:
+        text += f", {fmt(ip['rhizodem'])} in one process (below; the figure judged)"
+    text += f"; {'met' if judged <= target else 'not met'}.\n"
+    if same and abs(sc["rhizodem"] / ip["rhizodem"] - 1.0) > 0.1:
+        text += (f"\nThe two differ by more than 10 %: the sizes timed one after the other ran in "
+                 f"different spells of the machine (compare LAMMPS's ns/particle-step with other "
+                 f"runs), so the size-by-size ratio of this run says little.\n")
+    return text
+
+
 def beds_table(beds):
     L = ["How the settled beds were made (rhizodem `bench-run --settle`, its automatic δt = "
          "safety × the stable bound; cached in OUT):\n",
@@ -234,14 +256,8 @@ def report(R, effect_variants):
                      f"rhizodem {fmt(sc['rhizodem'])} ({verdict(sc['rhizodem'])}), "
                      f"LAMMPS {fmt(sc['lammps'])} ({verdict(sc['lammps'])}).\n")
             if case == "static":
-                t = R.get("per_particle_target", 1.15)
-                if sc["n_large"] < 96000:
-                    met = "the target is for N=96000/1500, which this run does not have"
-                else:
-                    met = "met" if sc["rhizodem"] <= t else "not met"
-                L.append(f"Per-particle cost ratio (issue 11: at most {t:g} at N=96000/1500): "
-                         f"rhizodem {fmt(sc['rhizodem'])} at N={sc['n_large']}/{sc['n_small']}; "
-                         f"{met}.\n")
+                L.append(perParticleVerdict(sc, R.get("scaling_in_process"),
+                                            R.get("per_particle_target", 1.15)))
                 per = perContact(R["summary"], sc["n_small"], sc["n_large"], case)
                 if per:
                     L.append(f"The same per touching pair (contacts per second at N={sc['n_small']} "
