@@ -13,7 +13,7 @@ sys.path.insert(0, os.path.join(REPO, "bench"))  # run_bench's own modules (repo
 _spec = importlib.util.spec_from_file_location("run_bench", os.path.join(REPO, "bench", "run_bench.py"))
 run_bench = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(run_bench)
-import report  # noqa: E402  (bench/, put on the path above)
+report = run_bench.report_md  # bench/report.py, as run_bench loaded it
 
 R = 1.0e-3
 

@@ -2,14 +2,15 @@
 perParticleVerdict): judged on the figure measured in one process when the run has it,
 with a warning when the size-by-size figure is far from it, and no verdict without the
 N=96000 bed. No build or LAMMPS needed."""
+import importlib.util
 import os
-import sys
 import unittest
 
 REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
     os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(REPO, "bench"))
-import report  # noqa: E402  (bench/, put on the path above)
+_spec = importlib.util.spec_from_file_location("report", os.path.join(REPO, "bench", "report.py"))
+report = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(report)
 
 
 def scaling(ratio, n_large=96000):
