@@ -2,17 +2,11 @@
 enough to count by hand, and the report's table of it (bench/report.py structure_table),
 which says why a larger bed has more work per disk only when its numbers show it.
 No build or LAMMPS needed."""
-import importlib.util
-import os
-import sys
 import unittest
 
-REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
-    os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(REPO, "bench"))  # run_bench's own modules (report, same_work)
-_spec = importlib.util.spec_from_file_location("run_bench", os.path.join(REPO, "bench", "run_bench.py"))
-run_bench = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(run_bench)
+import bench_modules
+
+run_bench = bench_modules.load("run_bench")
 report = run_bench.report_md  # bench/report.py, as run_bench loaded it
 
 R = 1.0e-3

@@ -2,16 +2,12 @@
 runs pass, runs that did different work fail naming the quantity, the case, N,
 both values and the tolerance. No LAMMPS and no build needed."""
 import copy
-import importlib.util
 import io
-import os
 import unittest
 
-REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
-    os.path.join(os.path.dirname(__file__), "..", ".."))
-_spec = importlib.util.spec_from_file_location("same_work", os.path.join(REPO, "bench", "same_work.py"))
-same_work = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(same_work)
+import bench_modules
+
+same_work = bench_modules.load("same_work")
 
 # The 'Same work?' table of docs/PERFORMANCE.md (N = 6000; three reps each).
 MATCHING = {

@@ -2,20 +2,15 @@
 start from 2 x 2 copies of a smaller settled bed, and that the copies hold 4x its disks in a
 box twice as wide, each copy shifted by exactly the box width or the bed's height, with no
 two disks overlapping more than they did in the bed. No build or LAMMPS needed."""
-import importlib.util
 import itertools
 import math
 import os
-import sys
 import tempfile
 import unittest
 
-REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
-    os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(REPO, "bench"))  # run_bench's own modules (report, same_work)
-_spec = importlib.util.spec_from_file_location("run_bench", os.path.join(REPO, "bench", "run_bench.py"))
-run_bench = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(run_bench)
+import bench_modules
+
+run_bench = bench_modules.load("run_bench")
 
 
 def read(path):

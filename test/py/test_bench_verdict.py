@@ -2,15 +2,11 @@
 perParticleVerdict): judged on the figure measured in one process when the run has it,
 with a warning when the size-by-size figure is far from it, and no verdict without the
 N=96000 bed. No build or LAMMPS needed."""
-import importlib.util
-import os
 import unittest
 
-REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
-    os.path.join(os.path.dirname(__file__), "..", ".."))
-_spec = importlib.util.spec_from_file_location("report", os.path.join(REPO, "bench", "report.py"))
-report = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(report)
+import bench_modules
+
+report = bench_modules.load("report")
 
 
 def scaling(ratio, n_large=96000):
