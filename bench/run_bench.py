@@ -240,7 +240,7 @@ def bed_structure(pts, W):
 
     return {"pairs": pairs, "walls": walls, "height_m": height,
             "z": 2.0 * pairs / len(pts), "z_bottom_quarter": band_z(0.0, 0.25),
-            "z_top_quarter": band_z(0.75, 1.01),
+            "z_top_quarter": band_z(0.75, math.inf),
             "mean_overlap": overlap / pairs if pairs else 0.0}
 
 

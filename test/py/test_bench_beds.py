@@ -28,7 +28,8 @@ class BedStructure(unittest.TestCase):
         self.assertAlmostEqual(s["z"], 2 * 7 / 8)
         self.assertAlmostEqual(s["mean_overlap"], 0.01, places=12)
         self.assertAlmostEqual(s["height_m"], pts[-1][1] + R)
-        # The top disk has one neighbour, every other disk two or one (the lowest).
+        # The bottom quarter of the height holds the lowest two disks (1 and 2 neighbours),
+        # the top quarter the highest two (2 and 1).
         self.assertAlmostEqual(s["z_top_quarter"], (2 + 1) / 2)
         self.assertAlmostEqual(s["z_bottom_quarter"], (1 + 2) / 2)
 
