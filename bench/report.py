@@ -46,6 +46,27 @@ def perContact(summary, n0, n1, case):
     return out
 
 
+def resultLines(R):
+    """The machine-readable result lines: the report's Result block and the last lines of the
+    bench's stdout."""
+    L = []
+    sc = R["scaling"].get("static")
+    if sc:
+        L.append(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
+        per = perContact(R["summary"], sc["n_small"], sc["n_large"], "static")
+        if per:
+            L.append(f"per_contact_cost_ratio N={sc['n_large']}/{sc['n_small']} {per['rhizodem']:.2f}")
+    ip = R.get("scaling_in_process")
+    if ip:
+        L.append(f"per_particle_cost_ratio_in_process N={ip['n_large']}/{ip['n_small']} "
+                 f"{ip['rhizodem']:.2f}")
+    if R.get("root_vs"):
+        L.append(f"root_run_speedup_vs_{R['root_vs']['short']} {R['root_vs']['speedup']:.2f}")
+    for n in R["meta"]["sizes"]:
+        L.append(f"speedup_vs_lammps N={n} {R['summary'][str(n)]['static']['ratio']:.2f}")
+    return L
+
+
 def structure_table(beds):
     """The settled beds' contacts by height (bed_structure in run_bench.py), with what they
     say about touching pairs per disk growing with N; None for results without them."""
@@ -374,20 +395,7 @@ def report(R, effect_variants):
         L.append(root_vs_section(R["root_vs"]))
     L.append("## Result\n")
     L.append("```")
-    sc = R["scaling"].get("static")
-    if sc:
-        L.append(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
-        per = perContact(R["summary"], sc["n_small"], sc["n_large"], "static")
-        if per:
-            L.append(f"per_contact_cost_ratio N={sc['n_large']}/{sc['n_small']} {per['rhizodem']:.2f}")
-    ip = R.get("scaling_in_process")
-    if ip:
-        L.append(f"per_particle_cost_ratio_in_process N={ip['n_large']}/{ip['n_small']} "
-                 f"{ip['rhizodem']:.2f}")
-    if R.get("root_vs"):
-        L.append(f"root_run_speedup_vs_{R['root_vs']['short']} {R['root_vs']['speedup']:.2f}")
-    for n in sizes:
-        L.append(f"speedup_vs_lammps N={n} {S[str(n)]['static']['ratio']:.2f}")
+    L += resultLines(R)
     L.append("```")
     L.append("")
     return "\n".join(L)

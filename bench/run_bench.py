@@ -946,19 +946,8 @@ def main():
         r = effects[n]["ratios"]
         print(f"effect_cost N={n} friction_on/off {r['friction_on_over_off']:.2f} "
               f"damping_on/off {r['damping_on_over_off']:.2f} cohesion_on/off {r['cohesion_on_over_off']:.2f}")
-    if len(sizes) > 1:
-        sc = scaling["static"]
-        print(f"per_particle_cost_ratio N={sc['n_large']}/{sc['n_small']} {sc['rhizodem']:.2f}")
-        per = report_md.perContact(results["summary"], sc["n_small"], sc["n_large"], "static")
-        if per:
-            print(f"per_contact_cost_ratio N={sc['n_large']}/{sc['n_small']} {per['rhizodem']:.2f}")
-    if in_process:
-        print(f"per_particle_cost_ratio_in_process N={in_process['n_large']}/{in_process['n_small']} "
-              f"{in_process['rhizodem']:.2f}")
-    if root:
-        print(f"root_run_speedup_vs_{root['short']} {root['speedup']:.2f}")
-    for n in sizes:
-        print(f"speedup_vs_lammps N={n} {summary[n]['static']['ratio']:.2f}", flush=True)
+    for line in report_md.resultLines(results):
+        print(line, flush=True)
     same_work.enforce(results["same_work"], sys.stderr)
 
 
