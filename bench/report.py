@@ -60,6 +60,10 @@ def resultLines(R):
     if ip:
         L.append(f"per_particle_cost_ratio_in_process N={ip['n_large']}/{ip['n_small']} "
                  f"{ip['rhizodem']:.2f}")
+        if ip.get("copies"):
+            c = ip["copies"]
+            L.append(f"per_particle_cost_ratio_copies_in_process N={c['n']}/{ip['n_small']} "
+                     f"{c['over_small']:.2f}")
     if R.get("root_vs"):
         L.append(f"root_run_speedup_vs_{R['root_vs']['short']} {R['root_vs']['speedup']:.2f}")
     for n in R["meta"]["sizes"]:
@@ -117,6 +121,21 @@ def perParticleVerdict(sc, ip, target):
                  f"different spells of the machine (compare LAMMPS's ns/particle-step with other "
                  f"runs), so the size-by-size ratio of this run says little.\n")
     return text
+
+
+def copiesInProcess(ip):
+    """The in-process ratio parted into the cost of the larger data and the larger bed's own
+    work, from the control's copies of the small bed stepped with the beds."""
+    c, n0, n1 = ip["copies"], ip["n_small"], ip["n_large"]
+    z = ip.get("z", {})
+    return (f"In the same process, the control below ({c['copies']} copies of the N={c['from_n']} "
+            f"bed side by side, N={c['n']}: the large N with the small bed's contacts, Z "
+            f"{fmt(c['z'])} against {fmt(z.get(str(n0)))} in the N={n0} bed and "
+            f"{fmt(z.get(str(n1)))} in the N={n1} bed, counted at the last step): "
+            f"{fmt(c['ns'])} ns. The larger data alone costs {fmt(c['over_small'])}× the small "
+            f"bed per particle-step (copies ÷ N={n0}); the N={n1} bed costs "
+            f"{fmt(c['bed_over_copies'])}× the copies (its own, deeper packing), and "
+            f"{fmt(c['over_small'])} × {fmt(c['bed_over_copies'])} = {fmt(ip['rhizodem'])}.\n")
 
 
 def beds_table(beds):
@@ -296,6 +315,8 @@ def report(R, effect_variants):
                                                          for n in ip["sizes"]) +
                              f"; N={ip['n_large']}/{ip['n_small']}: rhizodem "
                              f"{fmt(ip['rhizodem'])}.\n")
+                    if ip.get("copies"):
+                        L.append(copiesInProcess(ip))
     L.append("## Same work?\n")
     L.append("Contacts per particle Z = 2·(touching particle pairs)/N (walls excluded) at the start "
              "(static: from the bed's geometry; sediment: the lattice has none) and at the end of "
@@ -373,24 +394,12 @@ def report(R, effect_variants):
                      f"{int(median(c['bed_contacts']))} / {int(median(c['tiled_contacts']))} |")
         L.append("")
         for n, c in R["control"].items():
-            if c["bed_ns"] < 1.3 * c["small_ns"]:
-                L.append(f"N={n}: the real bed costs less than 1.3× the small bed per particle-step; "
-                         f"the control says nothing at this size (the differences are within the "
-                         f"machine's noise).\n")
-            elif c["tiled_ns"] < 0.7 * c["bed_ns"] and c["tiled_ns"] < 1.3 * c["small_ns"]:
-                L.append(f"N={n}: the copies run at the small bed's speed and the real bed does not, "
-                         f"so the growth with N is not a memory or cache effect. It follows the "
-                         f"number of distinct contacts. This fits the CPU learning the branch "
-                         f"outcomes of the force loop (contact or not, approach or not, slip or "
-                         f"not), which repeat step after step on a bed at rest, when the pattern "
-                         f"is short enough. A small static bed therefore flatters any code whose "
-                         f"force loop branches on contact data.\n")
-            elif c["tiled_ns"] >= 0.9 * c["bed_ns"]:
-                L.append(f"N={n}: the copies cost about as much as the real bed, so the growth with "
-                         f"N comes with the size of the data (memory), not with the contact pattern.\n")
-            else:
-                L.append(f"N={n}: the copies fall between the small bed and the real bed: "
-                         f"inconclusive.\n")
+            L.append(f"N={n}: the copies cost {fmt(c['tiled_ns'] / c['small_ns'])}× the small bed "
+                     f"per particle-step (the larger data) and the real bed "
+                     f"{fmt(c['bed_ns'] / c['tiled_ns'])}× the copies (its own contacts: "
+                     f"{int(median(c['bed_contacts']))} against {int(median(c['tiled_contacts']))} "
+                     f"touching pairs at the end); timed size by size, so a few per cent are the "
+                     f"machine's noise.\n")
     if R.get("root_vs"):
         L.append(root_vs_section(R["root_vs"]))
     L.append("## Result\n")

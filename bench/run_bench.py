@@ -472,11 +472,31 @@ LOOP_RE = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps
 SPLIT_RE = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$")
 
 
-def scaling_in_process(cli, sizes, out, work, rounds):
+def copies_sample(cli, c, n, out):
+    """The control's copies of the smallest bed at N = n (control entry c) as a sample for
+    bench-ab, renumbered in strips there as the settled beds are (`:strips`). It is read
+    from the copies' lattice file (zero velocities); bench-ab starts every bed without
+    spring histories."""
+    path = os.path.join(out, f"tile{n}_from{c['from_n']}.sample")
+    cmd = [cli, "bench-run", "--scene", FULL_SCENE, "--lattice", c["tile_file"], "--width",
+           repr(c["tile_width"]), "--steps", "0", "--save", path]
+    log = os.path.join(out, "logs", f"copies_sample_{n}.log")
+    rc, _ = run_streaming(cmd, log, "copies sample: ")
+    if rc != 0:
+        sys.exit(f"run_bench: writing the copies' sample {path} failed (rc {rc}); see {log}")
+    return path + ":strips"
+
+
+def scaling_in_process(cli, sizes, out, work, rounds, copies=None):
     """The settled beds of every size stepped in turn in one process (bench-ab,
     about `work` particle-steps each per round): the per-particle cost of each
-    size under the same spells of the machine."""
+    size under the same spells of the machine. With copies = (sample, control entry)
+    the control's copies of the smallest bed at the largest N are stepped with them:
+    the largest N with the smallest bed's contacts, which parts the cost of the larger
+    data (copies ÷ small bed) from the larger bed's own work (real bed ÷ copies)."""
     samples = [os.path.join(out, f"bed{n}.sample") for n in sizes]
+    if copies:
+        samples.append(copies[0])
     cmd = [cli, "bench-ab", "--samples", ",".join(samples), "--dt", repr(DT),
            "--work", repr(work), "--rounds", str(rounds)]
     log = os.path.join(out, "logs", "in_process.log")
@@ -484,13 +504,21 @@ def scaling_in_process(cli, sizes, out, work, rounds):
     if rc != 0:
         sys.exit(f"run_bench: bench-ab failed (rc {rc}); see {log}")
     lines = [json.loads(l) for l in text.splitlines() if l.strip().startswith("{")]
-    if len(lines) != len(sizes):
-        sys.exit(f"run_bench: bench-ab gave {len(lines)} lines for {len(sizes)} beds; see {log}")
+    if len(lines) != len(samples):
+        sys.exit(f"run_bench: bench-ab gave {len(lines)} lines for {len(samples)} beds; see {log}")
     n0, n1 = min(sizes), max(sizes)
     ns = {str(n): l["median_ns_per_particle_step"] for n, l in zip(sizes, lines)}
-    return {"sizes": list(sizes), "work": work, "rounds": rounds, "ns": ns,
-            "steps_per_round": {str(n): l["steps_per_round"] for n, l in zip(sizes, lines)},
-            "n_small": n0, "n_large": n1, "rhizodem": ns[str(n1)] / ns[str(n0)]}
+    z = {str(n): 2.0 * l["contacts"] / l["n"] for n, l in zip(sizes, lines)}
+    result = {"sizes": list(sizes), "work": work, "rounds": rounds, "ns": ns, "z": z,
+              "steps_per_round": {str(n): l["steps_per_round"] for n, l in zip(sizes, lines)},
+              "n_small": n0, "n_large": n1, "rhizodem": ns[str(n1)] / ns[str(n0)]}
+    if copies:
+        c, l = copies[1], lines[-1]
+        result["copies"] = {"n": l["n"], "copies": c["copies"], "from_n": c["from_n"],
+                            "ns": l["median_ns_per_particle_step"], "z": 2.0 * l["contacts"] / l["n"],
+                            "over_small": l["median_ns_per_particle_step"] / ns[str(n0)],
+                            "bed_over_copies": ns[str(n1)] / l["median_ns_per_particle_step"]}
+    return result
 
 
 def run_lammps(lmp, data, steps, par, log_path):
@@ -876,7 +904,7 @@ def main():
                     say(f"control  N={n:<6d} {name:5s} rep {k}/{reps}: {r['seconds']:.3f} s, "
                         f"{r['ns_per_particle_step']:.1f} ns/particle-step, contacts {r['contacts']}")
             control[n] = {
-                "copies": copies, "from_n": n0, "steps": steps, "tile_file": tile,
+                "copies": copies, "from_n": n0, "steps": steps, "tile_file": tile, "tile_width": Wt,
                 "bed_ns": median([r["ns_per_particle_step"] for r in res["bed"]]),
                 "tiled_ns": median([r["ns_per_particle_step"] for r in res["tiled"]]),
                 "bed_forces_ns": median([r["forces_s"] for r in res["bed"]]) / (steps * n) * 1e9,
@@ -894,9 +922,16 @@ def main():
     in_process = None
     if len(sizes) > 1 and "static" in cases:
         say(f"in-process: the beds of N = {', '.join(map(str, sizes))} stepped in turn (bench-ab) ...")
-        in_process = scaling_in_process(cli, sizes, out, IN_PROCESS_WORK, IN_PROCESS_ROUNDS)
+        n1 = max(sizes)
+        copies = (copies_sample(cli, control[n1], n1, out), control[n1]) if n1 in control else None
+        in_process = scaling_in_process(cli, sizes, out, IN_PROCESS_WORK, IN_PROCESS_ROUNDS, copies)
         say("in-process: " + ", ".join(f"N={n} {in_process['ns'][str(n)]:.2f} ns/ps" for n in sizes)
             + f"; N={in_process['n_large']}/{in_process['n_small']} {in_process['rhizodem']:.2f}")
+        if copies:
+            c = in_process["copies"]
+            say(f"in-process: {c['copies']} copies of N={c['from_n']} at N={c['n']} {c['ns']:.2f} "
+                f"ns/ps: {c['over_small']:.2f} x the small bed; the real bed "
+                f"{c['bed_over_copies']:.2f} x the copies")
 
     root = None
     if root_vs:

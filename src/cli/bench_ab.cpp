@@ -4,7 +4,9 @@
 // few per cent there). Each bed takes --chunk steps per round, or with --work
 // P about P particle-steps (P / N steps, at least 1): the same time for every
 // size, so that a small bed's reload into the cache after a large one weighs
-// no more than a large one's. Prints one JSON line per bed.
+// no more than a large one's. Prints one JSON line per bed, with the touching
+// particle pairs and the neighbor-list entries the force pass evaluated at
+// its last step (the work per disk, to compare beds by).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -67,9 +69,12 @@ int benchAb(const Args& args) {
     double mean = 0;
     for (double x : v) mean += x / static_cast<double>(v.size());
     std::printf("{\"sample\": \"%s\", \"n\": %zu, \"rounds\": %d, \"steps_per_round\": %lld, "
-                "\"median_ns_per_particle_step\": %.3f, \"min\": %.3f, \"mean\": %.3f}\n",
+                "\"median_ns_per_particle_step\": %.3f, \"min\": %.3f, \"mean\": %.3f, "
+                "\"contacts\": %lld, \"active_entries\": %zu}\n",
                 names[b].c_str(), beds[b].particles().size(), static_cast<int>(rounds),
-                static_cast<long long>(per_round[b]), v[v.size() / 2], v.front(), mean);
+                static_cast<long long>(per_round[b]), v[v.size() / 2], v.front(), mean,
+                static_cast<long long>(beds[b].lastForceStats().pair_contacts),
+                beds[b].neighbors().nb.size());
   }
   return 0;
 }

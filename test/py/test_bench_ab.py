@@ -1,6 +1,6 @@
 """rhizodem_cli bench-ab: beds stepped in turn in one process, one JSON line per
-bed (the bed renumbered in strips when its name ends in :strips), and clear
-errors for bad input."""
+bed (the bed renumbered in strips when its name ends in :strips) with the touching
+pairs and list entries of its last step, and clear errors for bad input."""
 import json
 import os
 import subprocess
@@ -26,6 +26,13 @@ class BenchAb(unittest.TestCase):
             self.assertEqual((l["rounds"], l["steps_per_round"]), (3, 5))
             self.assertGreater(l["n"], 100)
             self.assertTrue(0 < l["min"] <= l["median_ns_per_particle_step"])
+            # The settled reference bed's work at the last step: every disk touches
+            # about 3 others (Z = 2 contacts / n), and every contact is a listed entry.
+            self.assertTrue(1.0 < 2 * l["contacts"] / l["n"] < 5.0, l)
+            self.assertGreaterEqual(l["active_entries"], l["contacts"])
+        # Renumbering keeps the contacts (up to a pair at the edge of touching, where the
+        # other order of the sums may tip it).
+        self.assertLessEqual(abs(lines[0]["contacts"] - lines[1]["contacts"]), 2)
 
     def test_work_sets_the_steps_per_round_by_size(self):
         r = run("--samples", SAMPLE, "--work", "3000", "--rounds", "2")
