@@ -31,6 +31,7 @@ import shutil
 import statistics
 import subprocess
 import sys
+import threading
 import time
 
 import report as report_md
@@ -261,25 +262,24 @@ def run_streaming(cmd, log_path, prefix, timeout=None):
     """Runs cmd; stderr lines are echoed (progress), stdout is returned."""
     with open(log_path, "w") as log:
         log.write("$ " + " ".join(shlex.quote(c) for c in cmd) + "\n")
-        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                             env=child_env(rhizodem=True))
-        import threading
-        out_lines = []
+        with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              env=child_env(rhizodem=True)) as p:
+            out_lines = []
 
-        def pump_out():
-            for line in p.stdout:
-                out_lines.append(line)
+            def pump_out():
+                for line in p.stdout:
+                    out_lines.append(line)
+                    log.write(line)
+
+            t = threading.Thread(target=pump_out, daemon=True)
+            t.start()
+            for line in p.stderr:
                 log.write(line)
-
-        t = threading.Thread(target=pump_out, daemon=True)
-        t.start()
-        for line in p.stderr:
-            log.write(line)
-            line = line.rstrip("\n").split("\r")[-1].replace("\033[K", "")
-            if line.strip():
-                say(f"{prefix}{line.strip()}")
-        p.wait(timeout=timeout)
-        t.join()
+                line = line.rstrip("\n").split("\r")[-1].replace("\033[K", "")
+                if line.strip():
+                    say(f"{prefix}{line.strip()}")
+            p.wait(timeout=timeout)
+            t.join()
     return p.returncode, "".join(out_lines)
 
 
