@@ -134,7 +134,7 @@ def copiesInProcess(ip):
             f"{fmt(z.get(str(n1)))} in the N={n1} bed, counted at the last step): "
             f"{fmt(c['ns'])} ns. The larger data alone costs {fmt(c['over_small'])}× the small "
             f"bed per particle-step (copies ÷ N={n0}); the N={n1} bed costs "
-            f"{fmt(c['bed_over_copies'])}× the copies (its own, deeper packing), and "
+            f"{fmt(c['bed_over_copies'])}× the copies (its own packing, the Z above), and "
             f"{fmt(c['over_small'])} × {fmt(c['bed_over_copies'])} = {fmt(ip['rhizodem'])}.\n")
 
 
