@@ -514,10 +514,10 @@ def scaling_in_process(cli, sizes, out, work, rounds, copies=None):
               "n_small": n0, "n_large": n1, "rhizodem": ns[str(n1)] / ns[str(n0)]}
     if copies:
         c, l = copies[1], lines[-1]
-        result["copies"] = {"n": l["n"], "copies": c["copies"], "from_n": c["from_n"],
-                            "ns": l["median_ns_per_particle_step"], "z": 2.0 * l["contacts"] / l["n"],
-                            "over_small": l["median_ns_per_particle_step"] / ns[str(n0)],
-                            "bed_over_copies": ns[str(n1)] / l["median_ns_per_particle_step"]}
+        ns_c = l["median_ns_per_particle_step"]
+        result["copies"] = {"n": l["n"], "copies": c["copies"], "from_n": c["from_n"], "ns": ns_c,
+                            "z": 2.0 * l["contacts"] / l["n"], "over_small": ns_c / ns[str(n0)],
+                            "bed_over_copies": ns[str(n1)] / ns_c}
     return result
 
 
