@@ -72,7 +72,7 @@ def resultLines(R):
 
 
 def structure_table(beds):
-    """The settled beds' contacts by height (bed_structure in run_bench.py), with what they
+    """The settled beds' contacts by height (bed_structure in beds.py), with what they
     say about touching pairs per disk growing with N; None for results without them."""
     rows = {n: b["structure"] for n, b in beds.items() if b.get("structure")}
     if not rows:
@@ -117,9 +117,9 @@ def perParticleVerdict(sc, ip, target):
         text += f", {fmt(ip['rhizodem'])} in one process (below; the figure judged)"
     text += f"; {'met' if judged <= target else 'not met'}.\n"
     if same and abs(sc["rhizodem"] / ip["rhizodem"] - 1.0) > 0.1:
-        text += (f"\nThe two differ by more than 10 %: the sizes timed one after the other ran in "
-                 f"different spells of the machine (compare LAMMPS's ns/particle-step with other "
-                 f"runs), so the size-by-size ratio of this run says little.\n")
+        text += ("\nThe two differ by more than 10 %: the sizes timed one after the other ran in "
+                 "different spells of the machine (compare LAMMPS's ns/particle-step with other "
+                 "runs), so the size-by-size ratio of this run says little.\n")
     return text
 
 

@@ -1,5 +1,5 @@
 """The bench's Python modules (bench/*.py) for the tests, loaded from their files: bench/ is
-not a package, and run_bench imports its siblings (report, same_work) by name."""
+not a package, and run_bench imports its siblings (runner, beds, scaling, report, …) by name."""
 import importlib.util
 import os
 import sys

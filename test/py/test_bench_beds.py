@@ -1,4 +1,4 @@
-"""The bench's measure of a settled bed (bench/run_bench.py bed_structure) on beds small
+"""The bench's measure of a settled bed (bench/beds.py bed_structure) on beds small
 enough to count by hand, and the report's table of it (bench/report.py structure_table),
 which says why a larger bed has more work per disk only when its numbers show it.
 No build or LAMMPS needed."""
@@ -7,6 +7,7 @@ import unittest
 import bench_modules
 
 run_bench = bench_modules.load("run_bench")
+bedlib = run_bench.bedlib  # bench/beds.py, as run_bench loaded it
 report = run_bench.report_md  # bench/report.py, as run_bench loaded it
 
 R = 1.0e-3
@@ -22,7 +23,7 @@ def column(n, overlap, x=0.01):
 class BedStructure(unittest.TestCase):
     def test_a_column_counts_its_pairs_walls_and_overlap(self):
         pts = column(8, 0.01)
-        s = run_bench.bed_structure(pts, 0.02)
+        s = bedlib.bed_structure(pts, 0.02)
         self.assertEqual(s["pairs"], 7)
         self.assertEqual(s["walls"], 1)  # the floor; the side walls are 9 R away
         self.assertAlmostEqual(s["z"], 2 * 7 / 8)
@@ -35,17 +36,17 @@ class BedStructure(unittest.TestCase):
 
     def test_disks_that_only_nearly_touch_are_not_contacts(self):
         pts = column(4, -1e-6)  # gaps of 2e-9 m
-        s = run_bench.bed_structure(pts, 0.02)
+        s = bedlib.bed_structure(pts, 0.02)
         self.assertEqual((s["pairs"], s["z"], s["mean_overlap"]), (0, 0.0, 0.0))
 
     def test_side_walls_count(self):
-        s = run_bench.bed_structure([(R / 2, 0.5, R), (0.02 - R / 2, 0.5, R)], 0.02)
+        s = bedlib.bed_structure([(R / 2, 0.5, R), (0.02 - R / 2, 0.5, R)], 0.02)
         self.assertEqual(s["walls"], 2)
 
 
 def beds(small, large):
-    return {"1500": {"structure": run_bench.bed_structure(small, 0.02)},
-            "96000": {"structure": run_bench.bed_structure(large, 0.04)}}
+    return {"1500": {"structure": bedlib.bed_structure(small, 0.02)},
+            "96000": {"structure": bedlib.bed_structure(large, 0.04)}}
 
 
 class StructureTable(unittest.TestCase):

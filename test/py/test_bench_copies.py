@@ -1,4 +1,4 @@
-"""The bench's control in one process (bench/run_bench.py copies_sample, scaling_in_process):
+"""The bench's control in one process (bench/scaling.py copies_sample, scaling_in_process):
 copies of the smallest bed at the largest N are stepped with the beds by bench-ab, and the
 report parts the per-particle cost ratio into the larger data (copies ÷ small bed) and the
 larger bed's own work (real bed ÷ copies). Runs the built rhizodem_cli on a small lattice;
@@ -12,6 +12,7 @@ import bench_modules
 
 run_bench = bench_modules.load("run_bench")
 report = run_bench.report_md  # bench/report.py, as run_bench loaded it
+runner, scaling = run_bench.runner, run_bench.scaling
 
 REPO = bench_modules.REPO
 CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
@@ -42,16 +43,16 @@ class CopiesInOneProcess(unittest.TestCase):
         tile = os.path.join(self.out, "tile60_from30.txt")
         for c in range(2):
             write_lattice(tile, cols, rows, x0=c * w)
-        code, _ = run_bench.run_streaming(
-            [CLI, "bench-run", "--scene", run_bench.FULL_SCENE, "--lattice", small, "--width",
+        code, _ = runner.run_streaming(
+            [CLI, "bench-run", "--scene", runner.FULL_SCENE, "--lattice", small, "--width",
              repr(w), "--steps", "0", "--save", os.path.join(self.out, "bed30.sample")],
             os.path.join(self.out, "logs", "bed.log"), "")
         self.assertEqual(code, 0)
         control = {"copies": 2, "from_n": 30, "tile_file": tile, "tile_width": 2 * w}
-        sample = run_bench.copies_sample(CLI, control, 60, self.out)
+        sample = scaling.copies_sample(CLI, control, 60, self.out)
         self.assertTrue(sample.endswith(":strips"))
         self.assertTrue(os.path.isfile(sample[:-len(":strips")]))
-        ip = run_bench.scaling_in_process(CLI, [30], self.out, 3000, 2, (sample, control))
+        ip = scaling.scaling_in_process(CLI, [30], self.out, 3000, 2, (sample, control))
         c = ip["copies"]
         self.assertEqual((c["n"], c["copies"], c["from_n"]), (60, 2, 30))
         self.assertGreater(c["ns"], 0)
@@ -64,7 +65,7 @@ class CopiesInOneProcess(unittest.TestCase):
         control = {"copies": 2, "from_n": 30, "tile_file": os.path.join(self.out, "none.txt"),
                    "tile_width": 0.01}
         with self.assertRaises(SystemExit) as e:
-            run_bench.copies_sample(CLI, control, 60, self.out)
+            scaling.copies_sample(CLI, control, 60, self.out)
         self.assertIn("copies_sample_60.log", str(e.exception))
 
 

@@ -1,4 +1,4 @@
-"""The N=96000 bench bed's start (bench/run_bench.py tile_source, write_tiles): which sizes
+"""The N=96000 bench bed's start (bench/beds.py tile_source, write_tiles): which sizes
 start from 2 x 2 copies of a smaller settled bed, and that the copies hold 4x its disks in a
 box twice as wide, each copy shifted by exactly the box width or the bed's height, with no
 two disks overlapping more than they did in the bed. No build or LAMMPS needed."""
@@ -10,7 +10,7 @@ import unittest
 
 import bench_modules
 
-run_bench = bench_modules.load("run_bench")
+beds = bench_modules.load("run_bench").bedlib  # bench/beds.py, as run_bench loaded it
 
 
 def read(path):
@@ -29,10 +29,10 @@ def worst_overlap(pts, width):
 
 class BenchTilesTest(unittest.TestCase):
     def test_which_sizes_start_from_copies(self):
-        self.assertEqual(run_bench.tile_source(96000), 24000)
-        self.assertEqual(run_bench.tile_source(384000), 96000)
+        self.assertEqual(beds.tile_source(96000), 24000)
+        self.assertEqual(beds.tile_source(384000), 96000)
         for n in (1500, 6000, 24000, 10000, 96002):
-            self.assertIsNone(run_bench.tile_source(n), n)
+            self.assertIsNone(beds.tile_source(n), n)
 
     def test_copies_of_a_small_bed(self):
         # A 3-row bed of 12 disks in a box 0.03 m wide, touching each other slightly and the
@@ -46,7 +46,7 @@ class BenchTilesTest(unittest.TestCase):
                 for p in rng:
                     f.write("%r %r %r %r\n" % p)
             out = os.path.join(tmp, "tiles.txt")
-            w2 = run_bench.write_tiles(bed, width, out)
+            w2 = beds.write_tiles(bed, width, out)
             tiles = read(out)
         self.assertEqual(w2, 2 * width)
         self.assertEqual(len(tiles), 4 * len(rng))
