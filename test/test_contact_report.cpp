@@ -83,7 +83,9 @@ void expectPartsAddUp(const Simulation& sim, bool root_in_particle_forces) {
     }
     // The branch line joins i's side to j's side along the normal.
     const Eigen::Vector2d branch(c.ax - c.bx, c.ay - c.by);
-    if (c.kind != ContactKind::RootWall) EXPECT_GT(branch.dot(Eigen::Vector2d(c.nx, c.ny)), 0.0);
+    if (c.kind != ContactKind::RootWall) {
+      EXPECT_GT(branch.dot(Eigen::Vector2d(c.nx, c.ny)), 0.0);
+    }
     EXPECT_NEAR(std::hypot(c.nx, c.ny), 1.0, 1e-12);
     EXPECT_LE(c.fc, 0.0);
   }

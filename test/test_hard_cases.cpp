@@ -258,7 +258,9 @@ TEST_P(CohesiveClump, IsPenetratedOrStopsTheRootCleanly) {
   const double d = 2 * r;
   // Without cohesion the root goes through (the control); bonded, it wedges
   // the top row open and gets in by about one <d> at least.
-  if (GetParam() == 0) EXPECT_FALSE(run.stopped) << run.message;
+  if (GetParam() == 0) {
+    EXPECT_FALSE(run.stopped) << run.message;
+  }
   EXPECT_GT(penetration, 0.5 * d) << "the tip went into the clump";
   if (run.stopped) {
     expectCleanStop(run, "root body", "min(R_min, R_r), above diagnostics.max_overlap");
@@ -509,7 +511,9 @@ void growInAWeightlessCloud(bool zero_g, double growth_rate, const std::string& 
   Lattice lat = triangularLattice(s.particles);
   Simulation sim(s, lat.particles, lat.box_width);
   addRoot(sim, false);
-  if (growth_rate > 0) EXPECT_DOUBLE_EQ(sim.root().growthRate(), growth_rate);
+  if (growth_rate > 0) {
+    EXPECT_DOUBLE_EQ(sim.root().growthRate(), growth_rate);
+  }
   CaseRun run;
   GrowthSummary g;
   const double r_min = sim.particles().minRadius(), scale = std::min(r_min, sim.root().radius());

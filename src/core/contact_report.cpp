@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "contact_force.h"
+#include "contact_record_of.h"
 
 namespace rhizodem {
 
@@ -47,24 +47,9 @@ void reportSoilContacts(const Particles& p, const NeighborList& nl, const Contac
     in.mu = c.mu;
     in.hist = nl.hist[k];
     const detail::ContactForce f = detail::reportLaw(pass, damp, fric, in, c);
-    ContactRecord r;
-    r.kind = ContactKind::Pair;
-    r.i = i;
-    r.j = j;
-    r.fn = f.elastic;
-    r.fd = f.damping;
-    r.fc = coh ? -c.fc : 0.0;
-    r.ft = f.ft;
-    r.sliding = f.slide;
-    r.nx = n.x();
-    r.ny = n.y();
     const Eigen::Vector2d point = p.x.col(j) + (p.radius[j] + 0.5 * gap) * n;
-    r.cx = point.x();
-    r.cy = point.y();
-    r.ax = p.x(0, i);
-    r.ay = p.x(1, i);
-    r.bx = p.x(0, j);
-    r.by = p.x(1, j);
+    ContactRecord r = detail::recordOf(ContactKind::Pair, i, j, f, n, p.x.col(i), p.x.col(j), point);
+    r.fc = coh ? -c.fc : 0.0;
     out.push_back(r);
   }
   for (const WallCandidate& wc : nl.walls) {
@@ -89,26 +74,10 @@ void reportSoilContacts(const Particles& p, const NeighborList& nl, const Contac
     in.mu = c.mu_wall;
     in.hist = nl.wall_hist[3 * i + wc.wall];
     const detail::ContactForce f = detail::reportLaw(pass, damp, fric, in, c);
-    ContactRecord r;
-    r.kind = ContactKind::Wall;
-    r.i = i;
-    r.j = wc.wall;
-    r.fn = f.elastic;
-    r.fd = f.damping;
-    r.ft = f.ft;
-    r.sliding = f.slide;
-    r.nx = n.x();
-    r.ny = n.y();
     const Eigen::Vector2d x = p.x.col(i);
     const Eigen::Vector2d point = x - (p.radius[i] + 0.5 * gap) * n;
     const Eigen::Vector2d foot = x - (p.radius[i] + gap) * n;
-    r.cx = point.x();
-    r.cy = point.y();
-    r.ax = x.x();
-    r.ay = x.y();
-    r.bx = foot.x();
-    r.by = foot.y();
-    out.push_back(r);
+    out.push_back(detail::recordOf(ContactKind::Wall, i, wc.wall, f, n, x, foot, point));
   }
 }
 

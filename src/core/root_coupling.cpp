@@ -6,6 +6,7 @@
 #include <string>
 
 #include "contact_force.h"
+#include "contact_record_of.h"
 #include "rhizodem/core/errors.h"
 #include "rhizodem/core/geometry.h"
 #include "rhizodem/core/neighbor_list.h"
@@ -237,23 +238,7 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
   const auto record = [&](ContactKind kind, int i, int j, const detail::ContactForce& f,
                           const Eigen::Vector2d& n, const Eigen::Vector2d& a,
                           const Eigen::Vector2d& b, const Eigen::Vector2d& point) {
-    ContactRecord r;
-    r.kind = kind;
-    r.i = i;
-    r.j = j;
-    r.fn = f.elastic;
-    r.fd = f.damping;
-    r.ft = f.ft;
-    r.sliding = f.slide;
-    r.nx = n.x();
-    r.ny = n.y();
-    r.ax = a.x();
-    r.ay = a.y();
-    r.bx = b.x();
-    r.by = b.y();
-    r.cx = point.x();
-    r.cy = point.y();
-    out.push_back(r);
+    out.push_back(detail::recordOf(kind, i, j, f, n, a, b, point));
   };
   for (std::size_t k = 0; k < part_.size(); ++k) {
     const int i = part_[k];
