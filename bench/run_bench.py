@@ -88,16 +88,16 @@ def parse_args():
                     help="LAMMPS binary (lmp)")
     a = ap.parse_args()
     if a.reps < 1:
-        ap.error("--reps must be >= 1")
+        ap.error(f"--reps {a.reps}: must be >= 1")
     if a.root_reps < 1:
-        ap.error("--root-reps must be >= 1")
+        ap.error(f"--root-reps {a.root_reps}: must be >= 1")
     if a.sizes:
         try:
             sizes = [int(s) for s in a.sizes.split(",") if s.strip()]
         except ValueError:
-            ap.error("--sizes: comma-separated integers, e.g. 1500,6000")
+            ap.error(f"--sizes {a.sizes!r}: comma-separated integers, e.g. 1500,6000")
         if not sizes or min(sizes) < 10:
-            ap.error("--sizes: sizes must be >= 10")
+            ap.error(f"--sizes {a.sizes!r}: every size must be >= 10")
     else:
         sizes = [1500] if a.quick else list(DEFAULT_SIZES)
     root_vs = None if a.no_root_vs else (a.root_vs or (None if a.quick else ROOT_VS_DEFAULT))
