@@ -235,11 +235,6 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
                           std::vector<ContactRecord>& out) const {
   const double rr = root.radius(), w = coef_.box_width;
   const std::size_t cap = root.meristemIndex();
-  const auto record = [&](ContactKind kind, int i, int j, const detail::ContactForce& f,
-                          const Eigen::Vector2d& n, const Eigen::Vector2d& a,
-                          const Eigen::Vector2d& b, const Eigen::Vector2d& point) {
-    out.push_back(detail::recordOf(kind, i, j, f, n, a, b, point));
-  };
   for (std::size_t k = 0; k < part_.size(); ++k) {
     const int i = part_[k];
     const std::size_t b = static_cast<std::size_t>(body_[k]);
@@ -263,7 +258,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
     in.mu = mu;
     in.hist = hist_[k];
     const detail::ContactForce f = detail::reportLaw(pass, damping_, friction_, in, coef_);
-    record(ContactKind::Root, i, static_cast<int>(b), f, n, x, q, q + (rr + 0.5 * gap) * n);
+    out.push_back(detail::recordOf(ContactKind::Root, i, static_cast<int>(b), f, n, x, q,
+                                   q + (rr + 0.5 * gap) * n));
   }
   for (std::size_t b = 1; b < root.bodies.size(); ++b) {
     const RootBody& body = root.bodies[b];
@@ -277,8 +273,9 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
         const Eigen::Vector2d dv = body.pointVelocity(pt - rr * n);
         const detail::ContactInput in = bodyContact(-gaps[wall], n, dv, damping_, body.inv_mass);
         const detail::ContactForce f = detail::reportLaw(pass, damping_, false, in, coef_);
-        record(ContactKind::RootWall, static_cast<int>(b), wall, f, n, pt,
-               pt - (rr + gaps[wall]) * n, pt - (rr + 0.5 * gaps[wall]) * n);
+        out.push_back(detail::recordOf(ContactKind::RootWall, static_cast<int>(b), wall, f, n, pt,
+                                       pt - (rr + gaps[wall]) * n,
+                                       pt - (rr + 0.5 * gaps[wall]) * n));
       }
     }
   }
@@ -294,8 +291,8 @@ void RootCoupling::report(const Root& root, const Particles& p, bool pass,
       const Eigen::Vector2d dv = bi.pointVelocity(pi - rr * n) - bj.pointVelocity(pj + rr * n);
       const detail::ContactInput in = bodyContact(-gap, n, dv, damping_, bi.inv_mass + bj.inv_mass);
       const detail::ContactForce f = detail::reportLaw(pass, damping_, false, in, coef_);
-      record(ContactKind::RootSelf, static_cast<int>(i), static_cast<int>(j), f, n, pi, pj,
-             0.5 * (pi + pj));
+      out.push_back(detail::recordOf(ContactKind::RootSelf, static_cast<int>(i),
+                                     static_cast<int>(j), f, n, pi, pj, 0.5 * (pi + pj)));
     }
 }
 
