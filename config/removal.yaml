@@ -22,3 +22,7 @@ contact:
 removal:
   removals: 300              # disks removed one at a time, N* [disks]
   pour_mu: 0                 # particle friction while pouring [-]
+
+settle:
+  max_time: 30.0             # give up after this simulated time [s]: the frictionless pour of 2000
+                             # disks still rattles (mean speed 2.5e-4 sqrt(g<d>)) after the default 10 s

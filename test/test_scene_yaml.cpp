@@ -866,13 +866,14 @@ TEST(ShippedSceneFiles, CohesiveSampleIsTheReferenceWithCohesion25) {
   expectSameScene(loadScene((sourceDir() / "config/cohesive_sample.yaml").string()), expected);
 }
 
-TEST(ShippedSceneFiles, RemovalSceneHas2000DisksAnd300Removals) {
+TEST(ShippedSceneFiles, RemovalSceneHas2000DisksAnd300RemovalsAndALongerPour) {
   Scene expected;
   expected.kind = SceneKind::Removal;
   expected.particles.count = 2000;
   expected.particles.columns = 29;
   expected.removal.removals = 300;
   expected.removal.pour_mu = 0;
+  expected.settle.max_time = 30.0;  // the frictionless pour takes longer than the default 10 s
   expectSameScene(loadScene((sourceDir() / "config/removal.yaml").string()), expected);
 }
 
