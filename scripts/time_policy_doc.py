@@ -164,7 +164,8 @@ def write_doc(path, fig_path, sweep_dir, same_dt_dir, arms, pairs, depth, kb_dir
     by = {key: runs for key, _, runs in arms}
     first = arms[0][2]
     src = os.path.relpath(sweep_dir, REPO) + (
-        " --same-dt " + os.path.relpath(same_dt_dir, REPO) if same_dt_dir else "")
+        " --same-dt " + os.path.relpath(same_dt_dir, REPO) if same_dt_dir else "") + (
+        " --kb " + " ".join(os.path.relpath(d, REPO) for d in kb_dirs) if kb_dirs else "")
     lines = [
         "# The time-step policy: the root's contacts on their own sub-step level",
         "",
