@@ -331,9 +331,10 @@ def decision(by):
         if not c_ok and b_ok:
             return (text + ": the default should be B (the root on the soil's step at the soil's "
                     "δt, %.0f CPU s per run against A's %.0f)." % (cpu["B"], cpu["A"]))
-        tail = ("; B costs the same (%.0f CPU s per run) but runs the root contacts at %.2f × "
-                "their bound, C at %.2f ×, the fraction every other force has" % (
-                    cpu["B"], contact_fraction(by["B"]), contact_fraction(by["C"])))
+        tail = ("; B takes %.2f× C's CPU time (%.0f against %.0f CPU s per run) but runs the "
+                "root contacts at %.2f × their bound, C at %.2f ×, the fraction every other force "
+                "has" % (cpu["B"] / cpu["C"], cpu["B"], cpu["C"], contact_fraction(by["B"]),
+                         contact_fraction(by["C"])))
     else:
         tail = ""
     if c_ok:
