@@ -73,24 +73,39 @@ def copies_samples(cli, bed_data, ks, out):
     return samples
 
 
-def run_ab(cli, samples, work, rounds, out):
+def run_ab(cli, samples, work, rounds, out, rep):
+    """One bench-ab of every bed (in the given order); {path: its line}."""
     cmd = [cli, "bench-ab", "--samples", ",".join(s[3] for s in samples), "--dt", repr(DT),
            "--work", repr(work), "--rounds", str(rounds)]
-    log = os.path.join(out, "bench_ab.log")
-    rc, text = run_streaming(cmd, log, "bench-ab: ")
+    log = os.path.join(out, f"bench_ab_rep{rep}.log")
+    rc, text = run_streaming(cmd, log, f"bench-ab rep {rep}: ")
     if rc != 0:
         sys.exit(f"data_scaling: bench-ab failed (rc {rc}); see {log}")
     lines = [json.loads(l) for l in text.splitlines() if l.strip().startswith("{")]
     if len(lines) != len(samples):
         sys.exit(f"data_scaling: bench-ab gave {len(lines)} lines for {len(samples)} beds; see {log}")
-    rows = []
-    for (kind, k, n, path), l in zip(samples, lines):
+    for (_, _, n, path), l in zip(samples, lines):
         if l["n"] != n:
             sys.exit(f"data_scaling: {path} has {l['n']} disks, expected {n}")
-        foot = l["n"] * DISK_BYTES + l["active_entries"] * ENTRY_BYTES
-        rows.append({"kind": kind, "copies": k, "n": n, "ns": l["median_ns_per_particle_step"],
-                     "min": l["min"], "z": 2.0 * l["contacts"] / l["n"],
-                     "entries_per_disk": l["active_entries"] / l["n"], "bytes": foot})
+    return {s[3]: l for s, l in zip(samples, lines)}
+
+
+def measure(cli, samples, work, rounds, repeats, out):
+    """`repeats` runs of bench-ab, every other one with the beds in reverse order; per bed
+    the median over the repeats of each run's median round, and the range of them."""
+    runs = []
+    for rep in range(1, repeats + 1):
+        order = samples if rep % 2 else samples[::-1]
+        runs.append(run_ab(cli, order, work, rounds, out, rep))
+    rows = []
+    for kind, k, n, path in samples:
+        ls = [r[path] for r in runs]
+        ns = sorted(l["median_ns_per_particle_step"] for l in ls)
+        last = ls[-1]
+        rows.append({"kind": kind, "copies": k, "n": n, "ns": ns[len(ns) // 2],
+                     "ns_repeats": [l["median_ns_per_particle_step"] for l in ls],
+                     "z": 2.0 * last["contacts"] / n, "entries_per_disk": last["active_entries"] / n,
+                     "bytes": n * DISK_BYTES + last["active_entries"] * ENTRY_BYTES})
     return rows
 
 
@@ -98,16 +113,17 @@ def figure(rows, l2, l3, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    base = next(r["ns"] for r in rows if r["kind"] == "copies" and r["copies"] == 1)
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     cp = [r for r in rows if r["kind"] == "copies"]
     bd = [r for r in rows if r["kind"] == "bed"]
-    ax.plot([r["bytes"] / 2**20 for r in cp], [r["ns"] / base for r in cp], "o-",
-            label="copies of the N = 1500 bed")
-    ax.plot([r["bytes"] / 2**20 for r in bd], [r["ns"] / base for r in bd], "s",
-            label="the bench's settled beds")
+    for group, fmt, label in ((cp, "o-", "copies of the N = 1500 bed"),
+                              (bd, "s", "the bench's settled beds")):
+        ax.errorbar([r["bytes"] / 2**20 for r in group], [r["ratio"] for r in group],
+                    yerr=[[r["ratio"] - r["ratio_range"][0] for r in group],
+                          [r["ratio_range"][1] - r["ratio"] for r in group]],
+                    fmt=fmt, capsize=3, label=label)
     for r in bd:
-        ax.annotate(f"N={r['n']}", (r["bytes"] / 2**20, r["ns"] / base), fontsize=8,
+        ax.annotate(f"N={r['n']}", (r["bytes"] / 2**20, r["ratio"]), fontsize=8,
                     xytext=(4, -10), textcoords="offset points")
     ax.set_xscale("log")
     if l2:
@@ -118,53 +134,66 @@ def figure(rows, l2, l3, path):
     ax.text(0.99, 1.15, "1.15 (issue #11) ", ha="right", va="bottom", fontsize=8,
             color="tab:red", transform=ax.get_yaxis_transform())
     ax.set_xlabel("arrays one step streams through [MiB]")
-    ax.set_ylabel("cost per particle-step ÷ 1 copy")
+    ax.set_ylabel("cost per particle-step ÷ 1 copy (range: repeats)")
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, 0.92))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
+def ratios(rows):
+    """Per bed, its cost over the single copy's in each repeat (the same bench-ab run)."""
+    base = next(r for r in rows if r["kind"] == "copies" and r["copies"] == 1)["ns_repeats"]
+    for r in rows:
+        q = sorted(x / b for x, b in zip(r["ns_repeats"], base))
+        r["ratio"], r["ratio_range"] = q[len(q) // 2], (q[0], q[-1])
+    return rows
+
+
 def page(meta, rows, fig_rel):
-    base = next(r for r in rows if r["kind"] == "copies" and r["copies"] == 1)
     L = ["# The cost of the data alone: copies of the N = 1500 bed", "",
          f"Made by `{meta['command']}` on {meta['date']} ({meta['machine']['model']}, "
          f"{meta['machine']['cores']} CPUs; L2 {meta['l2_bytes'] and meta['l2_bytes'] // 1024} KiB "
          f"per core, L3 as the system reports it {meta['l3_bytes'] and meta['l3_bytes'] // 2**20} MiB); "
          f"code {meta['code']}; {meta['wall_s']:.0f} s. Every bed below is stepped in turn in one "
          f"process (`rhizodem_cli bench-ab`, δt {DT:g} s, about {meta['work']:.3g} particle-steps per "
-         f"bed per round, {meta['rounds']} rounds; the median round, thread CPU time), so all "
-         "sizes meet the same spells of the machine.", "",
+         f"bed per round, {meta['rounds']} rounds, thread CPU time; the median round), so all "
+         f"sizes meet the same spells of the machine; that {meta['repeats']} times, every other "
+         "time with the beds in reverse order. The cost is the median over the repeats, its ratio "
+         "to the single copy's is taken within each repeat (median and range).", "",
          "k copies of the bench's settled N = 1500 bed side by side (every other one mirrored; "
-         "from their positions, without velocities or spring histories) have the contacts per disk "
-         "of the 1500 bed at every N: what changes with k is only how much data a step streams "
-         "through (the disks' arrays and the pair list with its springs, "
+         "from their positions, without velocities or spring histories) keep nearly the contacts "
+         "per disk of the 1500 bed (the column says how nearly): what changes with k is how much "
+         "data a step streams through (the disks' arrays and the pair list with its springs, "
          f"{DISK_BYTES} B per disk and {ENTRY_BYTES} B per list entry). The bench's real beds "
          "(settled at their own size, deeper and more compressed) are stepped beside them.", "",
          "| bed | N | contacts per disk | list entries per disk | step's arrays [MiB] | "
-         "ns per particle-step (median) | ÷ 1 copy |",
+         "ns per particle-step | ÷ 1 copy (range) |",
          "|---|---|---|---|---|---|---|"]
     for r in rows:
         name = f"{r['copies']} cop{'y' if r['copies'] == 1 else 'ies'}" if r["kind"] == "copies" \
             else "settled bed"
+        lo, hi = r["ratio_range"]
         L.append(f"| {name} | {r['n']} | {r['z']:.3f} | {r['entries_per_disk']:.2f} | "
-                 f"{r['bytes'] / 2**20:.2f} | {r['ns']:.2f} | {r['ns'] / base['ns']:.3f} |")
+                 f"{r['bytes'] / 2**20:.2f} | {r['ns']:.2f} | {r['ratio']:.3f} ({lo:.3f}–{hi:.3f}) |")
     L += ["", f"![cost against data size]({fig_rel})", ""]
     cp = {r["n"]: r for r in rows if r["kind"] == "copies"}
     bd = {r["n"]: r for r in rows if r["kind"] == "bed"}
     big = max(cp)
-    L.append(f"At N = {big} the copies cost {cp[big]['ns'] / base['ns']:.3f}× the single copy "
-             "per particle-step: that is what the larger data costs this code on this machine.")
+    L.append(f"At N = {big} the copies cost {cp[big]['ratio']:.3f}× the single copy per "
+             f"particle-step ({cp[big]['ratio_range'][0]:.3f}–{cp[big]['ratio_range'][1]:.3f}): "
+             "that is what the larger data costs this code on this machine.")
     if big in bd:
-        L.append(f" The settled N = {big} bed costs {bd[big]['ns'] / cp[big]['ns']:.3f}× its "
-                 f"copies on top ({bd[big]['z']:.3f} contacts per disk against "
-                 f"{cp[big]['z']:.3f}), {bd[big]['ns'] / base['ns']:.3f}× the single copy in all.")
-    small = [r for r in rows if r["kind"] == "copies" and meta["l2_bytes"]
-             and r["bytes"] <= meta["l2_bytes"]]
-    if small:
-        s = max(small, key=lambda r: r["bytes"])
+        L.append(f" The settled N = {big} bed costs {bd[big]['ratio']:.3f}× the single copy "
+                 f"({bd[big]['ratio_range'][0]:.3f}–{bd[big]['ratio_range'][1]:.3f}), "
+                 f"{bd[big]['ns'] / cp[big]['ns']:.3f}× its copies ({bd[big]['z']:.3f} contacts per "
+                 f"disk against {cp[big]['z']:.3f}).")
+    inside = [r for r in rows if r["kind"] == "copies" and meta["l2_bytes"]
+              and r["bytes"] <= meta["l2_bytes"]]
+    if inside:
+        s = max(inside, key=lambda r: r["bytes"])
         L.append(f" Up to {s['copies']} copies ({s['bytes'] / 2**20:.2f} MiB, within L2) the "
-                 f"cost stays within {max(abs(r['ns'] / base['ns'] - 1) for r in small) * 100:.1f} % "
+                 f"cost is within {max(abs(r['ratio'] - 1) for r in inside) * 100:.1f} % "
                  "of the single copy's.")
     L.append("")
     return "\n".join(L)
@@ -180,12 +209,16 @@ def main():
     ap.add_argument("--work", type=float, default=4.8e6,
                     help="particle-steps per bed per round (default 4.8e6, as the bench)")
     ap.add_argument("--rounds", type=int, default=25, help="rounds (default 25)")
+    ap.add_argument("--repeats", type=int, default=5,
+                    help="runs of bench-ab, alternating the order of the beds (default 5)")
     ap.add_argument("-o", "--out", default=os.path.join(HERE, "out", "data_scaling"))
     ap.add_argument("--doc", help="write the markdown page here")
     ap.add_argument("--figure", help="the figure (default next to --doc, figures/data_scaling.png)")
     a = ap.parse_args()
     if a.rounds < 1:
         sys.exit(f"data_scaling: --rounds {a.rounds}: must be >= 1")
+    if a.repeats < 1:
+        sys.exit(f"data_scaling: --repeats {a.repeats}: must be >= 1")
     if not (1 <= a.work <= 1e12):
         sys.exit(f"data_scaling: --work {a.work}: must be 1 to 1e12 particle-steps")
     ks = parse_copies(a.copies)
@@ -202,17 +235,18 @@ def main():
         s = os.path.join(a.beds, f"bed{n}.sample")
         if os.path.exists(s):
             samples.append(("bed", None, n, s))
-    say(f"data_scaling: {len(samples)} beds, {a.rounds} rounds of {a.work:.3g} particle-steps each")
-    rows = run_ab(a.cli, samples, a.work, a.rounds, a.out)
+    say(f"data_scaling: {len(samples)} beds, {a.repeats} x {a.rounds} rounds of {a.work:.3g} "
+        "particle-steps each")
+    rows = ratios(measure(a.cli, samples, a.work, a.rounds, a.repeats, a.out))
     meta = {"date": t0.date().isoformat(), "machine": machine_info(), "code": code_version(),
             "l2_bytes": cache_bytes(2), "l3_bytes": cache_bytes(3), "work": a.work,
-            "rounds": a.rounds, "wall_s": (datetime.datetime.now() - t0).total_seconds(),
+            "rounds": a.rounds, "repeats": a.repeats, "wall_s": (datetime.datetime.now() - t0).total_seconds(),
             "command": "bench/data_scaling.py" + "".join(f" {x}" for x in sys.argv[1:])}
     with open(os.path.join(a.out, "data_scaling.json"), "w") as f:
         json.dump({"meta": meta, "rows": rows}, f, indent=1)
     for r in rows:
-        print(f"data_scaling {r['kind']} N={r['n']} ns={r['ns']:.3f} z={r['z']:.3f} "
-              f"MiB={r['bytes'] / 2**20:.2f}")
+        print(f"data_scaling {r['kind']} N={r['n']} ns={r['ns']:.3f} ratio={r['ratio']:.3f} "
+              f"z={r['z']:.3f} MiB={r['bytes'] / 2**20:.2f}")
     if a.doc:
         fig = a.figure or os.path.join(os.path.dirname(os.path.abspath(a.doc)), "figures",
                                        "data_scaling.png")
