@@ -131,7 +131,7 @@ def figure(rows, l2, l3, path):
         ax.text(l2 / 2**20, 0.98, " L2 (one core)", va="top", fontsize=8, color="grey",
                 transform=ax.get_xaxis_transform())
     ax.axhline(1.15, color="tab:red", ls=":", lw=1)
-    ax.text(0.99, 1.15, "1.15 (issue #11) ", ha="right", va="bottom", fontsize=8,
+    ax.text(0.01, 1.15, " 1.15 (issue #11)", ha="left", va="bottom", fontsize=8,
             color="tab:red", transform=ax.get_yaxis_transform())
     ax.set_xlabel("arrays one step streams through [MiB]")
     ax.set_ylabel("cost per particle-step ÷ 1 copy (range: repeats)")
@@ -177,14 +177,15 @@ def page(meta, rows, fig_rel):
         L.append(f"| {name} | {r['n']} | {r['z']:.3f} | {r['entries_per_disk']:.2f} | "
                  f"{r['bytes'] / 2**20:.2f} | {r['ns']:.2f} | {r['ratio']:.3f} ({lo:.3f}–{hi:.3f}) |")
     L += ["", f"![cost against data size]({fig_rel})", ""]
+    P = []
     cp = {r["n"]: r for r in rows if r["kind"] == "copies"}
     bd = {r["n"]: r for r in rows if r["kind"] == "bed"}
     big = max(cp)
-    L.append(f"At N = {big} the copies cost {cp[big]['ratio']:.3f}× the single copy per "
+    P.append(f"At N = {big} the copies cost {cp[big]['ratio']:.3f}× the single copy per "
              f"particle-step ({cp[big]['ratio_range'][0]:.3f}–{cp[big]['ratio_range'][1]:.3f}): "
              "that is what the larger data costs this code on this machine.")
     if big in bd:
-        L.append(f" The settled N = {big} bed costs {bd[big]['ratio']:.3f}× the single copy "
+        P.append(f"The settled N = {big} bed costs {bd[big]['ratio']:.3f}× the single copy "
                  f"({bd[big]['ratio_range'][0]:.3f}–{bd[big]['ratio_range'][1]:.3f}), "
                  f"{bd[big]['ns'] / cp[big]['ns']:.3f}× its copies ({bd[big]['z']:.3f} contacts per "
                  f"disk against {cp[big]['z']:.3f}).")
@@ -192,10 +193,10 @@ def page(meta, rows, fig_rel):
               and r["bytes"] <= meta["l2_bytes"]]
     if inside:
         s = max(inside, key=lambda r: r["bytes"])
-        L.append(f" Up to {s['copies']} copies ({s['bytes'] / 2**20:.2f} MiB, within L2) the "
+        P.append(f"Up to {s['copies']} copies ({s['bytes'] / 2**20:.2f} MiB, within L2) the "
                  f"cost is within {max(abs(r['ratio'] - 1) for r in inside) * 100:.1f} % "
                  "of the single copy's.")
-    L.append("")
+    L += [" ".join(P), ""]
     return "\n".join(L)
 
 
@@ -214,7 +215,37 @@ def main():
     ap.add_argument("-o", "--out", default=os.path.join(HERE, "out", "data_scaling"))
     ap.add_argument("--doc", help="write the markdown page here")
     ap.add_argument("--figure", help="the figure (default next to --doc, figures/data_scaling.png)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="measure nothing: write the page from OUT/data_scaling.json")
     a = ap.parse_args()
+    if a.reuse:
+        rows, meta = reuse(a.out)
+    else:
+        rows, meta = measure_all(a)
+    for r in rows:
+        print(f"data_scaling {r['kind']} N={r['n']} ns={r['ns']:.3f} ratio={r['ratio']:.3f} "
+              f"z={r['z']:.3f} MiB={r['bytes'] / 2**20:.2f}")
+    if a.doc:
+        fig = a.figure or os.path.join(os.path.dirname(os.path.abspath(a.doc)), "figures",
+                                       "data_scaling.png")
+        os.makedirs(os.path.dirname(fig), exist_ok=True)
+        figure(rows, meta["l2_bytes"], meta["l3_bytes"], fig)
+        with open(a.doc, "w") as f:
+            f.write(page(meta, rows, os.path.relpath(fig, os.path.dirname(os.path.abspath(a.doc)))))
+        say(f"data_scaling: wrote {a.doc} and {fig}")
+
+
+def reuse(out):
+    path = os.path.join(out, "data_scaling.json")
+    try:
+        with open(path) as f:
+            d = json.load(f)
+        return d["rows"], d["meta"]
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit(f"data_scaling: --reuse: cannot read {path} ({e}); run without --reuse first")
+
+
+def measure_all(a):
     if a.rounds < 1:
         sys.exit(f"data_scaling: --rounds {a.rounds}: must be >= 1")
     if a.repeats < 1:
@@ -241,20 +272,11 @@ def main():
     meta = {"date": t0.date().isoformat(), "machine": machine_info(), "code": code_version(),
             "l2_bytes": cache_bytes(2), "l3_bytes": cache_bytes(3), "work": a.work,
             "rounds": a.rounds, "repeats": a.repeats, "wall_s": (datetime.datetime.now() - t0).total_seconds(),
-            "command": "bench/data_scaling.py" + "".join(f" {x}" for x in sys.argv[1:])}
+            "command": "bench/data_scaling.py" + "".join(f" {x}" for x in sys.argv[1:]
+                                                         if x != "--reuse")}
     with open(os.path.join(a.out, "data_scaling.json"), "w") as f:
         json.dump({"meta": meta, "rows": rows}, f, indent=1)
-    for r in rows:
-        print(f"data_scaling {r['kind']} N={r['n']} ns={r['ns']:.3f} ratio={r['ratio']:.3f} "
-              f"z={r['z']:.3f} MiB={r['bytes'] / 2**20:.2f}")
-    if a.doc:
-        fig = a.figure or os.path.join(os.path.dirname(os.path.abspath(a.doc)), "figures",
-                                       "data_scaling.png")
-        os.makedirs(os.path.dirname(fig), exist_ok=True)
-        figure(rows, meta["l2_bytes"], meta["l3_bytes"], fig)
-        with open(a.doc, "w") as f:
-            f.write(page(meta, rows, os.path.relpath(fig, os.path.dirname(os.path.abspath(a.doc)))))
-        say(f"data_scaling: wrote {a.doc} and {fig}")
+    return rows, meta
 
 
 if __name__ == "__main__":
