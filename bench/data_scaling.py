@@ -109,7 +109,7 @@ def measure(cli, samples, work, rounds, repeats, out):
     return rows
 
 
-def figure(rows, l2, l3, path):
+def figure(rows, l2, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -229,7 +229,7 @@ def main():
         fig = a.figure or os.path.join(os.path.dirname(os.path.abspath(a.doc)), "figures",
                                        "data_scaling.png")
         os.makedirs(os.path.dirname(fig), exist_ok=True)
-        figure(rows, meta["l2_bytes"], meta["l3_bytes"], fig)
+        figure(rows, meta["l2_bytes"], fig)
         with open(a.doc, "w") as f:
             f.write(page(meta, rows, os.path.relpath(fig, os.path.dirname(os.path.abspath(a.doc)))))
         say(f"data_scaling: wrote {a.doc} and {fig}")
