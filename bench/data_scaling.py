@@ -26,8 +26,8 @@ sys.path.insert(0, HERE)
 
 from beds import read_lammps_data  # noqa: E402
 from machine import code_version, machine_info  # noqa: E402
-from runner import DEFAULT_CLI, DT, FULL_SCENE, run_streaming, say  # noqa: E402
-from scaling import tile_copies  # noqa: E402
+from runner import DEFAULT_CLI, DT, run_streaming, say  # noqa: E402
+from scaling import copies_sample, tile_copies  # noqa: E402
 
 # Bytes per disk and per list entry of the arrays one soil-only step reads or writes
 # (include/rhizodem/core/particles.h: x, v, f (2 doubles each), theta, omega, torque, radius,
@@ -57,19 +57,17 @@ def parse_copies(text):
 
 
 def copies_samples(cli, bed_data, ks, out):
+    """The samples of k copies of the 1500 bed for each k, made as the bench's control makes
+    its copies (bench/scaling.py)."""
     W0, pts0 = read_lammps_data(bed_data)
+    os.makedirs(os.path.join(out, "logs"), exist_ok=True)
     samples = []
     for k in ks:
-        tile = os.path.join(out, f"copies{k}.txt")
+        n = len(pts0) * k
+        tile = os.path.join(out, f"tile{n}_from{len(pts0)}.txt")
         width = tile_copies(pts0, W0, k, tile)
-        path = os.path.join(out, f"copies{k}.sample")
-        cmd = [cli, "bench-run", "--scene", FULL_SCENE, "--lattice", tile, "--width",
-               repr(width), "--steps", "0", "--save", path]
-        rc, _ = run_streaming(cmd, os.path.join(out, f"copies{k}.log"), f"copies {k}: ")
-        if rc != 0:
-            sys.exit(f"data_scaling: writing the sample of {k} copies failed (rc {rc}); "
-                     f"see {os.path.join(out, f'copies{k}.log')}")
-        samples.append(("copies", k, len(pts0) * k, path + ":strips"))
+        c = {"tile_file": tile, "tile_width": width, "from_n": len(pts0)}
+        samples.append(("copies", k, n, copies_sample(cli, c, n, out)))
     return samples
 
 
