@@ -26,8 +26,8 @@ sys.path.insert(0, HERE)
 
 from beds import read_lammps_data  # noqa: E402
 from machine import code_version, machine_info  # noqa: E402
-from runner import DEFAULT_CLI, DT, run_streaming, say  # noqa: E402
-from scaling import copies_sample, tile_copies  # noqa: E402
+from runner import DEFAULT_CLI, DT, say  # noqa: E402
+from scaling import bench_ab, copies_sample, tile_copies  # noqa: E402
 
 # Bytes per disk and per list entry of the arrays one soil-only step reads or writes
 # (include/rhizodem/core/particles.h: x, v, f (2 doubles each), theta, omega, torque, radius,
@@ -73,15 +73,9 @@ def copies_samples(cli, bed_data, ks, out):
 
 def run_ab(cli, samples, work, rounds, out, rep):
     """One bench-ab of every bed (in the given order); {path: its line}."""
-    cmd = [cli, "bench-ab", "--samples", ",".join(s[3] for s in samples), "--dt", repr(DT),
-           "--work", repr(work), "--rounds", str(rounds)]
-    log = os.path.join(out, f"bench_ab_rep{rep}.log")
-    rc, text = run_streaming(cmd, log, f"bench-ab rep {rep}: ")
-    if rc != 0:
-        sys.exit(f"data_scaling: bench-ab failed (rc {rc}); see {log}")
-    lines = [json.loads(l) for l in text.splitlines() if l.strip().startswith("{")]
-    if len(lines) != len(samples):
-        sys.exit(f"data_scaling: bench-ab gave {len(lines)} lines for {len(samples)} beds; see {log}")
+    lines = bench_ab(cli, [s[3] for s in samples], work, rounds,
+                     os.path.join(out, f"bench_ab_rep{rep}.log"), f"bench-ab rep {rep}: ",
+                     "data_scaling")
     for (_, _, n, path), l in zip(samples, lines):
         if l["n"] != n:
             sys.exit(f"data_scaling: {path} has {l['n']} disks, expected {n}")

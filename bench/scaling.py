@@ -23,6 +23,21 @@ def copies_sample(cli, c, n, out):
     return path + ":strips"
 
 
+def bench_ab(cli, samples, work, rounds, log, prefix, who):
+    """One `rhizodem_cli bench-ab` of the samples (in that order, about `work` particle-steps
+    each per round): its JSON lines, one per sample; exits naming `who` and the log if it
+    failed or gave another number of lines."""
+    cmd = [cli, "bench-ab", "--samples", ",".join(samples), "--dt", repr(DT),
+           "--work", repr(work), "--rounds", str(rounds)]
+    rc, text = run_streaming(cmd, log, prefix)
+    if rc != 0:
+        sys.exit(f"{who}: bench-ab failed (rc {rc}); see {log}")
+    lines = [json.loads(l) for l in text.splitlines() if l.strip().startswith("{")]
+    if len(lines) != len(samples):
+        sys.exit(f"{who}: bench-ab gave {len(lines)} lines for {len(samples)} beds; see {log}")
+    return lines
+
+
 def scaling_in_process(cli, sizes, out, work, rounds, copies=None):
     """The settled beds of every size stepped in turn in one process (bench-ab,
     about `work` particle-steps each per round): the per-particle cost of each
@@ -33,15 +48,8 @@ def scaling_in_process(cli, sizes, out, work, rounds, copies=None):
     samples = [os.path.join(out, f"bed{n}.sample") for n in sizes]
     if copies:
         samples.append(copies[0])
-    cmd = [cli, "bench-ab", "--samples", ",".join(samples), "--dt", repr(DT),
-           "--work", repr(work), "--rounds", str(rounds)]
-    log = os.path.join(out, "logs", "in_process.log")
-    rc, text = run_streaming(cmd, log, "bench-ab: ")
-    if rc != 0:
-        sys.exit(f"run_bench: bench-ab failed (rc {rc}); see {log}")
-    lines = [json.loads(l) for l in text.splitlines() if l.strip().startswith("{")]
-    if len(lines) != len(samples):
-        sys.exit(f"run_bench: bench-ab gave {len(lines)} lines for {len(samples)} beds; see {log}")
+    lines = bench_ab(cli, samples, work, rounds, os.path.join(out, "logs", "in_process.log"),
+                     "bench-ab: ", "run_bench")
     n0, n1 = min(sizes), max(sizes)
     ns = {str(n): l["median_ns_per_particle_step"] for n, l in zip(sizes, lines)}
     z = {str(n): 2.0 * l["contacts"] / l["n"] for n, l in zip(sizes, lines)}
