@@ -319,7 +319,11 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
     preps = sum(1 for p in plans if p.get("kind") == "prep" for recs in p["data"].values() for _ in recs)
     versions = sorted({r.get("code_version") for r in runs if r.get("code_version")})
     today = datetime.date.today().isoformat()
-    L = ["# Accuracy against cost: the map of the numerical knobs", "",
+    # A map of some knobs only (--knobs) names them: it is not the map of every knob.
+    title = ("the map of the numerical knobs" if not getattr(a, "knobs", None) else
+             "%s at %d seed positions" % (", ".join(p["knob"].name for p in plans if p.get("knob")),
+                                          len(cfg["seeds"])))
+    L = ["# Accuracy against cost: %s" % title, "",
          "Made by `scripts/rhizodem accuracy%s` on %s (%s, %d cores; runs %d at a time, engine %s); "
          "this invocation took %.0f s of wall time, reusing the runs already done in its output "
          "directory (the runs' own CPU time is below). Every number, figure and default below is "
@@ -349,6 +353,13 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "error is the difference of the ensemble means with its 95 % confidence interval, paired by seed "
          "(the same seed positions in the same sample) when both ensembles are complete, else Welch's; "
          "`*` marks an error whose CI excludes 0 (significant). ⟨F⟩ and std in ⟨m⟩g (records below the surface).",
+         ] + ([
+         "- %d seed positions: each paired difference is also correlated with the next seed's "
+         "(`neighbour_correlation`; \"(r 0.xx)\" after an error): seeds side by side in one sample "
+         "need not be independent, and where r > 0 the CI is widened by √((1 + r)/(1 − r)) (the "
+         "error of the mean of a series whose neighbours correlate by r), so that close seeds do not "
+         "count as more samples than they are." % len(cfg["seeds"])]
+         if len(cfg["seeds"]) >= am.MIN_NEIGHBOUR_PAIRS else []) + [
          "- α, β: the pdf fit of `scripts/study/pdf_fit.py` (maximum likelihood, bootstrap over runs) of "
          "each level, against the finest level's, errors added in quadrature (95 %%: 1.96 σ); "
          "\"n/a (series too short)\" when a run has fewer than %d records below the surface." % am.MIN_PDF_RECORDS,

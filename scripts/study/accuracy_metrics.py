@@ -68,16 +68,42 @@ def difference(level, ref):
     if not lv or not rf:
         return {"diff": float("nan"), "ci": float("nan"), "dof": float("nan"), "method": "none",
                 "significant": None, "n": (len(lv), len(rf))}
+    neighbour_r = None
     if sorted(lv) == sorted(rf) and len(lv) >= 2:
         keys = sorted(lv)
+        d = [lv[k] - rf[k] for k in keys]
         diff, ci, dof = paired([lv[k] for k in keys], [rf[k] for k in keys])
         method = "paired"
+        neighbour_r = neighbour_correlation(d)
+        if neighbour_r is not None and neighbour_r > 0 and math.isfinite(ci):
+            ci *= math.sqrt((1 + neighbour_r) / (1 - neighbour_r)) if neighbour_r < 1 else math.inf
     else:
         diff, ci, dof = welch(list(lv.values()), list(rf.values()))
         method = "welch"
     sig = None if not math.isfinite(ci) else bool(abs(diff) > ci)
     return {"diff": diff, "ci": ci, "dof": dof, "method": method, "significant": sig,
-            "n": (len(lv), len(rf))}
+            "n": (len(lv), len(rf)), "neighbour_r": neighbour_r}
+
+
+MIN_NEIGHBOUR_PAIRS = 8  # ensembles this large (and larger) are checked for neighbours' correlation
+
+
+def neighbour_correlation(d):
+    """The correlation of each paired difference with the next one's, the members in seed order
+    (seed positions side by side in one sample: a root a grain from another meets much the same
+    disks), or None for fewer than MIN_NEIGHBOUR_PAIRS members or no spread. Where it is
+    positive, difference() widens the paired CI by sqrt((1 + r) / (1 - r)), the ratio of the
+    mean's error to the independent members' for a series whose neighbours correlate by r (a
+    first-order autoregressive one), so that seeds set close together do not count as more
+    independent samples than they are; a negative r leaves the CI as it is."""
+    d = np.asarray(d, float)
+    if len(d) < MIN_NEIGHBOUR_PAIRS:
+        return None
+    c = d - d.mean()
+    den = float(np.dot(c, c))
+    if den <= 0:
+        return None
+    return float(np.dot(c[:-1], c[1:]) / den)
 
 
 def tip_rms(s_a, xy_a, s_b, xy_b, window, points=200):

@@ -27,6 +27,8 @@ def err_text(e, fmt="%+.3g"):
         return "–"
     ci = e.get("ci")
     s = (fmt % e["diff"]) + (" ± %.2g" % ci if ci is not None and math.isfinite(ci) else " ± –")
+    if e.get("neighbour_r") is not None:
+        s += " (r %.2f)" % e["neighbour_r"]
     return s + (" *" if e.get("significant") else "")
 
 

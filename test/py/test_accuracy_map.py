@@ -63,6 +63,25 @@ class DifferenceOfMeans(unittest.TestCase):
         none = am.difference({}, ref)
         self.assertIsNone(none["significant"])
 
+    def test_neighbouring_seeds_that_correlate_widen_the_paired_ci(self):
+        seeds = [0.1 + 0.05 * k for k in range(10)]
+        ref = {x: 10.0 * k for k, x in enumerate(seeds)}
+        # d = 1 (five seeds), then 3 (five): each difference is its neighbour's, r = 7/10
+        blocky = {x: ref[x] + (1.0 if k < 5 else 3.0) for k, x in enumerate(seeds)}
+        e = am.difference(blocky, ref)
+        _, ci0, _ = am.paired([blocky[x] for x in seeds], [ref[x] for x in seeds])
+        self.assertAlmostEqual(e["neighbour_r"], 0.7, places=12)
+        self.assertAlmostEqual(e["ci"], ci0 * math.sqrt(1.7 / 0.3), places=12)
+        # the same differences alternating: r = -9/10, the CI is the independent members' one
+        alternating = {x: ref[x] + (1.0 if k % 2 else 3.0) for k, x in enumerate(seeds)}
+        a = am.difference(alternating, ref)
+        self.assertAlmostEqual(a["neighbour_r"], -0.9, places=12)
+        self.assertAlmostEqual(a["ci"], ci0, places=12)
+        # fewer members than MIN_NEIGHBOUR_PAIRS: not estimated, the CI unchanged
+        few = {x: blocky[x] for x in seeds[:5]}
+        f = am.difference(few, {x: ref[x] for x in seeds[:5]})
+        self.assertIsNone(f["neighbour_r"])
+
     def test_mean_ci(self):
         m, ci, n = am.mean_ci([1.0, 2.0, 3.0])
         self.assertEqual((m, n), (2.0, 3))
