@@ -266,7 +266,7 @@ def main(argv):
     a.argv = list(argv)
     write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum)
     print("[accuracy] wrote %s, %s/accuracy.json and %d figure(s) in %s (%.0f s)" % (
-        report, out, sum(1 for p in plans if p.get("figure")), figdir, wall))
+        report, out, sum(bool(p.get("figure")) + bool(p.get("seed_figure")) for p in plans), figdir, wall))
     return 1 if failed_any else 0
 
 
@@ -282,6 +282,8 @@ def choose_all(plans, gain, figdir):
         kept = next((r for r in rows if r["default"]), None) if k.keep else None
         p["figure"] = ar.pareto_figure(k, rows, kept or chosen,
                                        os.path.join(figdir, "pareto_%s.png" % k.short), kind)
+        if kind == "grow":
+            p["seed_figure"] = ar.seeds_figure(k, rows, os.path.join(figdir, "seeds_%s.png" % k.short))
         print("[accuracy] " + p["sentence"], flush=True)
 
 
@@ -376,6 +378,11 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "gravitational, contact springs and bonds) and dissipate (damping, sliding); the residual "
          "over the root's work is the integration's error of the budget (0 for exact dynamics). "
          "The table gives it per level (mean ± 95 % CI) and its difference to the finest level's.",
+         "- seeds within ±%.0f %%: of the seeds run at both levels, how many have the level's ⟨F⟩ "
+         "within ±%.0f %% of the finest level's run of the same seed (`seeds_within`; reported, not "
+         "ruled on): the ensembles' means can agree while single runs do not, where a root takes "
+         "another path in one of them; the second figure of each knob plots the seeds one by one."
+         % (100 * am.RESOLVE, 100 * am.RESOLVE),
          "- the default rule (`scripts/study/accuracy_metrics.py: choose`): each level's ⟨F⟩ and std "
          "errors (the mean and the width of the cap force's distribution) are *shown within* the "
          "tolerance when their whole 95 %% CI (|difference| + CI) lies within ±%.0f %% of the finest "
@@ -423,7 +430,10 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
                 m, ar.num(ci, "%.2g"), n, ("%.0f %%" % (100 * ci / m)) if m and ci == ci else "–")]
         if k_note:
             L += ["", k_note + "."]
-        L += ["", "![Pareto %s](%s)" % (k.name, ar.relpath(p["figure"], report)), "", p["sentence"]]
+        L += ["", "![Pareto %s](%s)" % (k.name, ar.relpath(p["figure"], report))]
+        if p.get("seed_figure"):
+            L += ["", "![%s seed by seed](%s)" % (k.name, ar.relpath(p["seed_figure"], report))]
+        L += ["", p["sentence"]]
     with open(report, "w") as f:
         f.write("\n".join(L) + "\n")
     res = {"mode": mode, "date": today, "cpu": machine.cpu_model(), "wall_seconds": wall, "config": {

@@ -68,7 +68,7 @@ def difference(level, ref):
     if not lv or not rf:
         return {"diff": float("nan"), "ci": float("nan"), "dof": float("nan"), "method": "none",
                 "significant": None, "n": (len(lv), len(rf))}
-    neighbour_r = None
+    neighbour_r, sd = None, float("nan")
     if sorted(lv) == sorted(rf) and len(lv) >= 2:
         keys = sorted(lv)
         d = [lv[k] - rf[k] for k in keys]
@@ -77,12 +77,24 @@ def difference(level, ref):
         neighbour_r = neighbour_correlation(d)
         if neighbour_r is not None and neighbour_r > 0 and math.isfinite(ci):
             ci *= math.sqrt((1 + neighbour_r) / (1 - neighbour_r)) if neighbour_r < 1 else math.inf
+        # the spread of one member's difference that the CI stands for (the widening included)
+        sd = ci * math.sqrt(len(d)) / t_quantile(len(d) - 1) if math.isfinite(ci) else float("nan")
     else:
         diff, ci, dof = welch(list(lv.values()), list(rf.values()))
         method = "welch"
     sig = None if not math.isfinite(ci) else bool(abs(diff) > ci)
     return {"diff": diff, "ci": ci, "dof": dof, "method": method, "significant": sig,
-            "n": (len(lv), len(rf)), "neighbour_r": neighbour_r}
+            "n": (len(lv), len(rf)), "neighbour_r": neighbour_r, "sd": sd}
+
+
+def seeds_within(level, ref, resolve=None):
+    """(k, n): of the n seeds with a finite ⟨F⟩ at both levels, k have the level's ⟨F⟩ within
+    `resolve` times the finest level's ⟨F⟩ of the same seed. An ensemble mean can agree while
+    single runs do not (a root that takes another path in one of them)."""
+    both = [k for k in level if k in ref and level[k] is not None and ref[k] is not None
+            and math.isfinite(level[k]) and math.isfinite(ref[k])]
+    resolve = RESOLVE if resolve is None else resolve
+    return (sum(1 for k in both if abs(level[k] - ref[k]) <= resolve * abs(ref[k])), len(both))
 
 
 MIN_NEIGHBOUR_PAIRS = 8  # ensembles this large (and larger) are checked for neighbours' correlation
@@ -176,6 +188,25 @@ def verdict(lv, ref, keys, resolve=RESOLVE):
     return out
 
 
+def seeds_needed(lv, ref, keys=("F", "std"), resolve=RESOLVE):
+    """How many paired seeds would show an 'open' level within the tolerance if its differences
+    kept the mean and spread these seeds gave: the smallest n with |diff| + 1.96 sd / sqrt(n)
+    within `resolve` times the finest level's value, the largest over `keys`; math.inf when a
+    difference is already at or beyond the tolerance (no number of seeds like these would show
+    it within); None when an error has no paired spread (unpaired ensembles) or no scale."""
+    need = 0
+    for key in keys:
+        e = lv.get("errors", {}).get(key)
+        scale = ((ref or {}).get("values", {}).get("mean" if key == "F" else key) or (None,))[0]
+        if not e or scale is None or not math.isfinite(e.get("sd", float("nan"))):
+            return None
+        room = resolve * abs(scale) - abs(e["diff"])
+        if room <= 0:
+            return math.inf
+        need = max(need, math.ceil((1.96 * e["sd"] / room) ** 2))
+    return need
+
+
 def choose(levels, error_key="F", resolve=RESOLVE, gain=GAIN, also=("std",)):
     """The default rule. Each level gets a verdict (verdict(): its ⟨F⟩ error and the errors in
     `also`, the std of the cap force, the pdf's width that ⟨F⟩ alone does not see): 'ok' when
@@ -267,6 +298,10 @@ def evaluate(levels, finest, default, data, tip_window_d=None, pdf_boot=200, kin
                                           {s: r[f] for s, r in ref_ok.items()})
         if kind == "grow":
             row["errors"]["F"] = row["errors"]["mean"]
+            # each seed's ⟨F⟩, and how many seeds agree with the finest level's own run of the seed
+            row["per_seed"] = {s: r["mean"] for s, r in good.items()}
+            row["seeds_within"] = seeds_within({s: r["mean"] for s, r in good.items()},
+                                               {s: r["mean"] for s, r in ref_ok.items()})
             # the energy balance: residual / root work of each run, and its difference to the finest
             row["values"]["energy"] = mean_ci([r.get("energy") for r in good.values()])
             row["errors"]["energy"] = difference({s: r.get("energy") for s, r in good.items()},

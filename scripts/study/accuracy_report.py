@@ -42,8 +42,8 @@ def mean_text(m):
 def grow_table(knob, rows):
     lines = ["| %s | runs done | CPU s/run (median: the cost) | cost / default | wall s/run | steps | substeps "
              "| ⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std error | tip path RMS [⟨d⟩] | α error | β error "
-             "| energy residual / root work | its error |" % knob.name,
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| energy residual / root work | its error | seeds within ±%.0f %% |" % (knob.name, 100 * am.RESOLVE),
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         tags = [t for t, on in (("finest", r["reference"]), ("default", r["default"])) if on]
         lv = level_text(knob, r["value"]) + (" (%s)" % ", ".join(tags) if tags else "")
@@ -62,10 +62,12 @@ def grow_table(knob, rows):
                 ae, be = err_text(r["errors"].get("alpha")), err_text(r["errors"].get("beta"))
         if r["reference"] and isinstance(r.get("pdf"), str):
             ae = be = r["pdf"]
-        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        k, n = r.get("seeds_within") or (0, 0)
+        within = "–" if r["reference"] or not n else "%d/%d" % (k, n)
+        lines.append("| %s | %d/%d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             lv, r["done"], r["runs"], num(r["cost"]), num(r["cost_ratio"], "%.2f"), num(r.get("wall")),
             num(r["steps"], "%.3g"), num(r["substeps"], "%d"), mean_text(r["values"]["mean"]),
-            fe, se, te, ae, be, etext, ee))
+            fe, se, te, ae, be, etext, ee, within))
     for r in rows:
         for seed, why in sorted(r["failed"].items()):
             lines.append("")
@@ -153,12 +155,19 @@ def sentence(knob, rows, chosen, why, kind="grow", gain=None):
         return ("%s: every cheaper level that finished has an error significant beyond the "
                 "tolerance (%s)." % (head, listing or "none finished"))
     if why == "unresolved":
-        open_ = "; ".join("%s: %s" % (level_text(knob, r["value"]), errs_text(r, kind))
-                          for r in cheaper if r.get("rule") == "open")
+        opens = [r for r in cheaper if r.get("rule") == "open"]
+        open_ = "; ".join("%s: %s" % (level_text(knob, r["value"]), errs_text(r, kind)) for r in opens)
+        needs = [(r, am.seeds_needed(r, ref)) for r in opens]
+        need = "; ".join("%s %s" % (level_text(knob, r["value"]), "about %d seeds" % n
+                                    if math.isfinite(n) else "no number of seeds (a difference "
+                                    "is at or beyond the tolerance)")
+                         for r, n in needs if n is not None)
+        need = (" (if the paired differences keep these seeds' mean and spread: %s)" % need
+                if need else "")
         return ("%s: the cheaper levels %s are not shown within ±%.0f %% of the finest level's ⟨F⟩ "
                 "and std (their 95 %% CIs reach beyond it) nor shown to differ, so these runs cannot "
-                "tell whether they are as accurate; only more seeds can tell%s." % (
-                    head, open_, tol, dflt_bad))
+                "tell whether they are as accurate; only more seeds can tell%s%s." % (
+                    head, open_, tol, need, dflt_bad))
     if dflt is chosen:
         res = ""
         e = chosen["errors"].get("F") if kind == "grow" else None
@@ -219,6 +228,45 @@ def pareto_figure(knob, rows, chosen, path, kind="grow"):
     if h:
         ax.legend(dict(zip(l, h)).values(), dict(zip(l, h)).keys(), fontsize=8, loc="upper center",
                   bbox_to_anchor=(0.5, -0.2), ncol=3, frameon=False, handletextpad=0.3, columnspacing=1.0)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def seeds_figure(knob, rows, path):
+    """Each seed's ⟨F⟩ at every level against the finest level's run of the same seed, with the
+    ±RESOLVE band around the diagonal: where the ensembles' means agree and single runs do not."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ref = next((r for r in rows if r["reference"]), None)
+    if ref is None or not ref.get("per_seed"):
+        return None
+    fig, ax = plt.subplots(figsize=(5.2, 4.6))
+    rv = ref["per_seed"]
+    top = max([v for r in rows for v in (r.get("per_seed") or {}).values()] + [1.0]) * 1.08
+    xs = [0.0, top]
+    ax.fill_between(xs, [(1 - am.RESOLVE) * x for x in xs], [(1 + am.RESOLVE) * x for x in xs],
+                    color="C2", alpha=0.12, lw=0, label="±%.0f %% of the finest run" % (100 * am.RESOLVE))
+    ax.plot(xs, xs, color="0.5", lw=0.8)
+    marks = "osD^v<>"
+    others = [r for r in rows if not r["reference"] and r.get("per_seed")]
+    for c, r in enumerate(others):
+        seeds = sorted(s for s in r["per_seed"] if s in rv)
+        k, n = r.get("seeds_within") or (0, 0)
+        ax.plot([rv[s] for s in seeds], [r["per_seed"][s] for s in seeds], marks[c % len(marks)],
+                color="C%d" % (c % 10), ms=5, mfc="none",
+                label="%s%s: %d/%d within" % (level_text(knob, r["value"]),
+                                              " (default)" if r["default"] else "", k, n))
+    ax.set_xlim(0, top)
+    ax.set_ylim(0, top)
+    ax.set_xlabel("⟨F⟩ of the seed at the finest level %s [⟨m⟩g]" % level_text(knob, ref["value"]))
+    ax.set_ylabel("⟨F⟩ of the same seed at the level [⟨m⟩g]")
+    ax.set_title("%s: one point per seed and level" % knob.name, fontsize=10)
+    ax.legend(fontsize=8, loc="upper left", frameon=False)
     fig.tight_layout()
     os.makedirs(os.path.dirname(path), exist_ok=True)
     fig.savefig(path, dpi=110)

@@ -82,6 +82,23 @@ class DifferenceOfMeans(unittest.TestCase):
         f = am.difference(few, {x: ref[x] for x in seeds[:5]})
         self.assertIsNone(f["neighbour_r"])
 
+    def test_seeds_needed_from_the_paired_spread(self):
+        seeds = [0.1 * k for k in range(1, 6)]
+        ref = {x: 10.0 for x in seeds}
+        # d = 0, 0, 0, 2, -2 at the F scale 10: |diff| = 0, sd = sqrt(8 / 4) = 1.414; tolerance 1
+        lv = {x: 10.0 + dk for x, dk in zip(seeds, (0.0, 0.0, 0.0, 2.0, -2.0))}
+        e = am.difference(lv, ref)
+        self.assertAlmostEqual(e["sd"], math.sqrt(2.0), places=12)
+        row = {"errors": {"F": e, "std": dict(e)}}
+        ref_row = {"values": {"mean": (10.0, 0.0, 5), "std": (10.0, 0.0, 5)}}
+        self.assertEqual(am.seeds_needed(row, ref_row), math.ceil((1.96 * math.sqrt(2.0)) ** 2))
+        # a difference at the tolerance: no number of seeds shows it within
+        far = {"errors": {"F": dict(e, diff=1.0), "std": e}}
+        self.assertEqual(am.seeds_needed(far, ref_row), math.inf)
+        # unpaired (no spread of paired differences): not estimated
+        self.assertIsNone(am.seeds_needed({"errors": {"F": dict(e, sd=float("nan")), "std": e}},
+                                          ref_row))
+
     def test_mean_ci(self):
         m, ci, n = am.mean_ci([1.0, 2.0, 3.0])
         self.assertEqual((m, n), (2.0, 3))
