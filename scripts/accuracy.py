@@ -337,8 +337,10 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          "- mode: %s; sample `%s` (%s disks); grown %.3g mm deep (`root.max_depth`) with the scene "
          "`config/grow_default.yaml`" % (mode, os.path.relpath(cfg["sample"], REPO) if cfg["sample"].startswith(REPO)
                                          else cfg["sample"], int(psum.get("particles") or 0), cfg["depth"] * 1e3),
-         "- ensemble per level: seed positions root.seed_x = %s; the preparation criterion: particles.seed = %s"
-         % (", ".join(spec_mod.fmt(s) for s in cfg["seeds"]), ", ".join(str(s) for s in cfg["pseeds"])),
+         "- ensemble per level: seed positions root.seed_x = %s%s"
+         % (", ".join(spec_mod.fmt(s) for s in cfg["seeds"]),
+            "; the preparation criterion: particles.seed = %s" % ", ".join(str(s) for s in cfg["pseeds"])
+            if any(p.get("kind") == "prep" for p in plans) else ""),
          "- base point: each knob is varied with every other knob at this build's default: %s" % (
              ", ".join("%s %s" % (k, spec_mod.fmt(v)) for k, v in cfg.get("base_point", {}).items())),
          "- the knobs set in the scene share one ensemble at the defaults (every knob at its default is "
