@@ -3,6 +3,7 @@
 
 usage: accuracy.py [--quick] [--report FILE] [--figures DIR] [-o OUT] [--jobs N]
                    [--knobs a,b,...] [--engine local|parallel] [--dry-run]
+                   [--depth M] [--seeds x1,x2,...|FIRST:LAST:COUNT] [--levels N]
 
 For every knob (scripts/study/accuracy_knobs.py) a sweep of its levels x seed positions is
 planned and run on the sweep tooling (scripts/study: spec, plan, engines, run_one; runs already
@@ -61,7 +62,8 @@ def parse_args(argv):
                     help="default: parallel if GNU parallel is installed, else local")
     ap.add_argument("--dry-run", action="store_true", help="print the levels and the estimate; run nothing")
     ap.add_argument("--depth", type=float, help="root.max_depth [m] (default: 2.5 mm quick, 10 mm full)")
-    ap.add_argument("--seeds", help="comma list of root.seed_x values (default: 3 quick, 5 full)")
+    ap.add_argument("--seeds", help="comma list of root.seed_x values, or FIRST:LAST:COUNT evenly "
+                    "spaced (default: 3 quick, 5 full)")
     ap.add_argument("--levels", type=positive_int,
                     help="keep at most N levels per knob (the finest, the default, then the coarsest)")
     return ap.parse_args(argv)
@@ -110,6 +112,19 @@ def trim(levels, finest, default, n):
     return [v for v in levels if v in keep]
 
 
+def parse_seeds(text):
+    """--seeds: '0.3,0.5,0.7', or 'FIRST:LAST:COUNT' for COUNT evenly spaced seed positions from
+    FIRST to LAST (rounded to 6 decimals, so that 0.14:0.86:25 is 0.14, 0.17, … as written out).
+    ValueError on anything else."""
+    if ":" in text:
+        first, last, count = text.split(":")
+        first, last, count = float(first), float(last), int(count)
+        if count < 2:
+            raise ValueError(text)
+        return [round(first + k * (last - first) / (count - 1), 6) for k in range(count)]
+    return [float(x) for x in text.split(",")]
+
+
 def main(argv):
     t_start = time.monotonic()
     a = parse_args(argv)
@@ -125,9 +140,10 @@ def main(argv):
         cfg["depth"] = a.depth
     if a.seeds:
         try:
-            cfg["seeds"] = [float(x) for x in a.seeds.split(",")]
+            cfg["seeds"] = parse_seeds(a.seeds)
         except ValueError:
-            return usage_error("--seeds %s: a comma list of numbers in (0, 1)" % a.seeds)
+            return usage_error("--seeds %s: a comma list of numbers in (0, 1), or FIRST:LAST:COUNT "
+                               "(COUNT ≥ 2 evenly spaced positions from FIRST to LAST)" % a.seeds)
         if not all(0 < s < 1 for s in cfg["seeds"]) or len(set(cfg["seeds"])) != len(cfg["seeds"]):
             return usage_error("--seeds %s: distinct numbers in (0, 1)" % a.seeds)
     engine = a.engine or ("parallel" if shutil.which("parallel") else "local")

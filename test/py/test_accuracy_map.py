@@ -280,6 +280,23 @@ class EndToEnd(unittest.TestCase):
         self.assertIn("unknown knob 'no.such'", p.stderr)
         self.assertIn("allowed: time.safety", p.stderr)
 
+    def test_seed_range_and_its_refusal(self):
+        sys.path.insert(0, os.path.join(REPO, "scripts"))
+        import accuracy
+        self.assertEqual(accuracy.parse_seeds("0.14:0.86:25"),
+                         [float("%.2f" % (0.14 + 0.03 * k)) for k in range(25)])
+        self.assertEqual(accuracy.parse_seeds("0.3,0.5"), [0.3, 0.5])
+        for bad in ("0.1:0.9:1", "0.1:0.9", "0.1:x:3"):
+            with self.assertRaises(ValueError):
+                accuracy.parse_seeds(bad)
+        p = self.tool("--quick", "--seeds", "0.1:0.9:1", "--dry-run", "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--seeds 0.1:0.9:1", p.stderr)
+        self.assertIn("FIRST:LAST:COUNT", p.stderr)
+        p = self.tool("--quick", "--seeds", "0.05:1.2:3", "--dry-run", "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("distinct numbers in (0, 1)", p.stderr)
+
     def test_key_refusal_detected(self):
         scene = os.path.join(REPO, "config", "grow_default.yaml")
         self.assertIsNone(arun.key_refusal(CLI, scene, "time.safety", 0.1))
