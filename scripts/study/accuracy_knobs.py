@@ -65,7 +65,7 @@ KNOBS = [
          unit="steps"),
     Knob("root.element_length", "set", [2.5e-4, 5e-4, 1e-3, 2e-3], 2.5e-4, [2.5e-4, 1e-3, 2e-3],
          "element length ℓ_g", unit="m"),
-    Knob("root.tau_over_tg", "set", [200, 100, 50, 25], 200, [200, 50, 25],
+    Knob("root.tau_over_tg", "set", [400, 200, 100, 50, 25], 400, [400, 50, 25],
          "growth time τ/t_g (u_g = ⟨d⟩/(τ/t_g · t_g): larger is slower growth)"),
     Knob("root.mass_scale", "set", [1, 10, 100, 1000], 1, [1, 10, 100],
          "root mass and inertia multiplier (1 = off)"),
