@@ -71,14 +71,16 @@ def difference(level, ref):
     neighbour_r, sd = None, float("nan")
     if sorted(lv) == sorted(rf) and len(lv) >= 2:
         keys = sorted(lv)
-        d = [lv[k] - rf[k] for k in keys]
         diff, ci, dof = paired([lv[k] for k in keys], [rf[k] for k in keys])
         method = "paired"
+        d = np.array([lv[k] - rf[k] for k in keys])
         neighbour_r = neighbour_correlation(d)
-        if neighbour_r is not None and neighbour_r > 0 and math.isfinite(ci):
-            ci *= math.sqrt((1 + neighbour_r) / (1 - neighbour_r)) if neighbour_r < 1 else math.inf
+        widen = 1.0
+        if neighbour_r is not None and neighbour_r > 0:
+            widen = math.sqrt((1 + neighbour_r) / (1 - neighbour_r)) if neighbour_r < 1 else math.inf
+        ci *= widen
         # the spread of one member's difference that the CI stands for (the widening included)
-        sd = ci * math.sqrt(len(d)) / t_quantile(len(d) - 1) if math.isfinite(ci) else float("nan")
+        sd = float(d.std(ddof=1)) * widen
     else:
         diff, ci, dof = welch(list(lv.values()), list(rf.values()))
         method = "welch"
@@ -300,7 +302,7 @@ def evaluate(levels, finest, default, data, tip_window_d=None, pdf_boot=200, kin
             row["errors"]["F"] = row["errors"]["mean"]
             # each seed's ⟨F⟩, and how many seeds agree with the finest level's own run of the seed
             row["per_seed"] = {s: r["mean"] for s, r in good.items()}
-            row["seeds_within"] = seeds_within({s: r["mean"] for s, r in good.items()},
+            row["seeds_within"] = seeds_within(row["per_seed"],
                                                {s: r["mean"] for s, r in ref_ok.items()})
             # the energy balance: residual / root work of each run, and its difference to the finest
             row["values"]["energy"] = mean_ci([r.get("energy") for r in good.values()])
