@@ -89,16 +89,6 @@ def difference(level, ref):
             "n": (len(lv), len(rf)), "neighbour_r": neighbour_r, "sd": sd}
 
 
-def seeds_within(level, ref, resolve=None):
-    """(k, n): of the n seeds with a finite ⟨F⟩ at both levels, k have the level's ⟨F⟩ within
-    `resolve` times the finest level's ⟨F⟩ of the same seed. An ensemble mean can agree while
-    single runs do not (a root that takes another path in one of them)."""
-    both = [k for k in level if k in ref and level[k] is not None and ref[k] is not None
-            and math.isfinite(level[k]) and math.isfinite(ref[k])]
-    resolve = RESOLVE if resolve is None else resolve
-    return (sum(1 for k in both if abs(level[k] - ref[k]) <= resolve * abs(ref[k])), len(both))
-
-
 MIN_NEIGHBOUR_PAIRS = 8  # ensembles this large (and larger) are checked for neighbours' correlation
 
 
@@ -164,6 +154,15 @@ def shown_within(e, scale, resolve=RESOLVE):
     if not (math.isfinite(e["ci"]) and math.isfinite(e["diff"]) and math.isfinite(scale)):
         return None
     return abs(e["diff"]) + abs(e["ci"]) <= resolve * abs(scale)
+
+
+def seeds_within(level, ref, resolve=RESOLVE):
+    """(k, n): of the n seeds with a finite ⟨F⟩ at both levels, k have the level's ⟨F⟩ within
+    `resolve` times the finest level's ⟨F⟩ of the same seed. An ensemble mean can agree while
+    single runs do not (a root that takes another path in one of them)."""
+    both = [k for k in level if k in ref and level[k] is not None and ref[k] is not None
+            and math.isfinite(level[k]) and math.isfinite(ref[k])]
+    return (sum(1 for k in both if abs(level[k] - ref[k]) <= resolve * abs(ref[k])), len(both))
 
 
 def verdict(lv, ref, keys, resolve=RESOLVE):
