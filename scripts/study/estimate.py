@@ -1,8 +1,9 @@
 """Cost of a sweep for --dry-run: steps per run ~ (max_depth + d0) / (u_g dt), over the steps per
-CPU second measured, per sample and kind, from finished runs in DIR or else from a short timing
-run. CPU time (the growth loop's thread, summary.yaml cpu_seconds), not wall time: a core-hour is
-CPU, and on a shared machine the wall clock charges a run for its neighbours (a timing run beside
-two others took 2.4x its wall time alone)."""
+CPU second measured from finished runs in DIR or else from a short timing run, per sample, kind
+and the overrides that set the step, the growth rate or the cost of a step (STEP_KEYS). CPU time
+(the growth loop's thread, summary.yaml cpu_seconds), not wall time: a core-hour is CPU, and on a
+shared machine the wall clock charges a run for its neighbours (a timing run beside two others
+took 2.4x its wall time alone)."""
 import os
 import subprocess
 import tempfile
@@ -12,6 +13,10 @@ import yaml
 from study import plan as plan_mod
 
 TIMING_DEPTH = 0.0005  # m: a timing run grows this deep
+# Overrides that change a run's time step, its growth rate or its cost per step: runs that
+# differ in one of them are timed apart (a time.safety axis of 0.1 and 0.3 is 3x the steps).
+STEP_KEYS = ("time.", "contact.kn", "contact.kt_over_kn", "root.tau_over_tg", "root.growth_rate",
+             "root.mass_scale", "root.substeps", "root.kb")
 
 
 def read_yaml(path):
@@ -48,6 +53,18 @@ def rates(summary):
         return None
 
 
+def group_of(e):
+    """(sample, kind, the step-setting overrides) a run is timed with."""
+    step = tuple(sorted((k, str(v)) for k, v in e["overrides"].items()
+                        if any(k == p or (p.endswith(".") and k.startswith(p)) for p in STEP_KEYS)))
+    return e["sample"], e["kind"], step
+
+
+def group_name(key):
+    sample, kind, step = key
+    return "%s/%s%s" % (sample, kind, "".join(" %s=%s" % kv for kv in step))
+
+
 def timing_run(plan, e):
     """A short grow of the group's first run; (rates, how) or (None, why)."""
     if not os.path.exists(e["sample_file"]):
@@ -69,10 +86,10 @@ def timing_run(plan, e):
 
 
 def measure(plan, out_dir, timing=True):
-    """(sample, kind) -> (steps per CPU s, u_g, dt, d0, how, done runs' (seconds, steps) by index)."""
+    """group_of(run) -> (steps per CPU s, u_g, dt, d0, how, done runs' (seconds, steps) by index)."""
     groups = {}
     for e in plan["runs"]:
-        groups.setdefault((e["sample"], e["kind"]), []).append(e)
+        groups.setdefault(group_of(e), []).append(e)
     out = {}
     for key, entries in groups.items():
         found, costs = [], {}
@@ -100,12 +117,12 @@ def estimate(plan, out_dir, timing=True):
     """Rows (entry, status, steps, seconds) and the notes on how they were made."""
     m = measure(plan, out_dir, timing)
     rows, notes = [], []
-    for (sample, kind), (sps, ug, dt, d0, how, _) in m.items():
+    for key, (sps, ug, dt, d0, how, _) in m.items():
         rate = ("%.0f steps per CPU s, u_g %.4g m/s, dt %.3g s, d0 %.2g mm" % (sps, ug, dt, d0 * 1e3)
                 if sps else "no rate")
-        notes.append("%s/%s: %s (%s)" % (sample, kind, rate, how))
+        notes.append("%s: %s (%s)" % (group_name(key), rate, how))
     for e in plan["runs"]:
-        sps, ug, dt, d0, _, costs = m[(e["sample"], e["kind"])]
+        sps, ug, dt, d0, _, costs = m[group_of(e)]
         st = plan_mod.read_status(plan_mod.run_dir(out_dir, e)) or "pending"
         depth = e["overrides"].get("root.max_depth", None)
         depth = float(depth) if depth is not None else scene_max_depth(e["scene"])
@@ -133,6 +150,8 @@ def print_dry_run(plan, out_dir, timing=True):
     print("[sweep] how: steps per run = (max_depth + d0) / (u_g dt) (the depth stop; d0: growth "
           "before the tip is below the surface, measured; a floor or time stop "
           "ends a run earlier), time = steps / steps per CPU second (the growth loop's thread) "
-          "measured per sample and kind; done runs: their CPU time and steps")
+          "measured per sample, kind and the overrides that set the step or the growth rate "
+          "(%s); done runs: their CPU time and steps" % ", ".join(k + "*" if k.endswith(".") else k
+                                                                for k in STEP_KEYS))
     for n in notes:
         print("[sweep]   " + n)

@@ -104,3 +104,33 @@ class RatesTest(unittest.TestCase):
              "steps_per_second": 100, "wall_seconds": 10.0}
         self.assertAlmostEqual(estimate.rates(s)[0], 100.0)
         self.assertEqual(estimate.run_seconds(s), 10.0)
+
+
+class StepGroupsTest(unittest.TestCase):
+    """Runs that differ in an override that sets the step are timed apart; a seed is not."""
+
+    def run_entry(self, i, **over):
+        return {"index": i, "run_id": "r%d" % i, "kind": "grow", "sample": "s", "scene": "x.yaml",
+                "set_arg": "", "sample_file": "s.sample", "overrides": dict(over)}
+
+    def test_time_safety_splits_a_group_and_seed_x_does_not(self):
+        from study import estimate
+        a = self.run_entry(0, **{"time.safety": 0.1, "root.seed_x": 0.3, "root.max_depth": 0.01})
+        b = self.run_entry(1, **{"time.safety": 0.1, "root.seed_x": 0.5, "root.max_depth": 0.01})
+        c = self.run_entry(2, **{"time.safety": 0.3, "root.seed_x": 0.3, "root.max_depth": 0.01})
+        self.assertEqual(estimate.group_of(a), estimate.group_of(b))
+        self.assertNotEqual(estimate.group_of(a), estimate.group_of(c))
+        self.assertEqual(estimate.group_name(estimate.group_of(c)), "s/grow time.safety=0.3")
+
+    def test_a_finished_run_times_only_its_own_step_group(self):
+        from study import estimate
+        with tempfile.TemporaryDirectory() as out:
+            plan = {"sweep": "t", "runs": [self.run_entry(0, **{"time.safety": 0.1}),
+                                           self.run_entry(1, **{"time.safety": 0.3})]}
+            rdir = plan_mod.run_dir(out, plan["runs"][0])
+            write(os.path.join(rdir, "summary.yaml"),
+                  "steps: 1200000\ngrowth_rate: 0.001\ndt: 1.0e-5\ndepth: 0.01\ncpu_seconds: 120\n")
+            write(os.path.join(rdir, "status"), "done\n")
+            m = estimate.measure(plan, out, timing=False)
+            self.assertAlmostEqual(m[estimate.group_of(plan["runs"][0])][0], 1e4)
+            self.assertIsNone(m[estimate.group_of(plan["runs"][1])][0])

@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""scripts/timestep_soils_doc.py on synthetic sweeps: a level that agrees is ok, one that shifts
+⟨F⟩ by 30 % is bad, a failed run is listed with its diagnosis."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from test_analysis_runs_io import write_run  # noqa: E402
+
+SCRIPT = os.path.join(HERE, "..", "..", "scripts", "timestep_soils_doc.py")
+SEEDS = [round(0.14 + 0.03 * k, 2) for k in range(25)]
+
+
+class TimestepSoilsDocTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.sweep = os.path.join(self.tmp, "sweep")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def add(self, sample, level, shift, rng, status="done"):
+        """Per seed a series whose mean is the seed's own (shared by both levels, as a root
+        start's) times 1 + shift, plus noise."""
+        for i, x in enumerate(SEEDS):
+            base = 8.0 + 3.0 * np.sin(7 * i)
+            f = np.abs(base * (1 + shift) + rng.normal(0, 0.3, 300))
+            rid = "%s__safety%g__x%g" % (sample, level, x)
+            write_run(self.sweep, rid, f, np.linspace(1e-4, 1e-2, 300),
+                      status=status if i == 0 else "done",
+                      meta={"sample": sample, "group": {"time.safety": level},
+                            "overrides": {"time.safety": level, "root.seed_x": x,
+                                          "root.max_depth": 0.01}})
+
+    def run_doc(self, *extra):
+        doc = os.path.join(self.tmp, "out.md")
+        p = subprocess.run([sys.executable, SCRIPT, self.sweep, "--doc", doc] + list(extra),
+                           capture_output=True, text=True)
+        if not os.path.exists(doc):
+            return p, ""
+        with open(doc) as f:
+            return p, f.read()
+
+    def row(self, text, sample, level):
+        return next(line for line in text.splitlines()
+                    if line.startswith("| %s | " % sample) and " | %s | " % level in line)
+
+    def test_an_agreeing_level_is_ok_and_a_shifted_one_bad(self):
+        self.add("same", 0.1, 0.0, np.random.default_rng(1))
+        self.add("same", 0.3, 0.0, np.random.default_rng(2))
+        self.add("shifted", 0.1, 0.0, np.random.default_rng(3))
+        self.add("shifted", 0.3, 0.3, np.random.default_rng(4))
+        p, text = self.run_doc("--figure", os.path.join(self.tmp, "f.png"))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("**ok**", self.row(text, "same", "0.3"))
+        self.assertIn("**bad**", self.row(text, "shifted", "0.3"))
+        self.assertIn("0.1 (reference)", self.row(text, "same", "0.1 (reference)"))
+        self.assertIn("Verdicts: bad 1, ok 1 of 2 soil–level pairs.", text)
+        self.assertTrue(os.path.getsize(os.path.join(self.tmp, "f.png")) > 0)
+
+    def test_a_failed_run_is_listed_and_left_out_of_the_pairs(self):
+        self.add("soil", 0.1, 0.0, np.random.default_rng(1))
+        self.add("soil", 0.3, 0.0, np.random.default_rng(2), status="failed unstable run: at step 12")
+        p, text = self.run_doc()
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("| soil__safety0.3__x0.14 | 0.3 | failed: unstable run: at step 12 |", text)
+        self.assertIn("| soil | 0 | 0.3 | 24 |", self.row(text, "soil", "0.3"))
+        self.assertIn("/24 |", self.row(text, "soil", "0.3"))
+
+    def test_a_sample_without_the_reference_level_is_refused(self):
+        self.add("soil", 0.1, 0.0, np.random.default_rng(1))
+        self.add("other", 0.3, 0.0, np.random.default_rng(2))
+        p, _ = self.run_doc()
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("sample other has no finished run at time.safety = 0.1", p.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
