@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""docs/ACCURACY_SOILS.md: a knob's coarser levels against its finest, soil by soil.
+"""docs/TIMESTEP_SOILS.md: a knob's coarser levels against its finest, soil by soil.
 
 usage: timestep_soils_doc.py SWEEP_DIR [--knob time.safety] [--reference V] [--doc FILE]
                              [--figure PNG]

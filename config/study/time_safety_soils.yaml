@@ -1,9 +1,9 @@
 # time.safety 0.3 against the default 0.1 in the six other soils of the soil series
-# (docs/ACCURACY_SOILS.md; the reference soil is docs/ACCURACY_TIMESTEP.md): the default
+# (docs/TIMESTEP_SOILS.md; the reference soil is docs/ACCURACY_TIMESTEP.md): the default
 # root experiment (s = 1.54, K_b = 1), grown 10 mm deep, at 25 seed positions 0.03 of the
 # box width apart, both levels from the same prepared sample: 300 runs.
 #   scripts/rhizodem sweep config/study/time_safety_soils.yaml -o runs/safety_soils
-#   scripts/timestep_soils_doc.py runs/safety_soils
+#   scripts/timestep_soils_doc.py runs/safety_soils --doc docs/TIMESTEP_SOILS.md --figure docs/figures/timestep_soils.png
 sweep: time_safety_soils
 scene: config/grow_default.yaml
 samples:
