@@ -86,7 +86,7 @@ def build(work):
     log = os.path.join(work, "hard_cases_build.log")
     print("[hard_cases_safety] building %s in %s (log %s) ..." % (", ".join(hcd.BINARIES), ws, log),
           flush=True)
-    cmd = ("source /opt/ros/*/setup.bash && catkin_make -j2 -DCMAKE_BUILD_TYPE=Release "
+    cmd = ("catkin_make -j2 -DCMAKE_BUILD_TYPE=Release "
            "-DPYTHON_EXECUTABLE=/usr/bin/python3 " + " ".join(hcd.BINARIES))
     env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
     with open(log, "w") as f:
@@ -149,8 +149,8 @@ def page(args, old, new, head, base):
         "include/rhizodem/core/scene.h); nothing typed in." % (
             args.safety, datetime.datetime.now().strftime("%Y-%m-%d %H:%M"), machine.cpu_model(),
             head, base, args.safety), "",
-        "%d cases; %d end otherwise at %g than at %g; %d test%s fail at %g, %d at %g." % (
-            len(names), changed, args.safety, base, len(failed_b), "" if len(failed_b) == 1 else "s",
+        "%d cases; %d end%s otherwise at %g than at %g; failed tests: %d at %g, %d at %g." % (
+            len(names), changed, "s" if changed == 1 else "", args.safety, base, len(failed_b),
             args.safety, len(failed_a), base), "",
         "| case | outcome at %g | margin at %g | steps at %g | outcome at %g | margin at %g | "
         "steps at %g |" % ((base,) * 3 + (args.safety,) * 3),
