@@ -58,7 +58,11 @@ def make_worktree(work, safety):
                               cwd=work).stdout.strip():
         pass  # already at HEAD: only the default is (re)patched below
     elif os.path.isdir(work):
-        p = git("checkout", "--quiet", "--force", "--detach", head, cwd=work)
+        # without --force the patched header stays as it is (and is not rebuilt) unless HEAD
+        # changed it; then it is checked out again and patched below
+        p = git("checkout", "--quiet", "--detach", head, cwd=work)
+        if p.returncode != 0:
+            p = git("checkout", "--quiet", "--force", "--detach", head, cwd=work)
         if p.returncode != 0:
             fail("%s exists and is not a worktree of this repository: %s" % (work, p.stderr.strip()))
     else:
