@@ -87,7 +87,7 @@ def build(work):
     link = os.path.join(ws, "src", "rhizodem")
     if not os.path.islink(link):
         os.symlink(work, link)
-    log = os.path.join(work, "hard_cases_build.log")
+    log = os.path.join(ws, "hard_cases_build.log")
     print("[hard_cases_safety] building %s in %s (log %s) ..." % (", ".join(hcd.BINARIES), ws, log),
           flush=True)
     cmd = ("catkin_make -j2 -DCMAKE_BUILD_TYPE=Release "
@@ -148,11 +148,11 @@ def page(args, old, new, head, base):
     out = [
         "# Hard cases at time.safety %g" % args.safety, "",
         "Made by `scripts/hard_cases_safety.py --safety %g` on %s (%s, build type Release): the "
-        "hard-case tests of docs/HARD_CASES.md built twice from `%s`, once as it is (default "
-        "time.safety %g) and once with only that default changed to %g (a git worktree, "
-        "include/rhizodem/core/scene.h); nothing typed in." % (
+        "hard-case tests of docs/HARD_CASES.md as the repository's build has them (default "
+        "time.safety %g) and built from `%s` with only that default changed to %g (a git "
+        "worktree, include/rhizodem/core/scene.h); nothing typed in." % (
             args.safety, datetime.datetime.now().strftime("%Y-%m-%d %H:%M"), machine.cpu_model(),
-            head, base, args.safety), "",
+            base, head, args.safety), "",
         "%d cases; %d end%s otherwise at %g than at %g; failed tests: %d at %g, %d at %g." % (
             len(names), changed, "s" if changed == 1 else "", args.safety, base, len(failed_b),
             args.safety, len(failed_a), base), "",

@@ -167,7 +167,7 @@ def report(args, table, failed, versions, results):
                        datetime.date.today().isoformat(), machine.cpu_model(),
                        ", ".join(sorted(versions))), "",
         "Size of the runs: %d finished runs in %d samples, %d seed positions (root.seed_x %g … %g), "
-        "%.2f CPU-hours of growth loops; %d run%s failed (listed below)." % (
+        "%.2f CPU-hours of growth loops; %d run%s did not finish (listed below)." % (
             n_runs, len(table), len(seeds), seeds[0], seeds[-1], cpu_h, len(failed),
             "" if len(failed) == 1 else "s"), "",
         "Each sample's runs at %s = %g are the reference; every other level is paired with them "
@@ -214,7 +214,7 @@ def report(args, table, failed, versions, results):
         rel = os.path.relpath(os.path.abspath(args.figure), os.path.dirname(os.path.abspath(args.doc))) \
             if args.doc else args.figure
         lines += ["![%s across soils](%s)" % (knob, rel), ""]
-    lines += ["## Failed runs", ""]
+    lines += ["## Runs that did not finish", ""]
     if failed:
         lines += ["| run | %s | diagnosis |" % knob, "|---|---|---|"]
         lines += ["| %s | %s | %s |" % (rid, "–" if lv is None else "%g" % lv, why.replace("|", "/"))
