@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """docs/TIMESTEP_SOILS.md: a knob's coarser levels against its finest, soil by soil.
 
-usage: timestep_soils_doc.py SWEEP_DIR [--knob time.safety] [--reference V] [--doc FILE]
-                             [--figure PNG]
+usage: timestep_soils_doc.py SWEEP_DIR [SWEEP_DIR ...] [--knob time.safety] [--reference V]
+                             [--doc FILE] [--figure PNG]
 
-SWEEP_DIR is the output of a sweep whose axes are the knob and root.seed_x, over several
+Each SWEEP_DIR is the output of a sweep whose axes are the knob and root.seed_x, over several
 samples (config/study/time_safety_soils.yaml: time.safety 0.1 and 0.3 in six soils, 25 seed
-positions each). Per sample, the runs of each level are paired with the reference level's
+positions each); several directories are read as one (config/study/time_safety_more.yaml:
+more seeds for two of the soils; each run of a sample, level and seed in one of them only).
+Per sample, the runs of each level are paired with the reference level's
 (--reference, default the knob's smallest value in the sweep) by seed position, and the
 cap force's ⟨F⟩ and std per run (records with the tip below the surface, in ⟨m⟩g) are
 compared as docs/ACCURACY.md compares a knob's levels (scripts/study/accuracy_metrics.py: the
@@ -36,37 +38,44 @@ def fail(msg):
     sys.exit("[timestep_soils_doc] error: " + msg)
 
 
-def read_runs(sweep_dir, knob):
-    """sample -> level -> seed -> run record; and the failed runs as (run_id, level, why)."""
-    if not os.path.isdir(os.path.join(sweep_dir, "runs")):
-        fail("%s has no runs/ directory (not a sweep output)" % sweep_dir)
-    runs, problems = runs_io.discover(sweep_dir)
-    table, failed, versions = {}, [], set()
-    failed += [(name, None, "%s: %s" % (status, why)) for name, status, why in problems]
-    for r in runs:
-        if knob not in r.overrides or "root.seed_x" not in r.overrides:
-            fail("run %s does not set %s and root.seed_x (the sweep's axes must be both)"
-                 % (r.run_id, knob))
-        level, seed = float(r.overrides[knob]), float(r.overrides["root.seed_x"])
-        status, why = runs_io.read_status(r.dir)
-        if status != "done":
-            failed.append((r.run_id, level, "%s: %s" % (status, why)))
-            continue
-        try:
-            series = runs_io.load_series(r)
-        except runs_io.BadRun as e:
-            failed.append((r.run_id, level, "unreadable: %s" % e))
-            continue
-        with open(os.path.join(r.dir, "summary.yaml")) as f:
-            summ = yaml.safe_load(f) or {}
-        versions.add(str(summ.get("code_version", "?")))
-        st = stats.run_stats(series.force_mg)
-        table.setdefault(r.sample, {}).setdefault(level, {})[seed] = {
-            "F": st["mean_mg"], "std": st["std_mg"], "cpu": float(summ.get("cpu_seconds") or 0),
-            "steps": int(summ.get("steps") or 0), "stop": str(summ.get("stop_reason", "?")),
-            "dt": float(summ.get("dt") or 0), "particles": int(summ.get("particles") or 0)}
+def read_runs(sweep_dirs, knob):
+    """sample -> level -> seed -> run record; and the failed runs as (run_id, level, why). A
+    run of the same sample, level and seed in two directories is refused (which one counts?)."""
+    table, failed, versions, where = {}, [], set(), {}
+    for sweep_dir in sweep_dirs:
+        if not os.path.isdir(os.path.join(sweep_dir, "runs")):
+            fail("%s has no runs/ directory (not a sweep output)" % sweep_dir)
+        runs, problems = runs_io.discover(sweep_dir)
+        failed += [(name, None, "%s: %s" % (status, why)) for name, status, why in problems]
+        for r in runs:
+            if knob not in r.overrides or "root.seed_x" not in r.overrides:
+                fail("run %s does not set %s and root.seed_x (the sweep's axes must be both)"
+                     % (r.run_id, knob))
+            level, seed = float(r.overrides[knob]), float(r.overrides["root.seed_x"])
+            key = (r.sample, level, seed)
+            if key in where:
+                fail("sample %s, %s = %g, root.seed_x = %g is run twice: %s and %s; allowed: each "
+                     "run in one directory" % (r.sample, knob, level, seed, where[key], r.dir))
+            where[key] = r.dir
+            status, why = runs_io.read_status(r.dir)
+            if status != "done":
+                failed.append((r.run_id, level, "%s: %s" % (status, why)))
+                continue
+            try:
+                series = runs_io.load_series(r)
+            except runs_io.BadRun as e:
+                failed.append((r.run_id, level, "unreadable: %s" % e))
+                continue
+            with open(os.path.join(r.dir, "summary.yaml")) as f:
+                summ = yaml.safe_load(f) or {}
+            versions.add(str(summ.get("code_version", "?")))
+            st = stats.run_stats(series.force_mg)
+            table.setdefault(r.sample, {}).setdefault(level, {})[seed] = {
+                "F": st["mean_mg"], "std": st["std_mg"], "cpu": float(summ.get("cpu_seconds") or 0),
+                "steps": int(summ.get("steps") or 0), "stop": str(summ.get("stop_reason", "?")),
+                "dt": float(summ.get("dt") or 0), "particles": int(summ.get("particles") or 0)}
     if not table:
-        fail("no finished run in %s" % sweep_dir)
+        fail("no finished run in %s" % ", ".join(sweep_dirs))
     return table, failed, versions
 
 
@@ -163,7 +172,7 @@ def report(args, table, failed, versions, results):
     lines = [
         "# %s across soils" % knob, "",
         "Made by `scripts/timestep_soils_doc.py %s` on %s (%s) from real runs (code %s); nothing "
-        "typed in." % (args.sweep_dir,
+        "typed in." % (" ".join(args.sweep_dirs),
                        datetime.date.today().isoformat(), machine.cpu_model(),
                        ", ".join(sorted(versions))), "",
         "Size of the runs: %d finished runs in %d samples, %d seed positions (root.seed_x %g … %g), "
@@ -227,13 +236,13 @@ def report(args, table, failed, versions, results):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("sweep_dir")
+    ap.add_argument("sweep_dirs", nargs="+", metavar="SWEEP_DIR")
     ap.add_argument("--knob", default="time.safety")
     ap.add_argument("--reference", type=float, help="the reference level (default: the smallest)")
     ap.add_argument("--doc", help="write the Markdown here (default: stdout)")
     ap.add_argument("--figure", help="the figure of the errors (PNG)")
     args = ap.parse_args()
-    table, failed, versions = read_runs(args.sweep_dir, args.knob)
+    table, failed, versions = read_runs(args.sweep_dirs, args.knob)
     all_levels = sorted({lv for s in table.values() for lv in s})
     args.ref_level = args.reference if args.reference is not None else all_levels[0]
     results = {}

@@ -74,6 +74,26 @@ class TimestepSoilsDocTest(unittest.TestCase):
         self.assertIn("| soil | 0 | 0.3 | 24 |", self.row(text, "soil", "0.3"))
         self.assertIn("/24 |", self.row(text, "soil", "0.3"))
 
+    def test_two_directories_are_read_as_one_and_a_run_in_both_is_refused(self):
+        self.add("soil", 0.1, 0.0, np.random.default_rng(1))
+        self.add("soil", 0.3, 0.0, np.random.default_rng(2))
+        more = os.path.join(self.tmp, "more")
+        for x in (0.9, 0.95):
+            for level in (0.1, 0.3):
+                write_run(more, "soil__safety%g__x%g" % (level, x), np.full(50, 8.0),
+                          np.linspace(1e-4, 1e-2, 50),
+                          meta={"sample": "soil", "overrides": {"time.safety": level, "root.seed_x": x}})
+        doc = os.path.join(self.tmp, "out.md")
+        p = subprocess.run([sys.executable, SCRIPT, self.sweep, more, "--doc", doc],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(doc) as f:
+            self.assertIn("| soil | 0 | 0.3 | 27 |", f.read())
+        p = subprocess.run([sys.executable, SCRIPT, self.sweep, self.sweep], capture_output=True,
+                           text=True)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("sample soil, time.safety = 0.1, root.seed_x = 0.14 is run twice", p.stderr)
+
     def test_a_sample_without_the_reference_level_is_refused(self):
         self.add("soil", 0.1, 0.0, np.random.default_rng(1))
         self.add("other", 0.3, 0.0, np.random.default_rng(2))
