@@ -3,7 +3,8 @@
 # 72 positions of the 97-seed grid 0.14:0.86:97 (0.0075 of the box width apart) that
 # config/study/time_safety_soils.yaml did not run, at both levels: 288 runs. Read with it:
 #   scripts/rhizodem sweep config/study/time_safety_more.yaml -o runs/safety_soils_more
-#   scripts/timestep_soils_doc.py runs/safety_soils runs/safety_soils_more --doc docs/TIMESTEP_SOILS.md
+#   scripts/timestep_soils_doc.py runs/safety_soils runs/safety_soils_more runs/safety_soils_d16 \
+#       --doc docs/TIMESTEP_SOILS.md --figure docs/figures/timestep_soils.png
 sweep: time_safety_more
 scene: config/grow_default.yaml
 samples:
