@@ -169,16 +169,18 @@ def report(args, table, failed, versions, results):
     n_runs = sum(len(s) for lv in table.values() for s in lv.values())
     cpu_h = sum(r["cpu"] for lv in table.values() for s in lv.values() for r in s.values()) / 3600
     seeds = sorted({s for lv in table.values() for runs in lv.values() for s in runs})
+    counts = sorted({len({s for runs in lv.values() for s in runs}) for lv in table.values()})
+    per_sample = "%d" % counts[0] if len(counts) == 1 else "%d–%d" % (counts[0], counts[-1])
     lines = [
         "# %s across soils" % knob, "",
         "Made by `scripts/timestep_soils_doc.py %s` on %s (%s) from real runs (code %s); nothing "
         "typed in." % (" ".join(args.sweep_dirs),
                        datetime.date.today().isoformat(), machine.cpu_model(),
                        ", ".join(sorted(versions))), "",
-        "Size of the runs: %d finished runs in %d samples, %d seed positions (root.seed_x %g … %g), "
-        "%.2f CPU-hours of growth loops; %d run%s did not finish (listed below)." % (
-            n_runs, len(table), len(seeds), seeds[0], seeds[-1], cpu_h, len(failed),
-            "" if len(failed) == 1 else "s"), "",
+        "Size of the runs: %d finished runs in %d samples, %s seed positions per sample "
+        "(root.seed_x %g … %g), %.2f CPU-hours of growth loops; %d run%s did not finish (listed "
+        "below)." % (n_runs, len(table), per_sample, seeds[0], seeds[-1], cpu_h, len(failed),
+                     "" if len(failed) == 1 else "s"), "",
         "Each sample's runs at %s = %g are the reference; every other level is paired with them "
         "by seed position (the same sample, the same root start). An error is the mean paired "
         "difference with its 95 %% CI (widened where neighbouring seeds' differences correlate, "
