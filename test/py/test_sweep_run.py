@@ -147,11 +147,14 @@ class SweepRunTest(unittest.TestCase):
         hours = float(est.split("estimated ")[1].split(" ")[0])
         self.assertGreater(hours, 0.0)
         self.assertLess(hours, 0.05)  # 2 runs of a few seconds
+        # root.kb sets the joints' sub-steps, so each K_b is timed on its own
         self.assertIn("timing run of small__kb1", p.stdout)
+        self.assertIn("timing run of small__kb3", p.stdout)
         # After the runs: from their summaries.
         self.assertEqual(self.sweep(spec, out, "--engine", "local").returncode, 0)
         p = self.sweep(spec, out, "--dry-run")
-        self.assertIn("mean of 2 finished runs", p.stdout)
+        self.assertIn("small/grow root.kb=1: ", p.stdout)
+        self.assertEqual(p.stdout.count("mean of 1 finished run in"), 2)
         self.assertIn("2 runs (0 to run); estimated 0 core-hours", p.stdout)
 
     def test_unknown_scene_key_refused_before_any_run(self):
