@@ -29,6 +29,7 @@ import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import accuracy_metrics as am  # noqa: E402
+from study import accuracy_report as ar  # noqa: E402
 from study import machine, runs_io, stats  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -118,10 +119,6 @@ def pm(v, ci, fmt="%.3g"):
     return (fmt % v) + (" ± " + "%.2g" % ci if ci is not None and math.isfinite(ci) else "")
 
 
-def signed(e):
-    return pm(e["diff"], e["ci"], "%+.3g") + (" *" if e.get("significant") else "")
-
-
 def relative(e, scale):
     """An error's whole CI as a fraction of the scale: the largest |diff ± ci| / |scale|."""
     if not scale or not math.isfinite(e["diff"]) or not math.isfinite(e["ci"]):
@@ -185,16 +182,17 @@ def report(args, table, failed, versions, results):
         "Each sample's runs at %s = %g are the reference; every other level is paired with them "
         "by seed position (the same sample, the same root start). An error is the mean paired "
         "difference with its 95 %% CI (widened where neighbouring seeds' differences correlate, "
-        "r > 0); `*` marks a significant one. Verdict as in docs/ACCURACY.md: **ok** when the "
+        "r > 0; '(r …)' gives that correlation); `*` marks a significant one. Verdict as in "
+        "docs/ACCURACY.md: **ok** when the "
         "whole CIs of the ⟨F⟩ and std errors lie within ±10 %% of the reference's values, "
         "**bad** when one is significant and not within, **open** otherwise (the seeds that "
         "would tell, if the differences kept these seeds' mean and spread). ⟨F⟩ and std per "
         "run: the cap force with the tip below the surface, in ⟨m⟩g. Cost: median CPU seconds "
         "of a run's growth loop." % (knob, ref), "",
         "| sample | disks | %s | runs done | stop reasons | δt [s] | CPU s/run | cost / %g | "
-        "⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std [⟨m⟩g] | std error | neighbour r (⟨F⟩) | (error + CI) / "
-        "value, the larger | seeds within ±10 %% | verdict |" % (knob, ref),
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        "⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std [⟨m⟩g] | std error | (error + CI) / value, the larger | "
+        "seeds within ±10 %% | verdict |" % (knob, ref),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, levels in results.items():
         for level in sorted(levels, key=lambda lv: (lv != ref, lv)):
             r = levels[level]
@@ -204,20 +202,19 @@ def report(args, table, failed, versions, results):
                 name, disks, "%g (reference)" % level if level == ref else "%g" % level,
                 r["n_done"], stops, r["dt"], r["cpu"])
             if level == ref:
-                lines.append(head + "1.00 | %s | 0 | %s | 0 | – | – | – | – |" % (
+                lines.append(head + "1.00 | %s | 0 | %s | 0 | – | – | – |" % (
                     pm(*r["values"]["mean"][:2]), pm(*r["values"]["std"][:2])))
                 continue
             eF, es = r["errors"]["F"], r["errors"]["std"]
             worst = max(relative(eF, r["ref_values"]["mean"][0]),
                         relative(es, r["ref_values"]["std"][0]))
-            nr = eF.get("neighbour_r")
             verdict = r["verdict"]
             if verdict == "open" and r["need"] is not None:
                 verdict += " (%s seeds would tell)" % ("no number of" if r["need"] == math.inf
                                                        else r["need"])
-            lines.append(head + "%.2f | %s | %s | %s | %s | %s | %.1f %% | %d/%d | **%s** |" % (
-                r["cost"], pm(*r["values"]["mean"][:2]), signed(eF), pm(*r["values"]["std"][:2]),
-                signed(es), "%.2f" % nr if nr is not None else "–", 100 * worst,
+            lines.append(head + "%.2f | %s | %s | %s | %s | %.1f %% | %d/%d | **%s** |" % (
+                r["cost"], pm(*r["values"]["mean"][:2]), ar.err_text(eF),
+                pm(*r["values"]["std"][:2]), ar.err_text(es), 100 * worst,
                 r["within"][0], r["within"][1], verdict))
     verdicts = Counter(r["verdict"] for lv in results.values() for k, r in lv.items() if k != ref)
     lines += ["", "Verdicts: " + ", ".join("%s %d" % kv for kv in sorted(verdicts.items())) +
