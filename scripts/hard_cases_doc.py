@@ -102,8 +102,9 @@ def describe(name):
     return "(not described in scripts/hard_cases_doc.py)", "stable or a clean stop"
 
 
-def run_binary(path):
-    """(cases, results, seconds): HARDCASE lines with their test, per-test (status, time)."""
+def run_binary(path, messages=None):
+    """(cases, results, seconds): HARDCASE lines with their test, per-test (status, time).
+    A dict given as `messages` gets each failed test's failure message (its first 600 characters)."""
     with tempfile.TemporaryDirectory() as tmp:
         xml_path = os.path.join(tmp, "out.xml")
         t0 = time.time()
@@ -114,8 +115,10 @@ def run_binary(path):
         if os.path.exists(xml_path):
             for tc in ET.parse(xml_path).getroot().iter("testcase"):
                 full = tc.get("classname") + "." + tc.get("name")
-                failed = tc.find("failure") is not None
-                results[full] = ("FAILED" if failed else "passed", float(tc.get("time", 0)))
+                failure = tc.find("failure")
+                results[full] = ("FAILED" if failure is not None else "passed", float(tc.get("time", 0)))
+                if failure is not None and messages is not None:
+                    messages[full] = " ".join((failure.get("message") or "").split())[:600]
     cases, current = [], None
     for line in proc.stdout.splitlines():
         m = RUN.match(line)

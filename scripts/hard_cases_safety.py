@@ -21,7 +21,6 @@ import re
 import subprocess
 import sys
 import tempfile
-import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hard_cases_doc as hcd  # noqa: E402
@@ -100,21 +99,6 @@ def build(work):
     return os.path.join(ws, "devel", "lib", "rhizodem")
 
 
-def failure_messages(path):
-    """test name -> the first lines of its failure message (from --gtest_output=xml)."""
-    with tempfile.TemporaryDirectory() as tmp:
-        xml_path = os.path.join(tmp, "out.xml")
-        subprocess.run([path, "--gtest_output=xml:" + xml_path], capture_output=True, text=True)
-        out = {}
-        if os.path.exists(xml_path):
-            for tc in ET.parse(xml_path).getroot().iter("testcase"):
-                f = tc.find("failure")
-                if f is not None:
-                    msg = " ".join((f.get("message") or "").split())
-                    out[tc.get("classname") + "." + tc.get("name")] = msg[:600]
-    return out
-
-
 def run_all(bin_dir):
     """(case name -> case, failed tests as (binary, test, message))."""
     cases, failed = {}, []
@@ -123,13 +107,12 @@ def run_all(bin_dir):
         if not os.access(path, os.X_OK):
             fail("%s not built (scripts/rhizodem build, then cd .ws && catkin_make tests)" % path)
         print("[hard_cases_safety] running %s ..." % path, flush=True)
-        found, results, _ = hcd.run_binary(path)
+        msgs = {}
+        found, results, _ = hcd.run_binary(path, msgs)
         for c in found:
             cases[c["name"]] = dict(c, binary=b, status=results.get(c["test"], ("?", 0))[0])
         bad = [t for t, (status, _) in results.items() if status != "passed"]
-        if bad:
-            msgs = failure_messages(path)
-            failed += [(b, t, msgs.get(t, "?")) for t in sorted(bad)]
+        failed += [(b, t, msgs.get(t, "?")) for t in sorted(bad)]
     return cases, failed
 
 
