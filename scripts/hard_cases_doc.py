@@ -86,7 +86,12 @@ CASES = [
     (r"grain_trapped_between_root_and_wall", "a free grain against the wall, half in the root's path", "stable, the grain stays in the box"),
     (r"element_length_1e-9", "root.element_length: 1e-9 in the bundled sample, as a new user would try",
      "refused with the bound root.element_length >= 100 growth steps"),
-    (r"growth_rate_10_m_per_s", "u_g = 10 m/s", "refused: the tip may advance at most 0.01 min(R_min, R_r) per step"),
+    (r"growth_rate_10_m_per_s", "u_g = 10 m/s in empty space, the automatic δt",
+     "stable: δt capped where the tip advances 0.01 min(R_min, R_r) per step"),
+    (r"growth_rate_10_m_per_s_given_dt", "u_g = 10 m/s with time.dt given (the default rate's automatic δt)",
+     "refused: the tip may advance at most 0.01 min(R_min, R_r) per step"),
+    (r"fast_root_([0-9.]+)_m_per_s", "a root pushed through the 200-disk bed at {0} m/s, the automatic δt",
+     "δt capped by the growth; stable, or a clean stop on the root's overlap guard"),
     (r"record_interval_past_the_run", "root.record_interval one step longer than the run", "refused with the run's step count"),
 ]
 

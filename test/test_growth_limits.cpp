@@ -78,16 +78,44 @@ TEST(GrowthLimits, AnElementOfFewerThan100StepsIsRefused) {
   EXPECT_EQ(plantingError(s), "");
 }
 
-TEST(GrowthLimits, ATipThatAdvancesMoreThanAHundredthOfTheRadiusPerStepIsRefused) {
-  Scene s = test::rootScene(1.0, 10.0);
-  s.root.element_length = 0.1;  // long enough for the element check
+TEST(GrowthLimits, AGivenStepAtWhichTheTipAdvancesMoreThanAHundredthOfTheRadiusIsRefused) {
   Simulation probe(test::rootScene(), test::parkedDisk(), 1.0);
   addRoot(probe, false, Eigen::Vector2d(0.5, 0.5));
+  Scene s = test::rootScene(1.0, 10.0);
+  s.root.element_length = 0.1;   // long enough for the element check
+  s.time.dt = probe.dt();         // the automatic step of the default rate, given
   const double dt = probe.dt(), largest = 0.01 * 0.5e-3;  // min(R_min, R_r) = R_r
   expectHas(plantingError(s), {"u_g = 10 m/s", "0.01 min(R_min, R_r) = " + num(largest) + " m",
                                "u_g <= " + num(largest / dt) + " m/s"});
-  test::reportHardCase("growth_rate_10_m_per_s", "refused", 10.0 / (largest / dt),
-                       "u_g / its upper bound (refused above 1)", 1, 0);
+  test::reportHardCase("growth_rate_10_m_per_s_given_dt", "refused", 10.0 / (largest / dt),
+                       "u_g / its upper bound at the given time.dt (refused above 1)", 1, 0);
+}
+
+TEST(GrowthLimits, AnAutomaticStepIsCappedWhereTheTipWouldOutrunItsContacts) {
+  Simulation probe(test::rootScene(), test::parkedDisk(), 1.0);
+  addRoot(probe, false, Eigen::Vector2d(0.5, 0.5));
+  ASSERT_FALSE(probe.stepPolicy().growth_capped) << "the default rate is far from the cap";
+  Scene s = test::rootScene(1.0, 10.0);
+  s.root.element_length = 0.1;
+  s.root.max_depth = 2e-3;
+  Simulation sim(s, test::parkedDisk(), 1.0);
+  addRoot(sim, false, Eigen::Vector2d(0.5, 0.5));
+  const double largest = 0.01 * 0.5e-3, per_step = 10.0 * sim.dt();
+  EXPECT_TRUE(sim.stepPolicy().growth_capped);
+  EXPECT_LE(per_step, largest);
+  EXPECT_GT(per_step, largest * (1 - 1e-12)) << "capped at the limit, not below it";
+  EXPECT_LT(sim.dt(), probe.dt()) << "smaller than time.safety x the bound";
+  EXPECT_EQ(sim.dt(), sim.stepPolicy().growth_limit);
+  EXPECT_NE(sim.stepPolicy().describe().find("capped by the root's growth"), std::string::npos)
+      << sim.stepPolicy().describe();
+  EXPECT_NE(sim.stepPolicy().yaml().find("dt_growth_capped: 1"), std::string::npos);
+  EXPECT_NE(probe.stepPolicy().yaml().find("dt_growth_capped: 0"), std::string::npos);
+  std::int64_t steps = 0;
+  for (; steps < 2000 && sim.capForce().depth < 2e-3; ++steps) stepWithRules(sim);
+  EXPECT_GE(sim.capForce().depth, 2e-3 - largest) << "2 mm at 0.01 R_r per step, a few hundred steps";
+  EXPECT_TRUE(sim.root().tip().allFinite());
+  test::reportHardCase("growth_rate_10_m_per_s", "stable", per_step / largest,
+                       "u_g δt / 0.01 min(R_min, R_r) at the automatic (capped) δt", 1, steps);
 }
 
 TEST(GrowthLimits, AMaxDepthShorterThanOneElementIsAllowed) {

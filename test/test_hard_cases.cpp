@@ -365,7 +365,10 @@ TEST_P(Stiffness, AutomaticStepFollowsKnAndTheRootRunIsStable) {
   const CaseRun relax = runSteps(soil, stepsFor(soil, 2 * soil.relaxationTime()));
   ASSERT_FALSE(relax.stopped) << relax.message;
   Simulation sim = test::plantedIn(soil, o, SceneKind::Grow);
-  EXPECT_NEAR(sim.dt() * std::sqrt(kn) / root_dt_ref, 1.0, 1e-9) << "δt ∝ 1/√K_n with the root";
+  if (sim.stepPolicy().growth_capped)  // soft K_n at a large time.safety: the tip's limit
+    EXPECT_EQ(sim.dt(), sim.stepPolicy().growth_limit);
+  else
+    EXPECT_NEAR(sim.dt() * std::sqrt(kn) / root_dt_ref, 1.0, 1e-9) << "δt ∝ 1/√K_n with the root";
   const CaseRun run = runUntil(sim, stepsFor(sim, 3 * o.max_depth / sim.root().growthRate()),
                                [&] { return sim.capForce().depth >= o.max_depth; });
   EXPECT_FALSE(run.stopped) << run.message;
@@ -397,6 +400,40 @@ TEST(HardCases, Kn1e4UnderADeepBedStopsCleanly) {
                  run.soil_overlap / guard(soil), "max overlap / diagnostics.max_overlap at the stop",
                  soil.particles().size(), run.steps);
 }
+
+// A root pushed through the 200-disk bed at 2 and 10 m/s (400 and 2000 × the
+// default's u_g): the automatic δt is capped where the tip would advance more
+// than 0.01 min(R_min, R_r) per step, and the run reaches 2 mm or stops
+// cleanly on the root's overlap guard, never with NaN.
+class FastRoot : public ::testing::TestWithParam<double> {};
+
+TEST_P(FastRoot, HasItsStepCappedAndStaysFinite) {
+  RootOptions o;
+  o.growth_rate = GetParam();
+  o.element_length = 0.1;  // no element matures: the cap, not the element check, is tested
+  o.max_depth = 2e-3;
+  Simulation sim = test::plantedIn(sample(), o, SceneKind::Grow);
+  const double scale = std::min(sim.particles().minRadius(), sim.root().radius());
+  EXPECT_TRUE(sim.stepPolicy().growth_capped) << sim.stepPolicy().describe();
+  EXPECT_LE(o.growth_rate * sim.dt(), 0.01 * scale);
+  const CaseRun run = runUntil(sim, 20000, [&] { return sim.capForce().depth >= o.max_depth; });
+  EXPECT_TRUE(run.finite);
+  if (run.stopped)
+    expectCleanStop(run, "root body", "above diagnostics.max_overlap");
+  else
+    EXPECT_GE(sim.capForce().depth, o.max_depth);
+  expectInTheBox(sim);
+  char name[64];
+  std::snprintf(name, sizeof name, "fast_root_%g_m_per_s", o.growth_rate);
+  reportHardCase(name, run.stopped ? "clean_stop" : "stable", run.maxOverlap() / guard(sim),
+                 "max overlap / diagnostics.max_overlap (δt capped by the growth)",
+                 sim.particles().size(), run.steps);
+}
+
+INSTANTIATE_TEST_SUITE_P(GrowthRate, FastRoot, ::testing::Values(2.0, 10.0),
+                         [](const auto& info) {
+                           return std::to_string(int(info.param)) + "_m_per_s";
+                         });
 
 // ---------------------------------------------------------------------------
 // A root at the side wall from its seed: the seed touching the left wall,

@@ -18,7 +18,18 @@ const double kMinStepsPerElement = 100;
 // 1 %: pushing into a grain that does not give way, the tip needs 50 steps to
 // reach the overlap guard (diagnostics.max_overlap, 0.5 by default), so the
 // contact force is resolved; the default root advances 3.8e-5 R_r per step.
+// An automatic δt is capped at this advance (tipAdvanceStepLimit): a capped run
+// needs max_depth / (0.01 min(R_min, R_r)) steps, 2000 for 10 mm in the
+// reference soil, so the cap never makes it long; a given time.dt is refused.
 const double kMaxTipAdvance = 0.01;
+
+double tipAdvanceStepLimit(const RootOptions& o, double u_g, double r_min) {
+  if (!(u_g > 0)) return INFINITY;
+  const double largest = kMaxTipAdvance * std::min(r_min, 0.5 * o.diameter);
+  double dt = largest / u_g;
+  while (u_g * dt > largest) dt = std::nextafter(dt, 0.0);  // the check below must pass at the cap
+  return dt;
+}
 
 double growthTimeLimit(const RootOptions& o, double u_g) {
   return o.max_time > 0 ? o.max_time : 3.0 * o.max_depth / u_g;

@@ -68,8 +68,9 @@ StepPolicy Simulation::rootStepPolicy(const Root& root) const {
   const StableStep contact = rootContactStep(
       root.rigid() ? INFINITY : root.minMass(), w_.particles.minMass(), coef_.kn, scene_.contact.alpha_n,
       scene_.effects.has(Effect::Damping), scene_.effects.has(Effect::Friction));
-  const StepPolicy policy = chooseStepPolicy(stable_, contact, root.jointStep(), o.substeps,
-                                             o.contact_substeps, scene_.time);
+  const StepPolicy policy =
+      chooseStepPolicy(stable_, contact, root.jointStep(), o.substeps, o.contact_substeps,
+                       tipAdvanceStepLimit(o, root.growthRate(), r_min_), scene_.time);
   checkGrowthLimits({o, root.rigid(), root.growthRate(), policy.dt, r_min_});
   return policy;
 }

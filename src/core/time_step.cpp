@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "rhizodem/core/errors.h"
+#include "rhizodem/core/growth_limits.h"
 
 namespace rhizodem {
 
@@ -103,7 +104,8 @@ int chooseContactSubsteps(double dt, const StableStep& contact, int requested,
 
 StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_contact,
                             const StableStep& joint, int requested_substeps,
-                            int requested_contact_substeps, const TimeOptions& t) {
+                            int requested_contact_substeps, double growth_limit,
+                            const TimeOptions& t) {
   StepPolicy p;
   p.respa = t.root_respa != 0;
   p.soil = soil;
@@ -112,6 +114,11 @@ StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_conta
   p.outer = p.respa ? soil : tighter(soil, root_contact);
   p.inner = joint;
   p.dt = chooseTimeStep(p.outer, t);
+  p.growth_limit = growth_limit;
+  if (!(t.dt > 0.0) && p.dt > growth_limit) {
+    p.dt = growth_limit;
+    p.growth_capped = true;
+  }
   p.contact_substeps =
       p.respa ? chooseContactSubsteps(p.dt, root_contact, requested_contact_substeps, t) : 1;
   const int joint_steps = chooseSubsteps(p.dt, joint, requested_substeps, t);
@@ -123,7 +130,11 @@ StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_conta
 std::string StepPolicy::describe() const {
   std::ostringstream os;
   os << "dt " << dt << " s = " << dt / outer.bound << " x bound " << outer.bound << " s, set by the "
-     << outer.limited_by << "\n";
+     << outer.limited_by;
+  if (growth_capped)
+    os << ", capped by the root's growth (the tip advances at most " << kMaxTipAdvance
+       << " min(R_min, R_r) per step; time.safety would give more)";
+  os << "\n";
   if (respa) {
     const double h = dt / contact_substeps;
     os << contact_substeps << " root-contact sub-steps of " << h << " s = "
@@ -145,6 +156,8 @@ std::string StepPolicy::yaml() const {
   os.precision(6);
   os << "root_respa: " << (respa ? 1 : 0) << "  # 1: root contacts on their own sub-step level\n"
      << "dt_bound: " << outer.bound << "  # s\ndt_limited_by: " << quoted(outer.limited_by) << "\n"
+     << "dt_growth_capped: " << (growth_capped ? 1 : 0)
+     << "  # 1: the automatic dt is the root growth's limit, below time.safety x dt_bound\n"
      << "contact_substeps: " << contact_substeps << "  # root-contact sub-steps per step\n"
      << "contact_substep_bound: " << root_contact.bound
      << "  # s\ncontact_substep_limited_by: " << quoted(root_contact.limited_by) << "\n"

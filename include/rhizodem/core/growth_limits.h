@@ -12,6 +12,11 @@ extern const double kMinStepsPerElement;
 // The tip may advance at most this fraction of min(R_min, R_r) per step.
 extern const double kMaxTipAdvance;
 
+// The largest δt at which the tip advances at most kMaxTipAdvance
+// min(R_min, R_r) per step (infinite when u_g = 0): an automatic δt is capped
+// at it (chooseStepPolicy), a given time.dt above it is refused.
+double tipAdvanceStepLimit(const RootOptions& o, double u_g, double r_min);
+
 // root.max_time, or 3 root.max_depth / u_g when it is 0 [s].
 double growthTimeLimit(const RootOptions& o, double u_g);
 

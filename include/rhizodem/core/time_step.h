@@ -2,6 +2,7 @@
 // and the checks of a user-given δt or joint sub-step count against it.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "rhizodem/core/scene.h"
@@ -62,24 +63,32 @@ struct StepPolicy {
   StableStep outer;         // what δt was chosen against
   StableStep inner;         // what the joint sub-step was chosen against (the joints)
   double dt = 0;
+  // The largest δt the root's growth allows (tipAdvanceStepLimit; infinite
+  // without growth) and whether it, not time.safety · outer.bound, set an
+  // automatic δt.
+  double growth_limit = INFINITY;
+  bool growth_capped = false;
   int contact_substeps = 1;  // root-contact sub-steps per δt (1 without respa)
   int joint_substeps = 1;    // joint sub-steps per root-contact sub-step
   int substeps = 1;          // joint sub-steps per δt: contact_substeps · joint_substeps
   // One line per level: its step, the bound and what sets it.
   std::string describe() const;
-  // The same as YAML lines (root_respa, dt_bound, dt_limited_by,
+  // The same as YAML lines (root_respa, dt_bound, dt_limited_by, dt_growth_capped,
   // contact_substeps, contact_substep_bound, contact_substep_limited_by,
   // substep_bound, substep_limited_by) for summaries and bags.
   std::string yaml() const;
 };
 
 // Without respa δt follows min(soil, root contact); with it δt follows the
-// soil and the root-contact sub-steps the root contacts. The joint sub-steps
+// soil and the root-contact sub-steps the root contacts. An automatic δt
+// (time.dt = 0) is capped at `growth_limit`, the largest the tip's growth
+// allows; a given one is left as it is (checkGrowthLimits refuses it). The joint sub-steps
 // follow the joints (a given root.substeps, joint sub-steps per δt, is
 // rounded up to a multiple of the contact sub-steps). Given counts are
 // checked as in chooseTimeStep and chooseSubsteps.
 StepPolicy chooseStepPolicy(const StableStep& soil, const StableStep& root_contact,
                             const StableStep& joint, int requested_substeps,
-                            int requested_contact_substeps, const TimeOptions& t);
+                            int requested_contact_substeps, double growth_limit,
+                            const TimeOptions& t);
 
 }  // namespace rhizodem
