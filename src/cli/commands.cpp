@@ -64,11 +64,12 @@ void writeText(const std::string& path, const std::string& text) {
 
 std::string usage() {
   return "usage: rhizodem_cli <command> ...\n"
-         "  prepare SCENE.yaml -o FILE [--resume] [--quiet]\n"
+         "  prepare SCENE.yaml -o FILE [--set particles.seed=2,...] [--resume] [--quiet]\n"
          "                                           prepare a sample (sediment or removal scene);\n"
          "                                           a removal scene checkpoints to FILE.ckpt after\n"
          "                                           every relaxation, --resume goes on from it\n"
-         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]] [--quiet]\n"
+         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]]\n"
+         "            [--set KEY=V,...] [--quiet]\n"
          "                                           removal-relaxation: phi(N*) to CSV\n"
          "  summary FILE                             print a sample's summary\n"
          "  grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,root.max_depth=0.01] [--quiet]\n"
@@ -97,12 +98,13 @@ std::string usage() {
 }
 
 int prepare(const Args& args) {
-  const Parsed a = parse(args, {"out"}, {"quiet", "resume"}, 1, "prepare");
+  const Parsed a = parse(args, {"out", "set"}, {"quiet", "resume"}, 1, "prepare");
   if (!a.has("out")) throw ConfigError("prepare: -o FILE is required");
-  const Scene scene = loadScene(a.pos[0]);
+  const Scene scene = loadScene(a.pos[0], a.overrides());
   if (scene.kind == SceneKind::Removal) {
     Args r = {a.pos[0], "-o", a.get("out") + ".phi.csv", "--sample", a.get("out"),
               "--checkpoint", a.get("out") + ".ckpt"};
+    if (a.has("set")) r.insert(r.end(), {"--set", a.get("set")});
     if (a.has("resume")) r.push_back("--resume");
     if (a.has("quiet")) r.push_back("--quiet");
     return removal(r);
@@ -111,8 +113,9 @@ int prepare(const Args& args) {
     std::fprintf(stderr, "[prepare] --resume: a sediment scene has no checkpoint; preparing it\n");
   ProgressLine progress(a.has("quiet"));
   const auto t0 = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "[prepare] %s: %d disks, effects [%s]\n", a.pos[0].c_str(),
-               scene.particles.count, scene.effects.describe().c_str());
+  std::fprintf(stderr, "[prepare] %s%s%s: %d disks, effects [%s]\n", a.pos[0].c_str(),
+               a.has("set") ? " --set " : "", a.get("set").c_str(), scene.particles.count,
+               scene.effects.describe().c_str());
   Simulation sim = sediment(scene, std::ref(progress));
   progress.finish();
   saveSample(sim, a.get("out"));
@@ -136,11 +139,12 @@ void writeRow(std::ostream& csv, const RemovalRecord& r) {
 }  // namespace
 
 int removal(const Args& args) {
-  const Parsed a = parse(args, {"out", "sample", "checkpoint"}, {"quiet", "resume"}, 1, "removal");
+  const Parsed a =
+      parse(args, {"out", "sample", "checkpoint", "set"}, {"quiet", "resume"}, 1, "removal");
   if (!a.has("out")) throw ConfigError("removal: -o PHI.csv is required");
   if (a.has("resume") && !a.has("checkpoint"))
     throw ConfigError("removal: --resume needs --checkpoint CKPT (the file to go on from)");
-  const Scene scene = loadScene(a.pos[0]);
+  const Scene scene = loadScene(a.pos[0], a.overrides());
   if (scene.kind != SceneKind::Removal)
     throw ConfigError(a.pos[0] + ": scene = " + sceneKindName(scene.kind) +
                       ", the removal command needs scene: removal");

@@ -2,7 +2,8 @@
 (SIGKILL, as a node failure or a Slurm time limit would) after its second relaxation's
 checkpoint goes on from FILE.ckpt and writes the sample and phi CSV of an uninterrupted
 preparation, byte for byte, then removes the checkpoint. A checkpoint of another scene or a
-corrupt one is refused (exit 2) naming the file and what differs, with nothing changed."""
+corrupt one is refused (exit 2) naming the file and what differs, with nothing changed; --set
+overrides reach the preparation and its checkpoint's identity."""
 import os
 import shutil
 import signal
@@ -99,6 +100,31 @@ class PrepareResumeTest(unittest.TestCase):
         self.assertEqual(read(out + ".ckpt", "rb"), broken, "the checkpoint was changed")
         self.assertEqual(read(out + ".phi.csv", "rb"), csv, "the rows recorded were changed")
         self.assertNotEqual(broken, ckpt)
+
+    def test_set_overrides_reach_the_removal_and_its_checkpoint(self):
+        # --set with the scene's own seed changes nothing; another seed is another sample
+        same = os.path.join(self.tmp, "seed1.sample")
+        p = subprocess.run([CLI, "prepare", self.scene, "-o", same, "--set", "particles.seed=1",
+                            "--quiet"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(read(same, "rb"), read(self.full, "rb"))
+        other = os.path.join(self.tmp, "seed2.sample")
+        p = subprocess.run([CLI, "prepare", self.scene, "-o", other, "--set", "particles.seed=2",
+                            "--quiet"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertNotEqual(read(other, "rb"), read(self.full, "rb"))
+        # the checkpoint of seed 1 is not resumed as seed 2's, and stays as it was
+        out = self.interrupted("reseeded.sample")
+        ckpt = read(out + ".ckpt", "rb")
+        p = subprocess.run([CLI, "prepare", self.scene, "-o", out, "--resume", "--set",
+                            "particles.seed=2", "--quiet"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("particles.seed", p.stderr)
+        self.assertEqual(read(out + ".ckpt", "rb"), ckpt)
+        p = subprocess.run([CLI, "prepare", self.scene, "-o", out, "--set", "particles.sed=2"],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("override of unknown key 'particles.sed'", p.stderr)
 
 
 if __name__ == "__main__":
