@@ -89,15 +89,18 @@ def prepare_samples(plan, out_dir, jobs):
 
     def prep(s):
         log = s["file"][:-len(".sample")] + ".log"
-        print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], s["prepare"], log), flush=True)
+        over = s.get("prepare_set", "")
+        what = s["prepare"] + (" --set " + over if over else "")
+        print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], what, log), flush=True)
         # --resume: a removal scene goes on from its last relaxation's checkpoint (FILE.ckpt);
         # the log of an earlier attempt is kept above this one's, and the diagnosis is this
         # attempt's. Not --quiet: a long preparation's log shows its progress lines.
         with open(log, "a") as f:
             start = f.tell()
-            f.write("[sweep] %s: prepare %s\n" % (time.strftime("%Y-%m-%d %H:%M:%S"), s["prepare"]))
+            f.write("[sweep] %s: prepare %s\n" % (time.strftime("%Y-%m-%d %H:%M:%S"), what))
             f.flush()
-            rc = subprocess.call([plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume"],
+            cmd = [plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume"]
+            rc = subprocess.call(cmd + (["--set", over] if over else []),
                                  stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         return s, rc, log, start
 
@@ -105,7 +108,7 @@ def prepare_samples(plan, out_dir, jobs):
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         for s, rc, log, start in pool.map(prep, unprepared):
             if rc == 0 and os.path.exists(s["file"]):
-                sample_origin.record(s["file"], s["prepare"])
+                sample_origin.record(s["file"], s["prepare"], s.get("prepare_set", ""))
                 continue
             why = "sample %s could not be prepared (exit %d, log %s): %s" % (
                 s["name"], rc, log, run_one.diagnosis(log, start))

@@ -69,12 +69,13 @@ def make_plan(spec, out_dir, cli, graph, checkpoint_every=CHECKPOINT_EVERY):
     plan = {"sweep": spec.name, "repo": spec_mod.repo_root(), "cli": os.path.abspath(cli),
             "graph": bool(graph), "code_version": code_version(spec_mod.repo_root()),
             "checkpoint_every": float(checkpoint_every),
-            "samples": [{"name": s.name, "file": s.path(out_dir), "prepare": s.prepare}
-                        for s in spec.samples],
+            "samples": [{"name": s.name, "file": s.path(out_dir), "prepare": s.prepare,
+                         "prepare_set": s.prepare_arg()} for s in spec.samples],
             "runs": [run_entry(r, out_dir) for r in spec.runs]}
     check_done_runs(plan, out_dir)
     for smp in plan["samples"]:
-        why = smp["prepare"] and sample_origin.mismatch(smp["file"], smp["prepare"])
+        why = smp["prepare"] and sample_origin.mismatch(smp["file"], smp["prepare"],
+                                                        smp["prepare_set"])
         if why:
             raise spec_mod.SpecError("sample %s: %s" % (smp["name"], why))
     return plan

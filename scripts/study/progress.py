@@ -65,7 +65,8 @@ class Progress:
     """Counts the runs of this session (indices) from their status files; prints a line
     `[sweep] progress: D/T done, F failed, R left[, W wait for their sample], ETA ...` when
     a count changes, or every `every` seconds. D counts the runs done before this session;
-    W the runs neither done nor in this session (those of samples still being prepared).
+    W the runs neither done nor in this session (those of samples still being prepared); F
+    also counts those of a sample whose preparation failed (their status says why).
     The ETA weighs each run by its expected cost (run_costs), so that the runs of a large
     sample count for what they take: elapsed × (cost left) / (cost of the runs finished).
     Before any run of this session has finished it is the estimate itself, (cost left) / jobs,
@@ -79,7 +80,8 @@ class Progress:
         mine = set(self.indices)
         others = [e for e in plan["runs"] if e["index"] not in mine]
         self.skipped = sum(plan_mod.read_status(plan_mod.run_dir(out_dir, e)) == "done" for e in others)
-        self.waiting = len(others) - self.skipped
+        self.others = [e for e in others
+                       if plan_mod.read_status(plan_mod.run_dir(out_dir, e)) != "done"]
         self.costs, self.estimated = run_costs(plan, out_dir, mine)
         self.t0 = time.monotonic()
         self.last_line, self.last_time = None, 0.0
@@ -113,9 +115,12 @@ class Progress:
                 fmt_seconds(max(cost_left / self.jobs - elapsed, 0.0)), self.jobs, fmt_seconds(elapsed))
         else:
             eta = "ETA unknown (no run finished yet, %s elapsed)" % fmt_seconds(elapsed)
-        wait = ", %d wait for their sample" % self.waiting if self.waiting else ""
+        unprepared = sum((plan_mod.read_status(plan_mod.run_dir(self.out_dir, e)) or "")
+                         .startswith("failed") for e in self.others)
+        waiting = len(self.others) - unprepared
+        wait = ", %d wait for their sample" % waiting if waiting else ""
         return "[sweep] progress: %d/%d done, %d failed, %d left%s, %s" % (
-            done + self.skipped, self.total, failed, left, wait, eta), left
+            done + self.skipped, self.total, failed + unprepared, left, wait, eta), left
 
     def poll(self):
         text, left = self.line()

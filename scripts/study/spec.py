@@ -8,6 +8,9 @@ Keys (any other key is an error naming it and the allowed ones):
     NAME: {prepare: SCENE}         a sample scene, prepared once into DIR/samples/NAME.sample
     NAME: {file: FILE, set: {..}}  per-sample overrides (a soil series: e.g. a sample-specific
     NAME: {prepare: SCENE, set: {..}}   root.max_depth or time.safety)
+    NAME: {prepare: SCENE, prepare_set: {particles.seed: 2}}   the sample scene with these
+                                   overrides (any scene key; another particle seed: an
+                                   independent sample of the same soil)
     NAME: {..., scene: FILE, penetrometer_scene: FILE}   this sample's own grow / penetrometer
                                    scene (a cohesive sample needs scenes that list 'cohesion')
   set: {KEY: NUMBER, ...}          fixed overrides for every run
@@ -30,13 +33,14 @@ import re
 import yaml
 
 TOP_KEYS = ("sweep", "scene", "samples", "set", "axes", "penetrometer")
-SAMPLE_KEYS = ("file", "prepare", "set", "scene", "penetrometer_scene")
+SAMPLE_KEYS = ("file", "prepare", "prepare_set", "set", "scene", "penetrometer_scene")
 PEN_KEYS = ("scene", "set", "axes")
 SHORT = {"root.kb": "kb", "root.gap_ratio": "s", "root.seed_x": "x"}
 SECTIONS = ("root", "time", "neighbor", "diagnostics")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
 SAMPLE_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]*$")
 KEY_RE = re.compile(r"^([a-z_]+)\.([a-z_]+)$")
+SCENE_KEY_RE = re.compile(r"^[a-z_]+(\.[a-z_]+)?$")
 NUM_RE = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 
 
@@ -69,9 +73,15 @@ class Run:
 
 
 class Sample:
-    def __init__(self, name, file, prepare, overrides, scene=None, pen_scene=None):
+    def __init__(self, name, file, prepare, overrides, scene=None, pen_scene=None,
+                 prepare_set=None):
         self.name, self.file, self.prepare, self.set = name, file, prepare, overrides
         self.scene, self.pen_scene = scene, pen_scene  # None: the spec's
+        self.prepare_set = prepare_set or {}  # overrides of the sample scene when preparing
+
+    def prepare_arg(self):
+        """The preparation's --set value ('' without overrides)."""
+        return ",".join("%s=%s" % (k, fmt(v)) for k, v in self.prepare_set.items())
 
     def path(self, out_dir):
         return self.file or os.path.join(os.path.abspath(out_dir), "samples", self.name + ".sample")
@@ -157,6 +167,19 @@ class Spec:
             self._bad(where, v, "a map of scene keys to numbers, e.g. {root.max_depth: 0.015}")
         return {self._key(k, where): self._number(x, "%s.%s" % (where, k)) for k, x in v.items()}
 
+    def _scene_numbers(self, v, where):
+        """A map of any scene keys (section.name, or a top-level name such as gravity) to
+        numbers: the keys are the CLI's to check when it prepares the sample."""
+        if not isinstance(v, dict):
+            self._bad(where, v, "a map of scene keys to numbers, e.g. {particles.seed: 2}")
+        out = {}
+        for k, x in v.items():
+            if not SCENE_KEY_RE.match(str(k)):
+                raise SpecError("%s: key '%s.%s': not a scene key; allowed: section.name or a "
+                                "top-level name (README, 'Scene files')" % (self._where, where, k))
+            out[str(k)] = self._number(x, "%s.%s" % (where, k))
+        return out
+
     def _axes(self, v, where):
         if not isinstance(v, dict):
             self._bad(where, v, "a map of scene keys to lists of numbers, e.g. {root.kb: [0.55, 1]}")
@@ -198,7 +221,12 @@ class Spec:
             if scenes[1] and self.pen is None:
                 self._bad(key + ".penetrometer_scene", s["penetrometer_scene"],
                           "only with a top-level 'penetrometer' block")
-            out.append(Sample(name, f, p, self._numbers(s.get("set", {}), key + ".set"), *scenes))
+            if "prepare_set" in s and p is None:
+                self._bad(key + ".prepare_set", s["prepare_set"],
+                          "only with 'prepare' (a ready-made sample file is not prepared)")
+            prep = self._scene_numbers(s.get("prepare_set", {}), key + ".prepare_set")
+            out.append(Sample(name, f, p, self._numbers(s.get("set", {}), key + ".set"), *scenes,
+                              prepare_set=prep))
         return out
 
     # -- the run list -----------------------------------------------------------

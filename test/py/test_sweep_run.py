@@ -133,6 +133,37 @@ class SweepRunTest(unittest.TestCase):
         with open(os.path.join(out, "runs", "made__x0.4", "run.yaml")) as f:
             self.assertEqual(yaml.safe_load(f)["sample_file"], os.path.join(out, "samples", "made.sample"))
 
+    def test_samples_prepared_with_other_particle_seeds(self):
+        body = ("samples:\n  s1: {prepare: config/small_sample.yaml}\n"
+                "  s2: {prepare: config/small_sample.yaml, prepare_set: {particles.seed: %s}}\n"
+                "  s9: {prepare: config/small_sample.yaml, prepare_set: {particles.sed: 2}}\n"
+                "axes: {root.seed_x: [0.5]}\n")
+        spec = self.write_spec("seeds", body % 2)
+        out = os.path.join(self.tmp, "seeds")
+        p = self.sweep(spec, out, "--engine", "local", "--jobs", "1")
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)  # s9's run fails, the others not
+        self.assertIn("config/small_sample.yaml --set particles.seed=2 (log", p.stdout)
+        self.assertIn("progress: 2/3 done, 1 failed, 0 left, finished", p.stdout)
+        samples = os.path.join(out, "samples")
+        # s1 is the sample of the scene as it is; s2 another draw of the same soil
+        self.assertEqual(read(os.path.join(samples, "s1.sample")), read(self.sample))
+        self.assertNotEqual(read(os.path.join(samples, "s2.sample")), read(self.sample))
+        self.assertIn("--set particles.seed=2", read(os.path.join(samples, "s2.sample.origin")))
+        self.assertIn("--set particles.seed=2", read(os.path.join(samples, "s2.log")))
+        for r in ("s1__x0.5", "s2__x0.5"):
+            self.assertEqual(self.status(out, r), "done")
+        st = self.status(out, "s9__x0.5")
+        self.assertIn("sample s9 could not be prepared", st)
+        self.assertIn("override of unknown key 'particles.sed'", st)
+        # Another seed for s2 in the same directory: refused by name, nothing overwritten
+        before = read(os.path.join(samples, "s2.sample"))
+        p = self.sweep(self.write_spec("seeds", body % 3), out, "--engine", "local")
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("sample s2: %s was prepared from another scene" % os.path.join(samples, "s2.sample"),
+                      p.stderr)
+        self.assertIn("--set particles.seed=3 now gives", p.stderr)
+        self.assertEqual(read(os.path.join(samples, "s2.sample")), before)
+
     def test_dry_run_lists_runs_and_estimates(self):
         spec = self.write_spec("dry", "samples: {small: %s}\naxes: {root.kb: [1, 3]}\n" % self.sample)
         out = os.path.join(self.tmp, "dry")

@@ -86,7 +86,7 @@ class SpecTest(unittest.TestCase):
 
     def test_unknown_keys(self):
         self.error(BASE + "sweeps: x\n", "unknown key 'sweeps'", "sweep, scene, samples, set, axes, penetrometer")
-        self.error(BASE.replace("{prepare:", "{prepair:"), "samples.small.prepair", "file, prepare, set, scene, penetrometer_scene")
+        self.error(BASE.replace("{prepare:", "{prepair:"), "samples.small.prepair", "file, prepare, prepare_set, set, scene, penetrometer_scene")
         self.error(BASE.replace("  axes: {root.gap", "  axis: {root.gap"), "penetrometer.axis", "scene, set, axes")
 
     def test_bad_values(self):
@@ -118,6 +118,23 @@ class SpecTest(unittest.TestCase):
         self.error(BASE.replace("small: {prepare: config/small_sample.yaml,",
                                 "small: {prepare: config/small_sample.yaml, scene: nope.yaml,"),
                    "samples.small.scene", "an existing file")
+
+    def test_a_sample_prepared_with_overrides(self):
+        s = self.spec(BASE.replace("small: {prepare: config/small_sample.yaml,",
+                                   "small: {prepare: config/small_sample.yaml, "
+                                   "prepare_set: {particles.seed: 2, gravity: 9.81},"))
+        small = next(x for x in s.samples if x.name == "small")
+        self.assertEqual(small.prepare_arg(), "particles.seed=2,gravity=9.81")
+        self.assertEqual(next(x for x in s.samples if x.name == "reference").prepare_arg(), "")
+        self.error(BASE.replace("reference: config/samples/reference.sample",
+                                "reference: {file: config/samples/reference.sample, prepare_set: {particles.seed: 2}}"),
+                   "samples.reference.prepare_set", "only with 'prepare'")
+        self.error(BASE.replace("small: {prepare: config/small_sample.yaml,",
+                                "small: {prepare: config/small_sample.yaml, prepare_set: {particles.seed: two},"),
+                   "samples.small.prepare_set.particles.seed", "'two'", "a finite number")
+        self.error(BASE.replace("small: {prepare: config/small_sample.yaml,",
+                                "small: {prepare: config/small_sample.yaml, prepare_set: {Particles Seed: 2},"),
+                   "samples.small.prepare_set.Particles Seed", "not a scene key")
 
     def test_keys_a_run_cannot_take(self):
         self.error(BASE.replace("root.max_depth: 0.015", "particles.count: 10"), "set.particles.count",
