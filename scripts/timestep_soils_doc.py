@@ -2,13 +2,16 @@
 """docs/TIMESTEP_SOILS.md: a knob's coarser levels against its finest, soil by soil.
 
 usage: timestep_soils_doc.py SWEEP_DIR [SWEEP_DIR ...] [--knob time.safety] [--reference V]
-                             [--doc FILE] [--figure PNG]
+                             [--pool SOIL=SAMPLE,SAMPLE ...] [--doc FILE] [--figure PNG]
 
 Each SWEEP_DIR is the output of a sweep whose axes are the knob and root.seed_x, over several
 samples (config/study/time_safety_soils.yaml: time.safety 0.1 and 0.3 in six soils, 25 seed
 positions each); several directories are read as one (config/study/time_safety_more.yaml:
 more seeds for two of the soils; each run of a sample, level and seed in one of them only).
-Per sample, the runs of each level are paired with the reference level's
+--pool SOIL=A,B reads samples A and B (the same soil prepared from other particle seeds,
+config/study/time_safety_samples.yaml) as one soil SOIL: a run is paired with the reference
+run of its own sample and seed position, and the pairs of all its samples make one ensemble.
+Per soil, the runs of each level are paired with the reference level's
 (--reference, default the knob's smallest value in the sweep) by seed position, and the
 cap force's ⟨F⟩ and std per run (records with the tip below the surface, in ⟨m⟩g) are
 compared as docs/ACCURACY.md compares a knob's levels (scripts/study/accuracy_metrics.py: the
@@ -39,9 +42,26 @@ def fail(msg):
     sys.exit("[timestep_soils_doc] error: " + msg)
 
 
-def read_runs(sweep_dirs, knob):
-    """sample -> level -> seed -> run record; and the failed runs as (run_id, level, why). A
-    run of the same sample, level and seed in two directories is refused (which one counts?)."""
+def parse_pools(items):
+    """--pool SOIL=A,B ... -> sample -> soil; a sample in two pools is refused."""
+    soil_of = {}
+    for item in items or []:
+        soil, _, names = item.partition("=")
+        samples = [n for n in names.split(",") if n]
+        if not soil or not samples:
+            fail("--pool %r: allowed: SOIL=SAMPLE,SAMPLE (the samples read as one soil)" % item)
+        for n in samples:
+            if n in soil_of:
+                fail("--pool: sample %s is in two pools (%s and %s)" % (n, soil_of[n], soil))
+            soil_of[n] = soil
+    return soil_of
+
+
+def read_runs(sweep_dirs, knob, soil_of=None):
+    """soil -> level -> (sample, seed) -> run record; and the failed runs as (run_id, level,
+    why). A soil is a sample, or the samples soil_of pools under its name. A run of the same
+    sample, level and seed in two directories is refused (which one counts?)."""
+    soil_of = soil_of or {}
     table, failed, versions, where = {}, [], set(), {}
     for sweep_dir in sweep_dirs:
         if not os.path.isdir(os.path.join(sweep_dir, "runs")):
@@ -71,12 +91,18 @@ def read_runs(sweep_dirs, knob):
                 summ = yaml.safe_load(f) or {}
             versions.add(str(summ.get("code_version", "?")))
             st = stats.run_stats(series.force_mg)
-            table.setdefault(r.sample, {}).setdefault(level, {})[seed] = {
+            soil = soil_of.get(r.sample, r.sample)
+            table.setdefault(soil, {}).setdefault(level, {})[(r.sample, seed)] = {
                 "F": st["mean_mg"], "std": st["std_mg"], "cpu": float(summ.get("cpu_seconds") or 0),
                 "steps": int(summ.get("steps") or 0), "stop": str(summ.get("stop_reason", "?")),
                 "dt": float(summ.get("dt") or 0), "particles": int(summ.get("particles") or 0)}
     if not table:
         fail("no finished run in %s" % ", ".join(sweep_dirs))
+    missing = sorted(set(soil_of) - {s for lv in table.values() for runs in lv.values()
+                                     for s, _ in runs})
+    if missing:
+        fail("--pool names sample(s) %s with no finished run in %s" % (", ".join(missing),
+                                                                     ", ".join(sweep_dirs)))
     return table, failed, versions
 
 
@@ -166,19 +192,30 @@ def report(args, table, failed, versions, results):
     knob, ref = args.knob, args.ref_level
     n_runs = sum(len(s) for lv in table.values() for s in lv.values())
     cpu_h = sum(r["cpu"] for lv in table.values() for s in lv.values() for r in s.values()) / 3600
-    seeds = sorted({s for lv in table.values() for runs in lv.values() for s in runs})
-    counts = sorted({len({s for runs in lv.values() for s in runs}) for lv in table.values()})
+    keys = {k for lv in table.values() for runs in lv.values() for k in runs}
+    seeds = sorted({x for _, x in keys})
+    samples = sorted({name for name, _ in keys})
+    counts = sorted({sum(1 for name, _ in keys if name == s) for s in samples})
     per_sample = "%d" % counts[0] if len(counts) == 1 else "%d–%d" % (counts[0], counts[-1])
+    pooled = {soil: sorted({name for runs in lv.values() for name, _ in runs})
+              for soil, lv in table.items()}
+    pooled = {soil: names for soil, names in pooled.items() if names != [soil]}
     lines = [
         "# %s across soils" % knob, "",
         "Made by `scripts/timestep_soils_doc.py %s` on %s (%s) from real runs (code %s); nothing "
-        "typed in." % (" ".join(args.sweep_dirs),
+        "typed in." % (" ".join(args.sweep_dirs + ["--pool " + p for p in args.pool or []]),
                        datetime.date.today().isoformat(), machine.cpu_model(),
                        ", ".join(sorted(versions))), "",
         "Size of the runs: %d finished runs in %d samples, %s seed positions per sample "
         "(root.seed_x %g … %g), %.2f CPU-hours of growth loops; %d run%s did not finish (listed "
-        "below)." % (n_runs, len(table), per_sample, seeds[0], seeds[-1], cpu_h, len(failed),
-                     "" if len(failed) == 1 else "s"), "",
+        "below)." % (n_runs, len(samples), per_sample, seeds[0], seeds[-1], cpu_h, len(failed),
+                     "" if len(failed) == 1 else "s"), ""]
+    if pooled:
+        lines += ["Soils read as one from several samples (the same soil prepared from other "
+                  "particle seeds; each run paired with its own sample's reference run): " +
+                  "; ".join("%s: %s" % (soil, ", ".join(names)) for soil, names in
+                            sorted(pooled.items())) + ".", ""]
+    lines += [
         "Each sample's runs at %s = %g are the reference; every other level is paired with them "
         "by seed position (the same sample, the same root start). An error is the mean paired "
         "difference with its 95 %% CI (widened where neighbouring seeds' differences correlate, "
@@ -189,7 +226,7 @@ def report(args, table, failed, versions, results):
         "would tell, if the differences kept these seeds' mean and spread). ⟨F⟩ and std per "
         "run: the cap force with the tip below the surface, in ⟨m⟩g. Cost: median CPU seconds "
         "of a run's growth loop." % (knob, ref), "",
-        "| sample | disks | %s | runs done | stop reasons | δt [s] | CPU s/run | cost / %g | "
+        "| soil | disks | %s | runs done | stop reasons | δt [s] | CPU s/run | cost / %g | "
         "⟨F⟩ [⟨m⟩g] | ⟨F⟩ error | std [⟨m⟩g] | std error | (error + CI) / value, the larger | "
         "seeds within ±10 %% | verdict |" % (knob, ref),
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -239,10 +276,12 @@ def main():
     ap.add_argument("sweep_dirs", nargs="+", metavar="SWEEP_DIR")
     ap.add_argument("--knob", default="time.safety")
     ap.add_argument("--reference", type=float, help="the reference level (default: the smallest)")
+    ap.add_argument("--pool", action="append", metavar="SOIL=SAMPLE,SAMPLE",
+                    help="read these samples as one soil (repeatable)")
     ap.add_argument("--doc", help="write the Markdown here (default: stdout)")
     ap.add_argument("--figure", help="the figure of the errors (PNG)")
     args = ap.parse_args()
-    table, failed, versions = read_runs(args.sweep_dirs, args.knob)
+    table, failed, versions = read_runs(args.sweep_dirs, args.knob, parse_pools(args.pool))
     all_levels = sorted({lv for s in table.values() for lv in s})
     args.ref_level = args.reference if args.reference is not None else all_levels[0]
     results = {}

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """scripts/timestep_soils_doc.py on synthetic sweeps: a level that agrees is ok, one that shifts
-⟨F⟩ by 30 % is bad, a failed run is listed with its diagnosis."""
+⟨F⟩ by 30 % is bad, a failed run is listed with its diagnosis, samples pooled into one soil
+are paired within each sample."""
 import os
 import shutil
 import subprocess
@@ -26,11 +27,11 @@ class TimestepSoilsDocTest(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp)
 
-    def add(self, sample, level, shift, rng, status="done"):
+    def add(self, sample, level, shift, rng, status="done", phase=7):
         """Per seed a series whose mean is the seed's own (shared by both levels, as a root
-        start's) times 1 + shift, plus noise."""
+        start's; `phase` makes another sample's) times 1 + shift, plus noise."""
         for i, x in enumerate(SEEDS):
-            base = 8.0 + 3.0 * np.sin(7 * i)
+            base = 8.0 + 3.0 * np.sin(phase * i)
             f = np.abs(base * (1 + shift) + rng.normal(0, 0.3, 300))
             rid = "%s__safety%g__x%g" % (sample, level, x)
             write_run(self.sweep, rid, f, np.linspace(1e-4, 1e-2, 300),
@@ -93,6 +94,38 @@ class TimestepSoilsDocTest(unittest.TestCase):
                            text=True)
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("sample soil, time.safety = 0.1, root.seed_x = 0.14 is run twice", p.stderr)
+
+    def test_pooled_samples_make_one_soil_each_run_paired_in_its_own_sample(self):
+        # Two preparations of one soil: the same seed positions meet other grains in each, so
+        # a pair across samples would differ by up to 6 <m>g and the level would be bad.
+        self.add("soil", 0.1, 0.0, np.random.default_rng(1))
+        self.add("soil", 0.3, 0.0, np.random.default_rng(2))
+        self.add("soil_p2", 0.1, 0.0, np.random.default_rng(3), phase=3)
+        self.add("soil_p2", 0.3, 0.0, np.random.default_rng(4), phase=3)
+        p, text = self.run_doc("--pool", "soil=soil,soil_p2")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        row = self.row(text, "soil", "0.3")
+        self.assertIn("| soil | 0 | 0.3 | 50 |", row)
+        self.assertIn("**ok**", row)
+        self.assertIn("/50 |", row)
+        self.assertNotIn("| soil_p2 |", text)
+        self.assertIn("Soils read as one from several samples", text)
+        self.assertIn("soil: soil, soil_p2", text)
+        self.assertIn("100 finished runs in 2 samples, 25 seed positions per sample", text)
+        self.assertIn("--pool soil=soil,soil_p2", text)
+        p, text = self.run_doc()  # unpooled: two soils of 25 pairs each
+        self.assertIn("| soil_p2 | 0 | 0.3 | 25 |", self.row(text, "soil_p2", "0.3"))
+
+    def test_a_bad_pool_is_refused_by_name(self):
+        self.add("soil", 0.1, 0.0, np.random.default_rng(1))
+        self.add("soil", 0.3, 0.0, np.random.default_rng(2))
+        p, _ = self.run_doc("--pool", "soil=soil,soil_p9")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--pool names sample(s) soil_p9 with no finished run", p.stderr)
+        p, _ = self.run_doc("--pool", "a=soil", "--pool", "b=soil")
+        self.assertIn("sample soil is in two pools (a and b)", p.stderr)
+        p, _ = self.run_doc("--pool", "soil")
+        self.assertIn("allowed: SOIL=SAMPLE,SAMPLE", p.stderr)
 
     def test_a_sample_without_the_reference_level_is_refused(self):
         self.add("soil", 0.1, 0.0, np.random.default_rng(1))
