@@ -2,15 +2,16 @@
 # open at 97 seed positions of one sample: cohesion2 (about 130 would tell) and phi_loose
 # (about 210). Each new sample is the soil's scene prepared from another particle seed (the
 # radii draw, and for phi_loose the removals), an independent draw of the same soil; 49 seed
-# positions 0.015 W apart in each, both levels: 490 runs, about 1.2 CPU-hours, and three
-# removal-relaxations of about 7 min. The samples alternate between the soils, seed-major, so
-# a sweep stopped early leaves whole pairs of both. Read with the other sweeps, each soil's
-# samples as one:
+# positions 0.015 W apart in each, both levels: 686 runs, about 1.7 CPU-hours, and five
+# removal-relaxations of about 6 min. The samples alternate between the soils, seed-major, so
+# a sweep stopped early leaves whole pairs of both; phi_loose_p5 and _p6 came last, when the
+# first five samples' runs showed phi_loose still open at 102 positions (about 290 would tell).
+# Read with the other sweeps, each soil's samples as one:
 #   scripts/rhizodem sweep config/study/time_safety_samples.yaml -o runs/safety_samples
 #   scripts/timestep_soils_doc.py runs/safety_soils runs/safety_soils_more runs/safety_soils_d16 \
 #     runs/safety_soils_d16q runs/safety_samples \
 #     --pool cohesion2=cohesion2,cohesion2_p2,cohesion2_p3 \
-#     --pool phi_loose=phi_loose,phi_loose_p2,phi_loose_p3,phi_loose_p4
+#     --pool phi_loose=phi_loose,phi_loose_p2,phi_loose_p3,phi_loose_p4,phi_loose_p5,phi_loose_p6
 sweep: time_safety_samples
 scene: config/grow_default.yaml
 samples:
@@ -21,6 +22,8 @@ samples:
                  scene: config/study/grow_cohesive.yaml}
   phi_loose_p3: {prepare: config/study/samples/phi_loose.yaml, prepare_set: {particles.seed: 3}}
   phi_loose_p4: {prepare: config/study/samples/phi_loose.yaml, prepare_set: {particles.seed: 4}}
+  phi_loose_p5: {prepare: config/study/samples/phi_loose.yaml, prepare_set: {particles.seed: 5}}
+  phi_loose_p6: {prepare: config/study/samples/phi_loose.yaml, prepare_set: {particles.seed: 6}}
 set: {root.max_depth: 0.010}
 axes:                  # seed first: the runs go seed by seed, both levels of a seed together
   root.seed_x: [0.14, 0.155, 0.17, 0.185, 0.20, 0.215, 0.23, 0.245, 0.26, 0.275, 0.29, 0.305,
