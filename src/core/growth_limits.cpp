@@ -23,9 +23,16 @@ const double kMinStepsPerElement = 100;
 // reference soil, so the cap never makes it long; a given time.dt is refused.
 const double kMaxTipAdvance = 0.01;
 
+namespace {
+
+// The length the tip's advance per step is measured in: min(R_min, R_r).
+double tipScale(const RootOptions& o, double r_min) { return std::min(r_min, 0.5 * o.diameter); }
+
+}  // namespace
+
 double tipAdvanceStepLimit(const RootOptions& o, double u_g, double r_min) {
   if (!(u_g > 0)) return INFINITY;
-  const double largest = kMaxTipAdvance * std::min(r_min, 0.5 * o.diameter);
+  const double largest = kMaxTipAdvance * tipScale(o, r_min);
   double dt = largest / u_g;
   while (u_g * dt > largest) dt = std::nextafter(dt, 0.0);  // the check below must pass at the cap
   return dt;
@@ -50,7 +57,7 @@ void checkGrowthLimits(const GrowthLimitInputs& in) {
       << kMinStepsPerElement * per_step << " m, or a smaller u_g (root.growth_rate, root.tau_over_tg)";
     throw ConfigError(e.str());
   }
-  const double scale = std::min(in.r_min, 0.5 * o.diameter);
+  const double scale = tipScale(o, in.r_min);
   if (per_step > kMaxTipAdvance * scale) {
     std::ostringstream e;
     e << "root growth rate u_g = " << in.u_g << " m/s (root.growth_rate or root.tau_over_tg): with "
