@@ -90,7 +90,7 @@ def prepare_samples(plan, out_dir, jobs):
     def prep(s):
         log = s["file"][:-len(".sample")] + ".log"
         over = s.get("prepare_set", "")
-        what = s["prepare"] + (" --set " + over if over else "")
+        what = sample_origin.described(s["prepare"], over)
         print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], what, log), flush=True)
         # --resume: a removal scene goes on from its last relaxation's checkpoint (FILE.ckpt);
         # the log of an earlier attempt is kept above this one's, and the diagnosis is this

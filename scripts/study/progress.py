@@ -79,9 +79,10 @@ class Progress:
         self.total = len(plan["runs"])
         mine = set(self.indices)
         others = [e for e in plan["runs"] if e["index"] not in mine]
-        self.skipped = sum(plan_mod.read_status(plan_mod.run_dir(out_dir, e)) == "done" for e in others)
+        # the others not done: those of samples being prepared, or whose preparation failed
         self.others = [e for e in others
                        if plan_mod.read_status(plan_mod.run_dir(out_dir, e)) != "done"]
+        self.skipped = len(others) - len(self.others)
         self.costs, self.estimated = run_costs(plan, out_dir, mine)
         self.t0 = time.monotonic()
         self.last_line, self.last_time = None, 0.0

@@ -19,6 +19,7 @@ def fingerprint(scene, overrides=""):
 
 
 def described(scene, overrides=""):
+    """The scene's path and its overrides, as logs and messages name a preparation."""
     return os.path.abspath(scene) + (" --set " + overrides if overrides else "")
 
 

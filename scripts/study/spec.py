@@ -60,6 +60,11 @@ def fmt(v):
     return repr(v)[:-2] if repr(v).endswith(".0") else repr(v)
 
 
+def set_arg(overrides):
+    """key -> number as the CLI's --set value: k=v,k=v ('' for none)."""
+    return ",".join("%s=%s" % (k, fmt(v)) for k, v in overrides.items())
+
+
 class Run:
     def __init__(self, index, kind, sample, scene, overrides, point):
         self.index, self.kind, self.sample, self.scene = index, kind, sample, scene
@@ -69,7 +74,7 @@ class Run:
         self.run_id = None
 
     def set_arg(self):
-        return ",".join("%s=%s" % (k, fmt(v)) for k, v in self.overrides.items())
+        return set_arg(self.overrides)
 
 
 class Sample:
@@ -81,7 +86,7 @@ class Sample:
 
     def prepare_arg(self):
         """The preparation's --set value ('' without overrides)."""
-        return ",".join("%s=%s" % (k, fmt(v)) for k, v in self.prepare_set.items())
+        return set_arg(self.prepare_set)
 
     def path(self, out_dir):
         return self.file or os.path.join(os.path.abspath(out_dir), "samples", self.name + ".sample")
@@ -162,23 +167,20 @@ class Spec:
                             % (self._where, where, k, ", ".join(SECTIONS)))
         return str(k)
 
-    def _numbers(self, v, where):
-        if not isinstance(v, dict):
-            self._bad(where, v, "a map of scene keys to numbers, e.g. {root.max_depth: 0.015}")
-        return {self._key(k, where): self._number(x, "%s.%s" % (where, k)) for k, x in v.items()}
+    def _scene_key(self, k, where):
+        """Any scene key (section.name, or a top-level name such as gravity): the CLI checks
+        that the scene has it when it prepares the sample."""
+        if not SCENE_KEY_RE.match(str(k)):
+            raise SpecError("%s: key '%s.%s': not a scene key; allowed: section.name or a "
+                            "top-level name (README, 'Scene files')" % (self._where, where, k))
+        return str(k)
 
-    def _scene_numbers(self, v, where):
-        """A map of any scene keys (section.name, or a top-level name such as gravity) to
-        numbers: the keys are the CLI's to check when it prepares the sample."""
+    def _numbers(self, v, where, key=None, example="{root.max_depth: 0.015}"):
+        """A map of keys (checked by `key`, default a key a run can override) to numbers."""
+        key = key or self._key
         if not isinstance(v, dict):
-            self._bad(where, v, "a map of scene keys to numbers, e.g. {particles.seed: 2}")
-        out = {}
-        for k, x in v.items():
-            if not SCENE_KEY_RE.match(str(k)):
-                raise SpecError("%s: key '%s.%s': not a scene key; allowed: section.name or a "
-                                "top-level name (README, 'Scene files')" % (self._where, where, k))
-            out[str(k)] = self._number(x, "%s.%s" % (where, k))
-        return out
+            self._bad(where, v, "a map of scene keys to numbers, e.g. " + example)
+        return {key(k, where): self._number(x, "%s.%s" % (where, k)) for k, x in v.items()}
 
     def _axes(self, v, where):
         if not isinstance(v, dict):
@@ -224,7 +226,8 @@ class Spec:
             if "prepare_set" in s and p is None:
                 self._bad(key + ".prepare_set", s["prepare_set"],
                           "only with 'prepare' (a ready-made sample file is not prepared)")
-            prep = self._scene_numbers(s.get("prepare_set", {}), key + ".prepare_set")
+            prep = self._numbers(s.get("prepare_set", {}), key + ".prepare_set", self._scene_key,
+                                 "{particles.seed: 2}")
             out.append(Sample(name, f, p, self._numbers(s.get("set", {}), key + ".set"), *scenes,
                               prepare_set=prep))
         return out
