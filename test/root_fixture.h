@@ -81,11 +81,13 @@ struct RootDriver {
   }
 };
 
-// A small settled sample for runs in soil (200 disks, 10 columns).
-inline Simulation smallSample() {
+// A small settled sample for runs in soil (200 disks, 10 columns), prepared
+// at time.safety `safety`.
+inline Simulation smallSample(double safety = Scene().time.safety) {
   Scene s;
   s.particles.count = 200;
   s.particles.columns = 10;
+  s.time.safety = safety;
   return sediment(s, nullptr);
 }
 

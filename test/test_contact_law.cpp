@@ -220,6 +220,7 @@ TEST(Cohesion, DebondingDistanceKeepsAdhesionAfterSeparation) {
 
 TEST(Torque, TangentialForceSpinsBothDisksTheSameWay) {
   Scene s = sceneWith(effects({Effect::Friction}));
+  s.time.safety = 0.1;  // short enough steps that the pair still touches after 10
   const double r = 1.5e-3;
   Particles p = disks({{0.5, 0.5, r}, {0.5 + 2 * r - 1e-5, 0.5, r}});
   p.v(1, 0) = 0.01;  // disk 0 slides up along disk 1

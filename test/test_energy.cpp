@@ -87,6 +87,7 @@ TEST(EnergyLedger, FrictionTakesTheKineticEnergyOfASlidingBlock) {
 
 TEST(EnergyLedger, ElasticDisksKeepWhatTheyHad) {
   Scene s = withLedger(sceneWith(effects({Effect::Gravity})));
+  s.time.safety = 0.1;  // the 0.5 % bound below is for this δt (the residual grows as δt²)
   Particles p = disks({{0.3, 0.012, 1.5e-3}, {0.3015, 0.020, 1.2e-3}, {0.31, 0.004, 1.8e-3}});
   Simulation sim(s, p, 0.4);
   sim.run(static_cast<std::int64_t>(0.3 / sim.dt()));

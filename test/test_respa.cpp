@@ -20,8 +20,10 @@ struct Window {
   std::vector<double> cap;  // axial cap force at every coarse step [N]
 };
 
+// Prepared at time.safety 0.1: the window below was sized on this sample (the
+// root crosses the gap and loads its cap within it).
 const Simulation& dampedSample() {
-  static const Simulation s = test::smallSample();
+  static const Simulation s = test::smallSample(0.1);
   return s;
 }
 
@@ -47,6 +49,7 @@ Window grow(const Simulation& sample, double coarse_dt, int per, bool respa, int
   run.effects = sample.scene().effects.with(Effect::Root);
   run.root = o;
   run.time.dt = coarse_dt / per;
+  run.time.safety = 0.1;  // the sub-step counts of the δt below (0.1 of its bound)
   run.time.root_respa = respa ? 1 : 0;
   sim.adoptRunScene(run);
   addRoot(sim, false);

@@ -55,6 +55,7 @@ Simulation heap(EffectSet e, int skip_checks) {
   s.particles.count = 60;
   s.particles.columns = 6;
   s.neighbor.skip_checks = skip_checks;
+  s.time.safety = 0.1;  // the kick below is sized in steps of this δt
   Lattice lat = triangularLattice(s.particles);
   return Simulation(s, lat.particles, lat.box_width);
 }

@@ -359,7 +359,7 @@ class EndToEnd(unittest.TestCase):
         self.assertIn("Made by `scripts/rhizodem accuracy --quick --knobs root.record_interval,root.mass_scale "
                       "--levels 2 --seeds 0.4 --depth 0.0008 -o %s --jobs 1` on " % out, report)
         self.assertIn("- base point: each knob is varied with every other knob at this build's "
-                      "default: time.safety 0.1,", report)
+                      "default: time.safety 0.3,", report)
         # Runs made about other defaults are refused, not compared across two base points.
         path = os.path.join(out, "base_point.yaml")
         with open(path) as f:

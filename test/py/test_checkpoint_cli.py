@@ -18,7 +18,7 @@ REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
     os.path.join(os.path.dirname(__file__), "..", ".."))
 CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
 SCENE = os.path.join(REPO, "config/grow_default.yaml")
-DEPTH = "root.max_depth=0.003"
+DEPTH = "root.max_depth=0.009"
 OUTPUTS = ("cap_force.csv", "shape.csv", "particles.csv", "contacts.csv", "root_final.csv")
 SAME_KEYS = ("stop_reason", "steps", "time", "depth", "elements", "records_below_surface",
              "mean_force_mg", "std_force_mg", "max_force_mg", "mean_force")
@@ -62,8 +62,8 @@ class CheckpointCliTest(unittest.TestCase):
 
     def interrupted(self, out):
         """A run stopped by SIGTERM once its first periodic checkpoint is there. Checkpoints
-        every 0.3 s and the signal 0.15 s after the first: the run (3 mm, 1.4 s on an AMD EPYC
-        of 2026-12-18, 4 times that on the Xeon) is still going."""
+        every 0.3 s and the signal 0.15 s after the first: the run (9 mm, 1.0 s on an AMD EPYC
+        of 2026-12-24; 3 mm took 1.4 s at time.safety 0.1, 4 times that on the Xeon) is still going."""
         cmd = [CLI, "grow", SCENE, "--sample", self.sample, "-o", out, "--quiet", "--set", DEPTH,
                "--checkpoint-every", "0.3", "--resume"]
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -23,7 +23,7 @@ REPO = os.environ.get("RHIZODEM_SOURCE_DIR") or os.path.abspath(
     os.path.join(os.path.dirname(__file__), "..", ".."))
 CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
 EXPORT = os.path.join(REPO, "scripts", "vtk_export.py")
-EVERY = 5000  # steps between snapshots (a multiple of root.record_interval = 10)
+EVERY = 2000  # steps between snapshots (a multiple of root.record_interval = 10)
 
 HEADER = "uint32 seq\ntime stamp\nstring frame_id\n"
 # ContactForces as recorded before kind, the parts and the branch lines were added.

@@ -137,9 +137,10 @@ class SlurmArrayTest(unittest.TestCase):
         self.assertTrue(os.access(CLI, os.X_OK), "rhizodem_cli not built at %s" % CLI)
         up = self.cluster("up")  # the cluster of the first test, or a new one when run alone
         self.assertEqual(up.returncode, 0, up.stdout + up.stderr)
-        # 6 mm: about 3 s of growth on an AMD EPYC of 2026-12-18 (12 s on the Xeon), so that
-        # the task is still running when each signal comes (checkpoints every 0.3 s).
-        depth, x = "0.006", "0.5"
+        # 18 mm: about 3 s of growth on an AMD EPYC of 2026-12-24 (6 mm took as long at
+        # time.safety 0.1; 12 s on the Xeon), so that the task is still running when each
+        # signal comes (checkpoints every 0.3 s).
+        depth, x = "0.018", "0.5"
         ref = os.path.join(self.tmp, "uninterrupted")
         t0 = time.monotonic()
         r = subprocess.run([CLI, "grow", os.path.join(REPO, "config/grow_default.yaml"), "--sample", self.sample,
