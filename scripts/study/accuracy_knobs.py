@@ -51,7 +51,7 @@ def multiple(level):
 
 
 KNOBS = [
-    Knob("time.safety", "set", [0.025, 0.05, 0.1, 0.2, 0.3], 0.025, [0.025, 0.1, 0.3],
+    Knob("time.safety", "set", [0.025, 0.05, 0.1, 0.2, 0.3, 0.4], 0.025, [0.025, 0.1, 0.3],
          "δt as a fraction of the stable bound (it also sets the automatic joint sub-steps)"),
     Knob("time.root_respa", "set", [0, 1], 0, [0, 1],
          "root-contact time-step scheme (0: the whole soil steps at the root's δt; "
