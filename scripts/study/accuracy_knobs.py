@@ -56,8 +56,10 @@ KNOBS = [
     Knob("time.root_respa", "set", [0, 1], 0, [0, 1],
          "root-contact time-step scheme (0: the whole soil steps at the root's δt; "
          "1: root contacts on their own sub-step level, docs/TIME_POLICY.md)"),
-    Knob("root.substeps", "set", ["x4", "x2", 0, "x0.5", "x0.25"], "x4", ["x4", 0, "x0.5"],
-         "joint sub-steps per step (0: automatic; xK: K times the automatic count)"),
+    Knob("root.substeps", "set", ["x4", "x2", 0, "x0.75", "x0.6"], "x4", ["x4", 0, "x0.6"],
+         "joint sub-steps per step (0: automatic; xK: K times the automatic count; the "
+         "automatic count puts a joint sub-step at time.safety of its bound, so below "
+         "0.5/0.3 of it, x0.6, a count is refused by the safe fraction)"),
     Knob("neighbor.skin", "set", [1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4], 1.6e-3, [1.6e-3, 4e-4, 1e-4],
          "Verlet-list skin (the largest skin is the most conservative list)", unit="m"),
     Knob("root.record_interval", "set", [1, 10, 100, 1000], 1, [1, 10, 100],

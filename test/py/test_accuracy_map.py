@@ -251,7 +251,7 @@ class Knobs(unittest.TestCase):
     def test_substeps_multiples_and_default_added(self):
         k = ak.BY_NAME["root.substeps"]
         levels, finest, default = ak.resolve_levels(k, True, 0, auto_substeps=12)
-        self.assertEqual((levels, finest), ([48, 0, 6], 48))
+        self.assertEqual((levels, finest), ([48, 0, 7], 48))
         with self.assertRaises(ak.KnobError):
             ak.resolve_levels(k, True, 0, auto_substeps=None)
         levels, _, _ = ak.resolve_levels(ak.BY_NAME["time.safety"], True, 0.15)
