@@ -57,8 +57,9 @@ def main():
         "The picture: `scripts/rhizodem screenshot %s -o %s --wait %s --start %g` — rviz under "
         "Xvfb replaying the bag from t = %g s (sim time) through `launch/replay.launch` and the "
         "`markers` node; it shows the state somewhat after that (rosbag play does not keep up "
-        "with 50 000 cap-force messages per simulated second, so the exact moment varies)."
-        % (os.path.basename(a.bag), os.path.relpath(a.out, REPO), a.wait, a.start, a.start), "",
+        "with %.0f cap-force messages per simulated second, so the exact moment varies)."
+        % (os.path.basename(a.bag), os.path.relpath(a.out, REPO), a.wait, a.start, a.start,
+           counts.get("/cap_force", 0) / float(field(s, "time"))), "",
         "Size of the run: %s particles, %s steps of %s s, %s root elements, %.0f s of wall time "
         "for the growth loop; the bag holds %d cap-force records, %d particle states, %d contact "
         "networks and %d root states (%.0f MB)." % (
