@@ -58,8 +58,8 @@ KNOBS = [
          "1: root contacts on their own sub-step level, docs/TIME_POLICY.md)"),
     Knob("root.substeps", "set", ["x4", "x2", 0, "x0.75", "x0.6"], "x4", ["x4", 0, "x0.6"],
          "joint sub-steps per step (0: automatic; xK: K times the automatic count; the "
-         "automatic count puts a joint sub-step at time.safety of its bound, so below "
-         "0.5/0.3 of it, x0.6, a count is refused by the safe fraction)"),
+         "automatic count puts a joint sub-step at time.safety (0.3) of its bound, so a count "
+         "below 0.3/0.5 = 0.6 of it is refused by the safe fraction)"),
     Knob("neighbor.skin", "set", [1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4], 1.6e-3, [1.6e-3, 4e-4, 1e-4],
          "Verlet-list skin (the largest skin is the most conservative list)", unit="m"),
     Knob("root.record_interval", "set", [1, 10, 100, 1000], 1, [1, 10, 100],
