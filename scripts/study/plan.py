@@ -4,6 +4,8 @@ DIR/sweep.yaml   a copy of the spec
 DIR/runs.tsv     index, run_id, kind, sample, overrides: array task i <-> run i
 DIR/plan.json    the same runs with absolute paths, for `sweep.py run-one DIR i`
 DIR/runs/<run_id>/{run.yaml, log.txt, status, ...}
+DIR/defaults.yaml  every scene key at the defaults of the build that began the sweep
+                 (`rhizodem_cli defaults`): a build whose defaults differ is refused there
 A status file holds one line: `done`, `failed <exit code> <diagnosis>`, or
 `interrupted 75 <where>` (the run was stopped by a signal after it wrote its checkpoint,
 DIR/runs/<run_id>/checkpoint.bin: running it again continues it).
@@ -73,6 +75,8 @@ def make_plan(spec, out_dir, cli, graph, checkpoint_every=CHECKPOINT_EVERY):
                          "prepare_set": s.prepare_arg()} for s in spec.samples],
             "runs": [run_entry(r, out_dir) for r in spec.runs]}
     check_done_runs(plan, out_dir)
+    plan["defaults"] = build_defaults(cli)
+    check_defaults(out_dir, plan["defaults"])
     for smp in plan["samples"]:
         why = smp["prepare"] and sample_origin.mismatch(smp["file"], smp["prepare"],
                                                         smp["prepare_set"])
@@ -89,6 +93,56 @@ def write_plan(spec, plan, out_dir):
              for e in plan["runs"]]
     atomic_write(os.path.join(out_dir, "runs.tsv"), "\n".join(rows) + "\n")
     atomic_write(os.path.join(out_dir, "plan.json"), json.dumps(plan, indent=1) + "\n")
+    path = os.path.join(out_dir, DEFAULTS_FILE)
+    if plan.get("defaults") and not os.path.exists(path):
+        if len(pending(plan, out_dir)) == len(plan["runs"]):
+            atomic_write(path, plan["defaults"])
+        else:
+            print("[sweep] %s: runs done before the folder recorded its build's defaults (%s); "
+                  "the scene.yaml of each holds the scene it ran" % (out_dir, DEFAULTS_FILE),
+                  flush=True)
+
+
+DEFAULTS_FILE = "defaults.yaml"
+
+
+def build_defaults(cli):
+    """`rhizodem_cli defaults` of the sweep's build: every scene key at its default, or None
+    when there is no built CLI (a plan made only to check a spec)."""
+    if not os.access(cli, os.X_OK):
+        return None
+    r = subprocess.run([cli, "defaults"], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise spec_mod.SpecError("%s defaults failed (exit %d): %s" % (cli, r.returncode,
+                                                                     r.stderr.strip()))
+    return r.stdout
+
+
+def flat_keys(text):
+    """{section.key: value} of a scene's YAML."""
+    out = {}
+    for k, v in (yaml.safe_load(text) or {}).items():
+        for kk, vv in (v.items() if isinstance(v, dict) else [(None, v)]):
+            out[k if kk is None else "%s.%s" % (k, kk)] = vv
+    return out
+
+
+def check_defaults(out_dir, defaults):
+    """Runs and samples made with other defaults are not resumed beside this build's: refuse,
+    naming each key whose default moved (keys one of the builds lacks are not compared)."""
+    path = os.path.join(out_dir, DEFAULTS_FILE)
+    if defaults is None or not os.path.exists(path):
+        return
+    with open(path) as f:
+        old = flat_keys(f.read())
+    new = flat_keys(defaults)
+    moved = ["%s %s (the folder's) -> %s (this build)" % (k, old[k], new[k])
+             for k in sorted(old) if k in new and old[k] != new[k]]
+    if moved:
+        raise spec_mod.SpecError(
+            "%s holds runs and samples made with other defaults: %s; allowed: the same defaults "
+            "(%s). Use a new output directory (-o), or move %s away"
+            % (out_dir, "; ".join(moved), path, out_dir))
 
 
 def load_plan(out_dir):

@@ -72,6 +72,7 @@ std::string usage() {
          "            [--set KEY=V,...] [--quiet]\n"
          "                                           removal-relaxation: phi(N*) to CSV\n"
          "  summary FILE                             print a sample's summary\n"
+         "  defaults                                 print every scene key at this build's default\n"
          "  grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,root.max_depth=0.01] [--quiet]\n"
          "            [--snapshots N] [--checkpoint-every S] [--resume]\n"
          "                                           grow a root (or push a penetrometer) through a sample;\n"
@@ -190,6 +191,13 @@ int removal(const Args& args) {
   if (a.has("sample")) saveSample(sim, a.get("sample"));
   if (!ckpt.empty()) std::filesystem::remove(ckpt);  // the sample and the CSV hold the result
   std::printf("# phi(N*) written to %s\n%s", a.get("out").c_str(), sampleSummary(sim).c_str());
+  return 0;
+}
+
+int defaults(const Args& args) {
+  parse(args, {}, {}, 0, "defaults");
+  std::printf("# every scene key at the defaults of this build (%s)\n%s", codeVersion(),
+              sceneToYaml(Scene()).c_str());
   return 0;
 }
 

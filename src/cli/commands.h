@@ -11,6 +11,7 @@ using Args = std::vector<std::string>;
 int prepare(const Args& args);   // prepare SCENE.yaml -o FILE [--resume] [--quiet]
 int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]] [--quiet]
 int summary(const Args& args);   // summary FILE
+int defaults(const Args& args);  // defaults: every scene key at this build's default
 int benchRun(const Args& args);  // bench-run ... (see usage)
 int benchAb(const Args& args);   // bench-ab ... (see usage)
 int grow(const Args& args);      // grow SCENE.yaml --sample FILE -o OUTDIR [--set K=V,…] [--quiet]

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       {"prepare", cli::prepare},
       {"removal", cli::removal},
       {"summary", cli::summary},
+      {"defaults", cli::defaults},
       {"bench-run", cli::benchRun},
       {"bench-ab", cli::benchAb},
       {"grow", cli::grow},

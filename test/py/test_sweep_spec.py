@@ -195,6 +195,54 @@ class SampleOriginTest(unittest.TestCase):
             self.assertIn("allowed: the same scene", msg)
 
 
+class DefaultsTest(unittest.TestCase):
+    """A sweep folder records its build's defaults; a build whose defaults differ is refused."""
+    CLI = os.environ.get("RHIZODEM_CLI") or os.path.join(REPO, ".ws/devel/lib/rhizodem/rhizodem_cli")
+
+    def plan(self, out):
+        spec_path = os.path.join(os.path.dirname(out), "spec.yaml")
+        with open(spec_path, "w") as f:
+            f.write("sweep: t\nscene: config/grow_default.yaml\nsamples:\n"
+                    "  reference: config/samples/reference.sample\naxes: {root.seed_x: [0.3, 0.5]}\n")
+        spec = Spec(spec_path)
+        return spec, plan_mod.make_plan(spec, out, self.CLI, False)
+
+    def test_other_defaults_are_refused_by_key_and_an_older_folder_is_not_stamped(self):
+        if not os.access(self.CLI, os.X_OK):
+            raise AssertionError("rhizodem_cli not built at %s (set RHIZODEM_CLI)" % self.CLI)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "o")
+            spec, plan = self.plan(out)
+            plan_mod.write_plan(spec, plan, out)
+            path = os.path.join(out, "defaults.yaml")
+            with open(path) as f:
+                text = f.read()
+            with open(os.path.join(REPO, "config", "reference_sample.yaml")) as f:
+                shipped = plan_mod.flat_keys(f.read())  # every key at its default (a gtest checks)
+            recorded = plan_mod.flat_keys(text)
+            for k in ("time.safety", "contact.kn", "neighbor.skin", "settle.speed_ratio"):
+                self.assertEqual(float(recorded[k]), float(shipped[k]), k)
+            self.plan(out)  # the same build: accepted
+            with open(path, "w") as f:
+                f.write(text.replace("  safety: ", "  safety: 0.1 #", 1).replace("  skin: ", "  skin: 0.0008 #", 1))
+            with self.assertRaises(SpecError) as cm:
+                self.plan(out)
+            msg = str(cm.exception)
+            self.assertIn("holds runs and samples made with other defaults: neighbor.skin 0.0008 (the "
+                          "folder's) -> 0.0004 (this build); time.safety 0.1 (the folder's) -> %r (this "
+                          "build)" % recorded["time.safety"], msg)
+            self.assertIn("Use a new output directory (-o)", msg)
+            # A folder with runs done before it recorded defaults is not stamped with these.
+            os.remove(path)
+            run = os.path.join(out, "runs", plan["runs"][0]["run_id"])
+            os.makedirs(run)
+            with open(os.path.join(run, "status"), "w") as f:
+                f.write("done\n")
+            spec, plan = self.plan(out)
+            plan_mod.write_plan(spec, plan, out)
+            self.assertFalse(os.path.exists(path))
+
+
 class DiagnosisTest(unittest.TestCase):
     def test_an_appended_log_is_diagnosed_from_this_attempt_on(self):
         with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
