@@ -4,6 +4,7 @@
 usage: accuracy.py [--quick] [--report FILE] [--figures DIR] [-o OUT] [--jobs N]
                    [--knobs a,b,...] [--engine local|parallel] [--dry-run]
                    [--depth M] [--seeds x1,x2,...|FIRST:LAST:COUNT] [--levels N]
+                   [--samples-per-level K]
 
 For every knob (scripts/study/accuracy_knobs.py) a sweep of its levels x seed positions is
 planned and run on the sweep tooling (scripts/study: spec, plan, engines, run_one; runs already
@@ -18,6 +19,10 @@ preparation is compared by the Φ, Z and preparation time of samples prepared pe
 --quick: the 200-disk sample (prepared once into OUT), 2.5 mm deep, 3 seeds, 3 levels per
 knob. Otherwise: the reference sample, 10 mm deep, 5 seeds, every level; the estimated
 core-hours are printed first (from short timing runs, as `sweep --dry-run`).
+--samples-per-level K: a sample knob (contact.kn: each level is its own sample, so its packing
+differs too) prepares K samples per level, from particles.seed 1 … K, and grows every seed
+position in each; a level's ensemble is then its K × seeds runs, paired with the finest level's
+by (particles.seed, root.seed_x), so that the samples' own spread is in the error.
 Exit status: 0 the report is written, 1 a run failed (the report lists it), 2 bad usage.
 """
 import argparse
@@ -66,6 +71,9 @@ def parse_args(argv):
                     "spaced (default: 3 quick, 5 full)")
     ap.add_argument("--levels", type=positive_int,
                     help="keep at most N levels per knob (the finest, the default, then the coarsest)")
+    ap.add_argument("--samples-per-level", type=positive_int, metavar="K",
+                    help="sample knobs: K samples per level, from particles.seed 1 … K (default: one, "
+                    "from the sample scene's own seed)")
     return ap.parse_args(argv)
 
 
@@ -146,6 +154,11 @@ def main(argv):
                                "(COUNT ≥ 2 evenly spaced positions from FIRST to LAST)" % a.seeds)
         if not all(0 < s < 1 for s in cfg["seeds"]) or len(set(cfg["seeds"])) != len(cfg["seeds"]):
             return usage_error("--seeds %s: distinct numbers in (0, 1)" % a.seeds)
+    if a.samples_per_level and not any(k.kind == "sample" for k in knobs):
+        return usage_error("--samples-per-level %d: only for the knobs prepared per level (%s); "
+                           "--knobs has none" % (a.samples_per_level, ", ".join(
+                               k.name for k in ak.BY_NAME.values() if k.kind == "sample")))
+    cfg["sample_pseeds"] = list(range(1, a.samples_per_level + 1)) if a.samples_per_level else None
     engine = a.engine or ("parallel" if shutil.which("parallel") else "local")
     cli = plan_mod.default_cli()
     if not os.access(cli, os.X_OK):
@@ -193,7 +206,9 @@ def main(argv):
             any(ak.same(v, default) for v in levels)
         own = [v for v in levels if not (entry["shared_default"] and ak.same(v, default))]
         if k.kind != "prep":
-            entry["spec"], entry["sample_levels"] = arun.write_spec(k, own, cfg["seeds"], cfg, entry["dir"])
+            entry["spec"], entry["sample_levels"] = arun.write_spec(
+                k, own, cfg["seeds"], cfg, entry["dir"],
+                cfg["sample_pseeds"] if k.kind == "sample" else None)
         plans.append(entry)
         print("[accuracy] %s: levels %s (finest %s, default %s)" % (
             k.name, ", ".join(spec_mod.fmt(v) for v in levels), spec_mod.fmt(finest),
@@ -338,9 +353,11 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
     versions = sorted({r.get("code_version") for r in runs if r.get("code_version")})
     today = datetime.date.today().isoformat()
     # A map of some knobs only (--knobs) names them: it is not the map of every knob.
+    pseeds = cfg.get("sample_pseeds")
     title = ("the map of the numerical knobs" if not getattr(a, "knobs", None) else
-             "%s at %d seed positions" % (", ".join(p["knob"].name for p in plans if p.get("knob")),
-                                          len(cfg["seeds"])))
+             "%s at %d seed positions%s" % (", ".join(p["knob"].name for p in plans if p.get("knob")),
+                                            len(cfg["seeds"]), " in %d samples per level" % len(pseeds)
+                                            if pseeds else ""))
     L = ["# Accuracy against cost: %s" % title, "",
          "Made by `scripts/rhizodem accuracy%s` on %s (%s, %d cores; runs %d at a time, engine %s); "
          "this invocation took %.0f s of wall time, reusing the runs already done in its output "
@@ -357,6 +374,12 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
          % (", ".join(spec_mod.fmt(s) for s in cfg["seeds"]),
             "; the preparation criterion: particles.seed = %s" % ", ".join(str(s) for s in cfg["pseeds"])
             if any(p.get("kind") == "prep" for p in plans) else ""),
+         ] + (["- the knobs prepared per level (%s): %d samples per level, prepared from particles.seed "
+               "= %s, every seed position grown in each: %d members per level, paired with the finest "
+               "level's by (particles.seed, root.seed_x)" % (
+                   ", ".join(p["knob"].name for p in plans if p.get("knob") and p["knob"].kind == "sample"),
+                   len(pseeds), ", ".join(str(s) for s in pseeds), len(pseeds) * len(cfg["seeds"]))]
+              if pseeds and any(p.get("knob") and p["knob"].kind == "sample" for p in plans) else []) + [
          "- base point: each knob is varied with every other knob at this build's default: %s" % (
              ", ".join("%s %s" % (k, spec_mod.fmt(v)) for k, v in cfg.get("base_point", {}).items())),
          "- the knobs set in the scene share one ensemble at the defaults (every knob at its default is "

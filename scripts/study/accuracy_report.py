@@ -71,8 +71,8 @@ def grow_table(knob, rows):
     for r in rows:
         for seed, why in sorted(r["failed"].items()):
             lines.append("")
-            lines.append("- level %s, seed x = %s did not finish: %s" % (
-                level_text(knob, r["value"]), spec_mod.fmt(seed), why.replace("|", "\\|")))
+            lines.append("- level %s, %s did not finish: %s" % (
+                level_text(knob, r["value"]), member_text(seed), why.replace("|", "\\|")))
     return lines
 
 
@@ -291,6 +291,14 @@ def write_results(path, results):
     with open(path, "w") as f:
         json.dump(plain(results), f, indent=1)
         f.write("\n")
+
+
+def member_text(member):
+    """An ensemble member for the reader: a seed position, or the sample's particle seed and
+    the position (scripts/study/accuracy_runs.py: member_key)."""
+    if isinstance(member, tuple):
+        return "particles.seed %d, seed x = %s" % (member[0], spec_mod.fmt(member[1]))
+    return "seed x = %s" % spec_mod.fmt(member)
 
 
 def relpath(target, report):

@@ -91,13 +91,17 @@ def scene_value(scene, key):
     return node
 
 
-def sample_scene(base, key, value, path):
-    """The sample scene BASE with KEY set to VALUE, written to PATH."""
+def sample_scene(base, key, value, path, pseed=None):
+    """The sample scene BASE with KEY set to VALUE (and particles.seed to PSEED, if given),
+    written to PATH."""
     d = read_yaml(base)
     sec, name = key.split(".")
     d.setdefault(sec, {})[name] = value
+    if pseed is not None:
+        d.setdefault("particles", {})["seed"] = pseed
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    text = "# %s with %s = %s (written by scripts/accuracy.py)\n" % (base, key, spec_mod.fmt(value))
+    text = "# %s with %s = %s%s (written by scripts/accuracy.py)\n" % (
+        base, key, spec_mod.fmt(value), "" if pseed is None else ", particles.seed %d" % pseed)
     plan_mod.atomic_write(path, text + yaml.safe_dump(d, sort_keys=False))
     return path
 
@@ -108,8 +112,10 @@ def level_name(prefix, v):
 
 
 # -- the sweep of one knob ---------------------------------------------------------------
-def write_spec(knob, levels, seeds, cfg, kdir):
-    """The sweep spec of a set or sample knob; returns (spec path, level -> sample name or None)."""
+def write_spec(knob, levels, seeds, cfg, kdir, pseeds=None):
+    """The sweep spec of a set or sample knob; returns (spec path, sample name -> level). A
+    sample knob prepares one sample per level, or with PSEEDS one per level and particles.seed
+    (named LEVEL__pSEED; sample_seed() reads the seed back from the name)."""
     spec = {"sweep": "accuracy-" + knob.short, "scene": cfg["scene"],
             "set": {"root.max_depth": cfg["depth"], "diagnostics.energy": 1}}
     names = {}
@@ -119,11 +125,12 @@ def write_spec(knob, levels, seeds, cfg, kdir):
     else:
         spec["samples"] = {}
         for v in levels:
-            n = level_name(knob.name.split(".")[-1], v)
-            scene = sample_scene(cfg["sample_scene"], knob.name, v,
-                                 os.path.join(kdir, "scenes", n + ".yaml"))
-            spec["samples"][n] = {"prepare": scene}
-            names[n] = v
+            for ps in pseeds or [None]:
+                n = level_name(knob.name.split(".")[-1], v) + ("" if ps is None else "__p%d" % ps)
+                scene = sample_scene(cfg["sample_scene"], knob.name, v,
+                                     os.path.join(kdir, "scenes", n + ".yaml"), ps)
+                spec["samples"][n] = {"prepare": scene}
+                names[n] = v
         spec["axes"] = {"root.seed_x": seeds}
     path = os.path.join(kdir, "spec.yaml")
     os.makedirs(kdir, exist_ok=True)
@@ -240,8 +247,23 @@ def read_tip(path, s_max, ug):
     return np.array(s), np.array(xy).reshape(-1, 2)
 
 
+def sample_seed(name):
+    """The particles.seed of a sample that write_spec named LEVEL__pSEED, else None."""
+    head, sep, tail = name.rpartition("__p")
+    return int(tail) if sep and head and tail.isdigit() else None
+
+
+def member_key(sample, seed_x):
+    """An ensemble member's key: root.seed_x, or (particles.seed, root.seed_x) for a sample knob
+    prepared from several particle seeds (the pairs sort by sample, then position)."""
+    ps = sample_seed(sample)
+    return seed_x if ps is None else (ps, seed_x)
+
+
 def collect(kdir, knob, sample_levels, tip_window_d, level=None):
-    """level -> seed -> run record (dict); failed runs have 'failed' with the diagnosis. With
+    """level -> member -> run record (dict); the member is root.seed_x, or (particles.seed,
+    root.seed_x) where a level has several samples (member_key); failed runs have 'failed'
+    with the diagnosis. With
     `level`, every run in KDIR is at that level (the defaults' sweep; `knob` may then be None).
     Only the runs of KDIR's
     plan count: a run directory left by another map (the quick map's small sample, another
@@ -261,7 +283,7 @@ def collect(kdir, knob, sample_levels, tip_window_d, level=None):
             level = fixed
         else:
             level = sample_levels.get(r.sample) if knob.kind == "sample" else r.overrides.get(knob.name)
-        seed = float(r.overrides.get("root.seed_x"))
+        seed = member_key(r.sample, float(r.overrides.get("root.seed_x")))
         rec = {"run_id": r.run_id, "seed": seed, "dir": r.dir}
         status, why = runs_io.read_status(r.dir)
         if status != "done":

@@ -303,6 +303,46 @@ class EndToEnd(unittest.TestCase):
         msg = arun.key_refusal(CLI, scene, "time.no_such_key", 1)
         self.assertIn("time.no_such_key", msg)
 
+    def test_member_keys_of_samples_prepared_per_particle_seed(self):
+        self.assertEqual(arun.sample_seed("kn1e07__p12"), 12)
+        self.assertIsNone(arun.sample_seed("kn1e07"))
+        self.assertIsNone(arun.sample_seed("reference"))
+        self.assertEqual(arun.member_key("kn3e05__p2", 0.4), (2, 0.4))
+        self.assertEqual(arun.member_key("kn3e05", 0.4), 0.4)
+
+    def test_samples_per_level_only_for_sample_knobs(self):
+        p = self.tool("--quick", "--knobs", "time.safety", "--samples-per-level", "3", "--dry-run",
+                      "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--samples-per-level 3: only for the knobs prepared per level (contact.kn)",
+                      p.stderr)
+
+    def test_a_sample_knob_with_two_samples_per_level_pairs_by_sample_and_seed(self):
+        out = os.path.join(self.tmp, "acc_kn")
+        p = self.tool("--quick", "--knobs", "contact.kn", "--levels", "2", "--seeds", "0.4,0.6",
+                      "--depth", "0.0008", "--samples-per-level", "2", "-o", out, "--jobs", "1")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("accuracy-contact-kn: 8 runs, 0 done already, 8 to run", p.stdout)
+        for name in ("kn1e07__p1", "kn1e07__p2", "kn1e06__p1", "kn1e06__p2"):
+            scene = read(os.path.join(out, "contact-kn", "scenes", name + ".yaml"))
+            self.assertIn("seed: %s" % name[-1], scene)
+        report = read(os.path.join(out, "ACCURACY.md"))
+        self.assertIn("# Accuracy against cost: contact.kn at 2 seed positions in 2 samples per level",
+                      report)
+        self.assertIn("2 samples per level, prepared from particles.seed = 1, 2, every seed position "
+                      "grown in each: 4 members per level", report)
+        self.assertIn("| 10000000 (finest) | 4/4 |", report)
+        self.assertIn("| 1000000 (default) | 4/4 |", report)
+        res = json.loads(read(os.path.join(out, "accuracy.json")))
+        rows = {r["value"]: r for r in res["knobs"][0]["rows"]}
+        e = rows[1000000]["errors"]["F"]
+        self.assertEqual((e["method"], e["n"]), ("paired", [4, 4]))
+        self.assertEqual(sorted(rows[1000000]["per_seed"]),
+                         ["(1, 0.4)", "(1, 0.6)", "(2, 0.4)", "(2, 0.6)"])
+        # the two samples of a level are two packings: their runs differ
+        f = rows[10000000]["per_seed"]
+        self.assertNotEqual(f["(1, 0.4)"], f["(2, 0.4)"])
+
     def test_two_knobs_two_levels_two_seeds_share_the_defaults(self):
         out = os.path.join(self.tmp, "acc")
         args = ["--quick", "--knobs", "root.record_interval,root.mass_scale", "--levels", "2",
