@@ -269,7 +269,8 @@ def collect(kdir, knob, sample_levels, tip_window_d, level=None):
     plan count: a run directory left by another map (the quick map's small sample, another
     depth or seed list) in the same folder is not one of this map's levels."""
     runs, problems = runs_io.discover(kdir)
-    planned = {e["run_id"] for e in plan_mod.load_plan(kdir)["runs"]}
+    entries = {e["run_id"]: e for e in plan_mod.load_plan(kdir)["runs"]}
+    planned = set(entries)
     stale = [r.run_id for r in runs if r.run_id not in planned]
     if stale:
         print("[accuracy] %s: %d run folder(s) not in this map's plan ignored (%s%s)" % (
@@ -313,6 +314,15 @@ def collect(kdir, knob, sample_levels, tip_window_d, level=None):
         out.setdefault(level, {})[seed] = rec
     for name, status, why in problems:
         print("[accuracy] %s: %s" % (name, why))
+        # A run that failed before it started (its sample could not be prepared) is a member of
+        # its level that did not finish, as a run that failed later is.
+        e = entries[name]
+        lv = fixed if fixed is not None else (
+            sample_levels.get(e.get("sample")) if knob.kind == "sample"
+            else (e.get("overrides") or {}).get(knob.name))
+        member = member_key(str(e.get("sample", "")), float(e["overrides"]["root.seed_x"]))
+        out.setdefault(lv, {})[member] = {"run_id": name, "seed": member,
+                                          "failed": "%s: %s" % (status, why)}
     return out
 
 
