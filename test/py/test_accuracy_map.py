@@ -310,6 +310,19 @@ class EndToEnd(unittest.TestCase):
         self.assertEqual(arun.member_key("kn3e05__p2", 0.4), (2, 0.4))
         self.assertEqual(arun.member_key("kn3e05", 0.4), 0.4)
 
+    def test_a_run_whose_sample_could_not_be_prepared_is_a_member_that_did_not_finish(self):
+        kdir = os.path.join(self.tmp, "kn_prep_failed")
+        run_id = "kn1e05__p9__x0.2"
+        os.makedirs(os.path.join(kdir, "runs", run_id))
+        with open(os.path.join(kdir, "plan.json"), "w") as f:
+            json.dump({"runs": [{"run_id": run_id, "sample": "kn1e05__p9",
+                                 "overrides": {"root.seed_x": 0.2}}]}, f)
+        with open(os.path.join(kdir, "runs", run_id, "status"), "w") as f:
+            f.write("failed 3 sample kn1e05__p9 could not be prepared: the overlap guard\n")
+        data = arun.collect(kdir, ak.BY_NAME["contact.kn"], {"kn1e05__p9": 1e5}, 1.0)
+        rec = data[1e5][(9, 0.2)]
+        self.assertIn("could not be prepared: the overlap guard", rec["failed"])
+
     def test_samples_per_level_only_for_sample_knobs(self):
         p = self.tool("--quick", "--knobs", "time.safety", "--samples-per-level", "3", "--dry-run",
                       "-o", os.path.join(self.tmp, "bad"))
