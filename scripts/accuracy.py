@@ -379,7 +379,7 @@ def write(report, out, figdir, plans, cfg, mode, engine, a, wall, psum):
                "level's by (particles.seed, root.seed_x)" % (
                    ", ".join(p["knob"].name for p in plans if p.get("knob") and p["knob"].kind == "sample"),
                    len(pseeds), ", ".join(str(s) for s in pseeds), len(pseeds) * len(cfg["seeds"]))]
-              if pseeds and any(p.get("knob") and p["knob"].kind == "sample" for p in plans) else []) + [
+              if pseeds else []) + [
          "- base point: each knob is varied with every other knob at this build's default: %s" % (
              ", ".join("%s %s" % (k, spec_mod.fmt(v)) for k, v in cfg.get("base_point", {}).items())),
          "- the knobs set in the scene share one ensemble at the defaults (every knob at its default is "
