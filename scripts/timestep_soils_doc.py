@@ -177,8 +177,11 @@ def write_figure(results, knob, ref_level, path):
             ax.errorbar(xs, ys, yerr=es, fmt=marks[key][0], capsize=3,
                         label="%s at %s = %g" % (marks[key][1], knob, level))
     ax.set_xticks(range(len(names)))
-    ax.set_xticklabels(["%s\n%d seeds" % (n, len(results[n][ref_level]["seeds"])) for n in names],
-                       fontsize=8)
+    ax.set_xticklabels(["%s\n%s seeds" % (n, "/".join(
+        "%d" % len(results[n][lv]["seeds"]) for lv in others if lv in results[n]))
+        for n in names], fontsize=8)
+    ax.set_xlabel("seeds paired with the reference, level by level (%s)"
+                  % ", ".join("%g" % lv for lv in others), fontsize=8)
     ax.set_ylabel("difference from %s = %g [%%]" % (knob, ref_level))
     ax.set_title("paired by seed position, 95 % CIs", fontsize=9)
     ax.legend(fontsize=7, loc="best")
