@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""scripts/prep_safety_doc.py on the 200-disk sample scene (real preparations, about a second)
-and the refusals of scripts/prep_safety_doc.py and scripts/hard_cases_safety.py."""
+"""scripts/prep_safety_doc.py on the 200-disk sample scene (real preparations, about a second),
+scripts/fast_root_beds.py on two beds (real runs, about a second), and the refusals of
+scripts/prep_safety_doc.py, scripts/fast_root_beds.py and scripts/hard_cases_safety.py."""
 import os
 import re
 import shutil
@@ -14,6 +15,7 @@ SCRIPTS = os.path.join(HERE, "..", "..", "scripts")
 sys.path.insert(0, SCRIPTS)
 PREP = os.path.join(SCRIPTS, "prep_safety_doc.py")
 HARD = os.path.join(SCRIPTS, "hard_cases_safety.py")
+FAST = os.path.join(SCRIPTS, "fast_root_beds.py")
 
 
 def run(*args):
@@ -53,6 +55,37 @@ class PrepSafetyDocTest(unittest.TestCase):
                            (["--seeds", "x"], "--seeds 'x': FIRST:LAST or a comma list"),
                            (["--scenes", "config/nope.yaml"], "--scenes: config/nope.yaml does not exist")):
             p = run(PREP, "-o", self.tmp, *args)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn(want, p.stderr)
+
+
+class FastRootBedsTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    @unittest.skipUnless(os.access(os.environ.get("RHIZODEM_CLI", ""), os.X_OK), "needs RHIZODEM_CLI")
+    def test_two_beds_at_two_levels_end_at_the_depth_or_on_the_guard(self):
+        doc = os.path.join(self.tmp, "fast.md")
+        p = run(FAST, "--levels", "0.3,0.4", "--seeds", "1:2", "--rates", "2", "-o", self.tmp,
+                "--doc", doc)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(doc) as f:
+            text = f.read()
+        self.assertIn("2 beds × 2 preparation levels × 1 rates × 2 run levels = 8 runs", text)
+        rows = re.findall(r"^\| 2 \| 0\.[34] \| 0\.[34] \| (\d+) \| (\d+)", text, re.M)
+        self.assertEqual(len(rows), 4)
+        self.assertTrue(all(int(a) + int(b) == 2 for a, b in rows), rows)  # no failed run
+        # the growth's cap sets δt at 2 m/s: at 0.3 and 0.4 one sub-step each, the same bits
+        self.assertIn("| 0.3, 0.4 | 4 | 4 | 4 |", text)
+
+    def test_bad_arguments_are_refused_by_name(self):
+        for args, want in ((["--levels", "0.3,1.5"], "--levels '0.3,1.5': allowed: numbers in (0, 1]"),
+                           (["--rates", "20"], "--rates '20': allowed: numbers in (0, 10]"),
+                           (["--seeds", "a:b"], "--seeds 'a:b': FIRST:LAST or a comma list")):
+            p = run(FAST, "-o", self.tmp, *args)
             self.assertNotEqual(p.returncode, 0)
             self.assertIn(want, p.stderr)
 
