@@ -107,13 +107,15 @@ def describe(name):
     return "(not described in scripts/hard_cases_doc.py)", "stable or a clean stop"
 
 
-def run_binary(path, messages=None):
+def run_binary(path, messages=None, extra_args=()):
     """(cases, results, seconds): HARDCASE lines with their test, per-test (status, time).
-    A dict given as `messages` gets each failed test's failure message (its first 600 characters)."""
+    A dict given as `messages` gets each failed test's failure message (its first 600 characters);
+    extra_args go to the binary (e.g. a --gtest_filter)."""
     with tempfile.TemporaryDirectory() as tmp:
         xml_path = os.path.join(tmp, "out.xml")
         t0 = time.time()
-        proc = subprocess.run([path, "--gtest_output=xml:" + xml_path], stdout=subprocess.PIPE,
+        proc = subprocess.run([path, "--gtest_output=xml:" + xml_path] + list(extra_args),
+                              stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, universal_newlines=True)
         seconds = time.time() - t0
         results = {}

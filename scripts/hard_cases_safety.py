@@ -78,8 +78,9 @@ def make_worktree(work, safety):
     return head
 
 
-def build(work):
-    """The four hard-case binaries in work/.ws (catkin_make, Release, one job beside others)."""
+def build(work, binaries=None):
+    """The hard-case binaries (default: all four) in work/.ws (catkin_make, Release)."""
+    binaries = binaries or hcd.BINARIES
     ws = os.path.join(work, ".ws")
     os.makedirs(os.path.join(ws, "src"), exist_ok=True)
     os.makedirs(os.path.join(ws, "devel", "lib", "python3", "dist-packages"), exist_ok=True)
@@ -87,10 +88,10 @@ def build(work):
     if not os.path.islink(link):
         os.symlink(work, link)
     log = os.path.join(ws, "hard_cases_build.log")
-    print("[hard_cases_safety] building %s in %s (log %s) ..." % (", ".join(hcd.BINARIES), ws, log),
+    print("[hard_cases_safety] building %s in %s (log %s) ..." % (", ".join(binaries), ws, log),
           flush=True)
     cmd = ("catkin_make -j2 -DCMAKE_BUILD_TYPE=Release "
-           "-DPYTHON_EXECUTABLE=/usr/bin/python3 " + " ".join(hcd.BINARIES))
+           "-DPYTHON_EXECUTABLE=/usr/bin/python3 " + " ".join(binaries))
     env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
     with open(log, "w") as f:
         p = subprocess.run(["bash", "-c", cmd], cwd=ws, stdout=f, stderr=subprocess.STDOUT, env=env)

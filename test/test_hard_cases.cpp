@@ -277,7 +277,8 @@ TEST_P(CohesiveClump, IsPenetratedOrStopsTheRootCleanly) {
                  sim.particles().size(), run.steps);
 }
 
-INSTANTIATE_TEST_SUITE_P(CohesionMg, CohesiveClump, ::testing::Values(0.0, 100.0, 1000.0),
+INSTANTIATE_TEST_SUITE_P(CohesionMg, CohesiveClump,
+                         ::testing::Values(0.0, 25.0, 50.0, 100.0, 200.0, 400.0, 1000.0),
                          [](const auto& info) { return std::to_string(int(info.param)) + "mg"; });
 
 // ---------------------------------------------------------------------------
