@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """scripts/prep_safety_doc.py on the 200-disk sample scene (real preparations, about a second),
 scripts/fast_root_beds.py on two beds (real runs, about a second), and the refusals of
-scripts/prep_safety_doc.py, scripts/fast_root_beds.py and scripts/hard_cases_safety.py."""
+scripts/prep_safety_doc.py, scripts/fast_root_beds.py, scripts/hard_cases_safety.py and
+scripts/hard_case_levels.py."""
 import os
 import re
 import shutil
@@ -16,6 +17,7 @@ sys.path.insert(0, SCRIPTS)
 PREP = os.path.join(SCRIPTS, "prep_safety_doc.py")
 HARD = os.path.join(SCRIPTS, "hard_cases_safety.py")
 FAST = os.path.join(SCRIPTS, "fast_root_beds.py")
+LEVELS = os.path.join(SCRIPTS, "hard_case_levels.py")
 
 
 def run(*args):
@@ -101,6 +103,14 @@ class HardCasesSafetyTest(unittest.TestCase):
         p = run(HARD, "--safety", "0")
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("--safety 0 is out of range (0, 1]", p.stderr)
+
+    def test_levels_are_refused_by_name(self):
+        for levels, want in (("0.3", "--levels '0.3': allowed: at least two levels, each in (0, 1]"),
+                             ("0.1,1.5", "--levels '0.1,1.5': allowed: at least two levels"),
+                             ("a,b", "--levels 'a,b': not a comma list of numbers")):
+            p = run(LEVELS, "--levels", levels)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn(want, p.stderr)
 
 
 if __name__ == "__main__":
