@@ -21,6 +21,7 @@ import datetime
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -77,17 +78,19 @@ def run(cmd):
 
 
 def prepare(cli, out, seed, level):
+    """The bed, prepared anew by this build (a tenth of a second: nothing is reused)."""
     path = os.path.join(out, "bed_s%d_safety%g.sample" % (seed, level))
-    if not os.path.exists(path):
-        r = run([cli, "prepare", os.path.join(REPO, BED), "-o", path, "--quiet", "--set",
-                 "%s,particles.seed=%d,time.safety=%g" % (BED_SET, seed, level)])
-        if r.returncode != 0:
-            fail("preparing %s failed (exit %d): %s" % (path, r.returncode, r.stderr.strip()[-400:]))
+    r = run([cli, "prepare", os.path.join(REPO, BED), "-o", path, "--quiet", "--set",
+             "%s,particles.seed=%d,time.safety=%g" % (BED_SET, seed, level)])
+    if r.returncode != 0:
+        fail("preparing %s failed (exit %d): %s" % (path, r.returncode, r.stderr.strip()[-400:]))
     return path
 
 
 def grow(cli, bed, out_dir, rate, level):
-    """('depth' | 'guard' | 'failed', overlap / guard or None, steps or None, message)."""
+    """('depth' | 'guard' | 'failed', overlap / guard or None, steps or None, message); the
+    run's folder is emptied first, so that no earlier run's summary is read as this one's."""
+    shutil.rmtree(out_dir, ignore_errors=True)
     r = run([cli, "grow", os.path.join(REPO, GROW), "--sample", bed, "-o", out_dir, "--quiet",
              "--set", "root.growth_rate=%g,root.element_length=0.1,root.max_depth=0.002,"
              "time.safety=%g" % (rate, level)])
