@@ -26,7 +26,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import machine, plan as plan_mod  # noqa: E402
+from study import cli_args, machine, plan as plan_mod  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BED = "config/reference_sample.yaml"
@@ -40,28 +40,18 @@ def fail(msg):
     sys.exit("[fast_root_beds] error: " + msg)
 
 
-def number_list(text, key, lo, hi):
+def number_list(text, key, lo, hi, noun):
     try:
-        vals = sorted({float(v) for v in text.split(",") if v.strip()})
-    except ValueError:
-        fail("%s %r: not a comma list of numbers" % (key, text))
-    if not vals or not all(lo < v <= hi for v in vals):
-        fail("%s %r: allowed: numbers in (%g, %g]" % (key, text, lo, hi))
-    return vals
+        return cli_args.number_list(text, key, lo, hi, 1, noun)
+    except ValueError as e:
+        fail(str(e))
 
 
 def parse_seeds(text):
     try:
-        if ":" in text:
-            a, b = (int(x) for x in text.split(":"))
-            seeds = list(range(a, b + 1))
-        else:
-            seeds = [int(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        fail("--seeds %r: FIRST:LAST or a comma list of integers" % text)
-    if not seeds or any(s < 0 for s in seeds):
-        fail("--seeds %r: allowed: at least one seed, each >= 0" % text)
-    return seeds
+        return cli_args.seed_list(text, "--seeds", 1)
+    except ValueError as e:
+        fail(str(e))
 
 
 def wilson(k, n, z=1.96):
@@ -140,8 +130,8 @@ def main():
     ap.add_argument("-o", "--out", default=os.path.join(REPO, "runs", "fast_root_beds"))
     ap.add_argument("--doc", help="write the Markdown here (default: stdout)")
     args = ap.parse_args()
-    levels = number_list(args.levels, "--levels", 0, 1)
-    rates = number_list(args.rates, "--rates", 0, 10)
+    levels = number_list(args.levels, "--levels", 0, 1, "level")
+    rates = number_list(args.rates, "--rates", 0, 10, "rate")
     seeds = parse_seeds(args.seeds)
     cli = plan_mod.default_cli()
     if not os.access(cli, os.X_OK):

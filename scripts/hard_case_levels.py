@@ -22,7 +22,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hard_cases_doc as hcd  # noqa: E402
 import hard_cases_safety as hcs  # noqa: E402
-from study import machine  # noqa: E402
+from study import cli_args, machine  # noqa: E402
 
 
 def fail(msg):
@@ -31,12 +31,9 @@ def fail(msg):
 
 def parse_levels(text):
     try:
-        levels = sorted({float(v) for v in text.split(",") if v.strip()})
-    except ValueError:
-        fail("--levels %r: not a comma list of numbers" % text)
-    if len(levels) < 2 or not all(0 < v <= 1 for v in levels):
-        fail("--levels %r: allowed: at least two levels, each in (0, 1]" % text)
-    return levels
+        return cli_args.number_list(text, "--levels", 0, 1, 2, "level")
+    except ValueError as e:
+        fail(str(e))
 
 
 def run_level(bin_dir, binary, gfilter):

@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import accuracy_metrics as am  # noqa: E402
 from study import accuracy_report as ar  # noqa: E402
 from study import accuracy_runs as arun  # noqa: E402
-from study import machine, plan as plan_mod  # noqa: E402
+from study import cli_args, machine, plan as plan_mod  # noqa: E402
 from study.accuracy_knobs import Knob  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -39,26 +39,16 @@ def fail(msg):
 
 def parse_levels(text):
     try:
-        levels = sorted({float(v) for v in text.split(",") if v.strip()})
-    except ValueError:
-        fail("--levels %r: not a comma list of numbers" % text)
-    if len(levels) < 2 or not all(0 < v <= 1 for v in levels):
-        fail("--levels %r: need at least two levels, each in (0, 1]" % text)
-    return levels
+        return cli_args.number_list(text, "--levels", 0, 1, 2, "level")
+    except ValueError as e:
+        fail(str(e))
 
 
 def parse_seeds(text):
     try:
-        if ":" in text:
-            a, b = (int(x) for x in text.split(":"))
-            seeds = list(range(a, b + 1))
-        else:
-            seeds = [int(x) for x in text.split(",") if x.strip()]
-    except ValueError:
-        fail("--seeds %r: FIRST:LAST or a comma list of integers" % text)
-    if len(seeds) < 2 or any(s < 0 for s in seeds):
-        fail("--seeds %r: need at least two seeds, each >= 0" % text)
-    return seeds
+        return cli_args.seed_list(text, "--seeds", 2)
+    except ValueError as e:
+        fail(str(e))
 
 
 def verdict(row, ref):

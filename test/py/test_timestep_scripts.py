@@ -84,8 +84,8 @@ class FastRootBedsTest(unittest.TestCase):
         self.assertIn("| 0.3, 0.4 | 4 | 4 | 4 |", text)
 
     def test_bad_arguments_are_refused_by_name(self):
-        for args, want in ((["--levels", "0.3,1.5"], "--levels '0.3,1.5': allowed: numbers in (0, 1]"),
-                           (["--rates", "20"], "--rates '20': allowed: numbers in (0, 10]"),
+        for args, want in ((["--levels", "0.3,1.5"], "--levels '0.3,1.5': need at least one level, each in (0, 1]"),
+                           (["--rates", "20"], "--rates '20': need at least one rate, each in (0, 10]"),
                            (["--seeds", "a:b"], "--seeds 'a:b': FIRST:LAST or a comma list")):
             p = run(FAST, "-o", self.tmp, *args)
             self.assertNotEqual(p.returncode, 0)
@@ -105,8 +105,8 @@ class HardCasesSafetyTest(unittest.TestCase):
         self.assertIn("--safety 0 is out of range (0, 1]", p.stderr)
 
     def test_levels_are_refused_by_name(self):
-        for levels, want in (("0.3", "--levels '0.3': allowed: at least two levels, each in (0, 1]"),
-                             ("0.1,1.5", "--levels '0.1,1.5': allowed: at least two levels"),
+        for levels, want in (("0.3", "--levels '0.3': need at least two levels, each in (0, 1]"),
+                             ("0.1,1.5", "--levels '0.1,1.5': need at least two levels"),
                              ("a,b", "--levels 'a,b': not a comma list of numbers")):
             p = run(LEVELS, "--levels", levels)
             self.assertNotEqual(p.returncode, 0)
