@@ -29,7 +29,7 @@ box:
 
 time:
   dt: 0                      # time step [s]; 0 = safety × stable bound
-  safety: 0.3                # fraction of the stable bound used when dt = 0 [-]
+  safety: 0.4                # fraction of the stable bound used when dt = 0 [-]
   unsafe: 0                  # 1: run a given dt above 0.5 × the bound (recorded) [-]
 
 neighbor:

@@ -24,7 +24,7 @@ contact:
 
 time:
   dt: 0                      # automatic (settling); bench-run --dt overrides for timing
-  safety: 0.25               # settling δt = 0.25 × stable bound (default 0.3): preparation only
+  safety: 0.25               # settling δt = 0.25 × stable bound (default 0.4): preparation only
 
 # Settling the benchmark beds (bench-run --settle). A bed whose mean speed stays below
 # 1e-3 √(g⟨d⟩) (≈ 1.7e-4 m/s) moves < 1e-6 m over a timed window: at rest for timing.

@@ -51,15 +51,16 @@ def multiple(level):
 
 
 KNOBS = [
-    Knob("time.safety", "set", [0.025, 0.05, 0.1, 0.2, 0.3, 0.4], 0.025, [0.025, 0.1, 0.3],
+    Knob("time.safety", "set", [0.025, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5], 0.025, [0.025, 0.4, 0.5],
          "δt as a fraction of the stable bound (it also sets the automatic joint sub-steps)"),
     Knob("time.root_respa", "set", [0, 1], 0, [0, 1],
          "root-contact time-step scheme (0: the whole soil steps at the root's δt; "
          "1: root contacts on their own sub-step level, docs/TIME_POLICY.md)"),
-    Knob("root.substeps", "set", ["x4", "x2", 0, "x0.75", "x0.6"], "x4", ["x4", 0, "x0.6"],
+    Knob("root.substeps", "set", ["x4", "x2", 0, "x0.9", "x0.8"], "x4", ["x4", 0, "x0.8"],
          "joint sub-steps per step (0: automatic; xK: K times the automatic count; the "
-         "automatic count puts a joint sub-step at time.safety (0.3) of its bound, so a count "
-         "below 0.3/0.5 = 0.6 of it is refused by the safe fraction)"),
+         "automatic count puts a joint sub-step at most at time.safety (0.4) of its bound, so "
+         "a count below about 0.4/0.5 = 0.8 of it is refused by the safe fraction; rounded up, "
+         "the default run's is 33 and 25 the least allowed)"),
     Knob("neighbor.skin", "set", [1.6e-3, 8e-4, 4e-4, 2e-4, 1e-4], 1.6e-3, [1.6e-3, 4e-4, 1e-4],
          "Verlet-list skin (the largest skin is the most conservative list)", unit="m"),
     Knob("root.record_interval", "set", [1, 10, 100, 1000], 1, [1, 10, 100],

@@ -39,7 +39,7 @@ struct BoxOptions {
 
 struct TimeOptions {
   double dt = 0.0;        // [s]; 0 = safety · stable bound
-  double safety = 0.3;    // fraction of the stable bound used when dt = 0
+  double safety = 0.4;    // fraction of the stable bound used when dt = 0
   int unsafe = 0;         // 1: run a given dt or root.substeps beyond kSafeStepFraction of its bound
   int root_respa = 1;     // 1: root contacts on their own sub-step level; 0: the soil steps at their δt
 };
