@@ -13,6 +13,7 @@ import tempfile
 import unittest
 
 import numpy as np
+import yaml
 
 from study import accuracy_knobs as ak
 from study import accuracy_metrics as am
@@ -398,10 +399,8 @@ class EndToEnd(unittest.TestCase):
         # root does little work at some seeds (1e-5 J/m at 0.4, while the settling sample gives up
         # 1e-4), so residual / root work alone reads 0.2 there at time.safety 0.4 (0.01 at 0.6).
         for seed in ("0.4", "0.6"):
-            s = read(os.path.join(out, "root-record_interval", "runs",
-                                  "small__record_interval1__x%s" % seed, "summary.yaml"))
-            e = {k: float(s.split(k + ": ")[1].split()[0]) for k in
-                 ("energy_root_work", "energy_damping", "energy_tangential", "energy_residual")}
+            e = yaml.safe_load(read(os.path.join(out, "root-record_interval", "runs",
+                                                 "small__record_interval1__x%s" % seed, "summary.yaml")))
             flowed = abs(e["energy_root_work"]) + e["energy_damping"] + e["energy_tangential"]
             self.assertLess(abs(e["energy_residual"]), 0.05 * flowed, (seed, e))
         self.assertEqual(rows[10]["errors"]["energy"]["diff"], 0.0)
