@@ -1,6 +1,10 @@
-"""Cost of a sweep for --dry-run: steps per run ~ (max_depth + d0) / (u_g dt), over the steps per
-CPU second measured from finished runs in DIR or else from a short timing run, per sample, kind
-and the overrides that set the step, the growth rate or the cost of a step (STEP_KEYS). CPU time
+"""Cost of a sweep for --dry-run: steps per run ~ (d0 + beta max_depth) / (u_g dt), each costing
+the CPU time per step measured from finished runs in DIR or else from timing runs, per sample,
+kind and the overrides that set the step, the growth rate or the cost of a step (STEP_KEYS). A
+run deeper than TIMING_DEPTH_LONG is timed twice, 0.5 and 5 mm deep: a step costs more as the
+root grows (its joints' sub-steps and its contacts; 1.2-2.5x over 30 mm in the soil series of
+docs/STUDY.md), and a soft root grows more than its depth, so the per-step cost and the grown
+length are extrapolated linearly from the two (CostModel). CPU time
 (the growth loop's thread, summary.yaml cpu_seconds), not wall time: a core-hour is CPU, and on a
 shared machine the wall clock charges a run for its neighbours (a timing run beside two others
 took 2.4x its wall time alone)."""
@@ -13,10 +17,11 @@ import yaml
 from study import plan as plan_mod
 
 TIMING_DEPTH = 0.0005  # m: a timing run grows this deep
+TIMING_DEPTH_LONG = 0.005  # m: and a second one this deep, for runs deeper than it
 # Overrides that change a run's time step, its growth rate or its cost per step: runs that
 # differ in one of them are timed apart (a time.safety axis of 0.1 and 0.3 is 3x the steps).
 STEP_KEYS = ("time.", "contact.kn", "contact.kt_over_kn", "root.tau_over_tg", "root.growth_rate",
-             "root.mass_scale", "root.substeps", "root.kb")
+             "root.mass_scale", "root.substeps", "root.kb", "root.element_length")
 
 
 def read_yaml(path):
@@ -65,28 +70,108 @@ def group_name(key):
     return "%s/%s%s" % (sample, kind, "".join(" %s=%s" % kv for kv in step))
 
 
-def timing_run(plan, e):
-    """A short grow of the group's first run; (rates, how) or (None, why)."""
+class CostModel:
+    """A group's cost: a run `depth` deep grows L = d0 + beta depth (beta = 1: the tip goes down as
+    the root grows; more where a soft root bends), in L / (u_g dt) steps, each costing
+    1/sps + c1 L/2 CPU seconds on average (c1: the per-step cost added per metre grown; 0 from
+    one timing run or from finished runs, whose mean rate is for their own depth)."""
+
+    def __init__(self, sps, ug, dt, d0, beta=1.0, c1=0.0):
+        self.sps, self.ug, self.dt, self.d0, self.beta, self.c1 = sps, ug, dt, d0, beta, c1
+
+    def grown(self, depth):
+        return self.d0 + self.beta * depth
+
+    def steps(self, depth):
+        return self.grown(depth) / (self.ug * self.dt)
+
+    def seconds(self, depth):
+        return self.steps(depth) * (1.0 / self.sps + 0.5 * self.c1 * self.grown(depth))
+
+    def describe(self):
+        text = "%.0f steps per CPU s, u_g %.4g m/s, dt %.3g s, d0 %.2g mm" % (
+            self.sps, self.ug, self.dt, self.d0 * 1e3)
+        if self.c1 or self.beta != 1.0:
+            text += ", grown length d0 + %.3g depth, a step %.3g us more per mm grown" % (
+                self.beta, 1e3 * self.c1)
+        return text
+
+    @classmethod
+    def from_rates(cls, r):
+        return cls(*r) if r else None
+
+    @classmethod
+    def from_two(cls, short, long):
+        """From two timing runs' summaries (the second grown deeper): per-step cost and grown
+        length linear in the length grown; a per-step cost falling with length (noise) or a
+        root growing less than its depth gives c1 = 0 or beta = 1; None if either is unusable."""
+        a, b = rates(short), rates(long)
+        if not (a and b):
+            return None
+        ug, dt = a[1], a[2]
+        la, lb = (float(s["steps"]) * ug * dt for s in (short, long))
+        da, db = float(short["depth"]), float(long["depth"])
+        if lb <= la or db <= da:
+            return cls.from_rates(b)
+        ma, mb = 1.0 / a[0], 1.0 / b[0]
+        c1 = max(0.0, 2.0 * (mb - ma) / (lb - la))
+        base = ma - 0.5 * c1 * la
+        if base <= 0:
+            c1, base = 0.0, mb
+        beta = max(1.0, (lb - la) / (db - da))
+        return cls(1.0 / base, ug, dt, max(0.0, la - beta * da), beta, c1)
+
+
+def timing_summary(plan, e, depth):
+    """A short grow of the run e, `depth` deep; (summary, None) or (None, why)."""
     if not os.path.exists(e["sample_file"]):
         return None, "sample %s not prepared yet (the sweep prepares it first)" % e["sample"]
-    over = dict(e["overrides"], **{"root.max_depth": TIMING_DEPTH})
+    over = dict(e["overrides"], **{"root.max_depth": depth})
     with tempfile.TemporaryDirectory(prefix="rhizodem-timing-") as tmp:
         cmd = [plan["cli"], "grow", e["scene"], "--sample", e["sample_file"], "-o", tmp, "--quiet",
                "--set", ",".join("%s=%r" % kv for kv in over.items())]
         try:
-            p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+            p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
         except (OSError, subprocess.TimeoutExpired) as err:
             return None, "timing run failed: %s" % err
         if p.returncode != 0:
             last = (p.stderr.strip().splitlines() or ["?"])[-1]
             return None, "timing run of %s failed (exit %d): %s" % (e["run_id"], p.returncode, last)
-        r = rates(read_yaml(os.path.join(tmp, "summary.yaml")))
-    how = "a %.1f mm timing run of %s" % (TIMING_DEPTH * 1e3, e["run_id"])
-    return r, how if r else "timing run wrote no usable summary.yaml"
+        s = read_yaml(os.path.join(tmp, "summary.yaml"))
+    return (s, None) if rates(s) else (None, "timing run wrote no usable summary.yaml")
+
+
+def timing_run(plan, e):
+    """A short grow of the group's first run; (rates, how) or (None, why)."""
+    s, why = timing_summary(plan, e, TIMING_DEPTH)
+    if s is None:
+        return None, why
+    return rates(s), "a %.1f mm timing run of %s" % (TIMING_DEPTH * 1e3, e["run_id"])
+
+
+def timed_model(plan, e, depth):
+    """(CostModel, how) of the group of e from timing runs: one TIMING_DEPTH deep, and for a
+    run deeper than TIMING_DEPTH_LONG a second one that deep; (None, why) if none ran."""
+    short, why = timing_summary(plan, e, TIMING_DEPTH)
+    if short is None:
+        return None, why
+    if depth <= TIMING_DEPTH_LONG:
+        return CostModel.from_rates(rates(short)), "a %.1f mm timing run of %s" % (TIMING_DEPTH * 1e3, e["run_id"])
+    long, why = timing_summary(plan, e, TIMING_DEPTH_LONG)
+    if long is None:
+        return CostModel.from_rates(rates(short)), "a %.1f mm timing run of %s (the %.0f mm one: %s)" % (
+            TIMING_DEPTH * 1e3, e["run_id"], TIMING_DEPTH_LONG * 1e3, why)
+    return CostModel.from_two(short, long), "timing runs of %s %.1f and %.0f mm deep" % (
+        e["run_id"], TIMING_DEPTH * 1e3, TIMING_DEPTH_LONG * 1e3)
+
+
+def run_depth(e):
+    depth = e["overrides"].get("root.max_depth", None)
+    return float(depth) if depth is not None else scene_max_depth(e["scene"])
 
 
 def measure(plan, out_dir, timing=True):
-    """group_of(run) -> (steps per CPU s, u_g, dt, d0, how, done runs' (seconds, steps) by index)."""
+    """group_of(run) -> (CostModel or None, how, done runs' (seconds, steps) by index)."""
     groups = {}
     for e in plan["runs"]:
         groups.setdefault(group_of(e), []).append(e)
@@ -101,15 +186,13 @@ def measure(plan, out_dir, timing=True):
                 costs[e["index"]] = (run_seconds(s), float(s.get("steps") or 0))
         if found:
             n = len(found)
-            sps, ug, dt, d0 = (sum(x[i] for x in found) / n for i in range(4))
+            model = CostModel(*(sum(x[i] for x in found) / n for i in range(4)))
             how = "mean of %d finished run%s in %s" % (n, "s" * (n > 1), out_dir)
         elif timing:
-            r, how = timing_run(plan, entries[0])
-            sps, ug, dt, d0 = r if r else (None, None, None, None)
+            model, how = timed_model(plan, entries[0], max(run_depth(x) for x in entries))
         else:
-            sps = ug = dt = d0 = None
-            how = "no finished run and no timing run"
-        out[key] = (sps, ug, dt, d0, how, costs)
+            model, how = None, "no finished run and no timing run"
+        out[key] = (model, how, costs)
     return out
 
 
@@ -117,17 +200,13 @@ def estimate(plan, out_dir, timing=True):
     """Rows (entry, status, steps, seconds) and the notes on how they were made."""
     m = measure(plan, out_dir, timing)
     rows, notes = [], []
-    for key, (sps, ug, dt, d0, how, _) in m.items():
-        rate = ("%.0f steps per CPU s, u_g %.4g m/s, dt %.3g s, d0 %.2g mm" % (sps, ug, dt, d0 * 1e3)
-                if sps else "no rate")
-        notes.append("%s: %s (%s)" % (group_name(key), rate, how))
+    for key, (model, how, _) in m.items():
+        notes.append("%s: %s (%s)" % (group_name(key), model.describe() if model else "no rate", how))
     for e in plan["runs"]:
-        sps, ug, dt, d0, _, costs = m[group_of(e)]
+        model, _, costs = m[group_of(e)]
         st = plan_mod.read_status(plan_mod.run_dir(out_dir, e)) or "pending"
-        depth = e["overrides"].get("root.max_depth", None)
-        depth = float(depth) if depth is not None else scene_max_depth(e["scene"])
-        steps = (depth + d0) / (ug * dt) if sps else None
-        secs = steps / sps if sps else None
+        steps = model.steps(run_depth(e)) if model else None
+        secs = model.seconds(run_depth(e)) if model else None
         if st == "done" and e["index"] in costs:
             secs, steps = costs[e["index"]]
         rows.append((e, st, steps, secs))
@@ -147,11 +226,14 @@ def print_dry_run(plan, out_dir, timing=True):
     print("[sweep] %d runs (%d to run); estimated %.3g core-hours for the runs to run, %.3g for all%s"
           % (len(rows), len(to_run), sum(known) / 3600, sum(allk) / 3600,
              "" if len(known) == len(to_run) else " (%d runs without an estimate)" % (len(to_run) - len(known))))
-    print("[sweep] how: steps per run = (max_depth + d0) / (u_g dt) (the depth stop; d0: growth "
-          "before the tip is below the surface, measured; a floor or time stop "
-          "ends a run earlier), time = steps / steps per CPU second (the growth loop's thread) "
-          "measured per sample, kind and the overrides that set the step or the growth rate "
-          "(%s); done runs: their CPU time and steps" % ", ".join(k + "*" if k.endswith(".") else k
-                                                                for k in STEP_KEYS))
+    print("[sweep] how: steps per run = (d0 + beta max_depth) / (u_g dt) (the depth stop; d0: growth "
+          "before the tip is below the surface, beta = 1 unless a root %.0f mm deep grew more than its "
+          "depth, measured; a floor or time stop ends a run earlier), time = steps x CPU per step "
+          "(the growth loop's thread), measured per sample, kind and the overrides that set the step, "
+          "the growth rate or the cost of a step (%s), and for runs deeper than %.0f mm extrapolated "
+          "linearly in the length grown from timing runs %.1f and %.0f mm deep; done runs: their CPU "
+          "time and steps" % (TIMING_DEPTH_LONG * 1e3, ", ".join(k + "*" if k.endswith(".") else k
+                                                                for k in STEP_KEYS),
+                                 TIMING_DEPTH_LONG * 1e3, TIMING_DEPTH * 1e3, TIMING_DEPTH_LONG * 1e3))
     for n in notes:
         print("[sweep]   " + n)

@@ -84,10 +84,6 @@ class ProgressTest(unittest.TestCase):
         self.assertIn("ETA unknown (no run finished yet", text)
 
 
-if __name__ == "__main__":
-    unittest.main()
-
-
 class RatesTest(unittest.TestCase):
     """The dry run's cost is CPU time: a run slowed down by its neighbours costs no more."""
 
@@ -132,5 +128,49 @@ class StepGroupsTest(unittest.TestCase):
                   "steps: 1200000\ngrowth_rate: 0.001\ndt: 1.0e-5\ndepth: 0.01\ncpu_seconds: 120\n")
             write(os.path.join(rdir, "status"), "done\n")
             m = estimate.measure(plan, out, timing=False)
-            self.assertAlmostEqual(m[estimate.group_of(plan["runs"][0])][0], 1e4)
+            self.assertAlmostEqual(m[estimate.group_of(plan["runs"][0])][0].sps, 1e4)
             self.assertIsNone(m[estimate.group_of(plan["runs"][1])][0])
+
+
+class CostModelTest(unittest.TestCase):
+    """Two timing runs, 0.5 and 5 mm deep, give a per-step cost and a grown length linear in the
+    length grown: a run whose cost follows that line is predicted exactly, and one timing run
+    alone predicts a constant rate."""
+
+    ug, dt = 1e-3, 1e-5  # one step grows 10 nm
+
+    def summary(self, depth, grown, base, c1):
+        steps = grown / (self.ug * self.dt)
+        cpu = steps * (base + 0.5 * c1 * grown)
+        return {"steps": steps, "growth_rate": self.ug, "dt": self.dt, "depth": depth, "cpu_seconds": cpu}
+
+    def test_two_timing_runs_extrapolate_cost_and_bending(self):
+        from study import estimate
+        base, c1, d0, beta = 2e-5, 4e-3, 5e-4, 1.5  # c1: 4 us more per step per mm grown
+        short = self.summary(5e-4, d0 + beta * 5e-4, base, c1)
+        long = self.summary(5e-3, d0 + beta * 5e-3, base, c1)
+        m = estimate.CostModel.from_two(short, long)
+        self.assertAlmostEqual(m.beta, beta)
+        self.assertAlmostEqual(m.d0, d0)
+        self.assertAlmostEqual(m.c1, c1)
+        self.assertAlmostEqual(1.0 / m.sps, base)
+        deep = self.summary(0.03, d0 + beta * 0.03, base, c1)
+        self.assertAlmostEqual(m.steps(0.03), deep["steps"])
+        self.assertAlmostEqual(m.seconds(0.03), deep["cpu_seconds"])
+        self.assertIn("grown length d0 + 1.5 depth, a step 4 us more per mm grown", m.describe())
+        # one timing run: its own rate, the depth plus its d0
+        one = estimate.CostModel.from_rates(estimate.rates(short))
+        self.assertEqual((one.beta, one.c1), (1.0, 0.0))
+        self.assertLess(one.seconds(0.03), 0.7 * deep["cpu_seconds"])
+
+    def test_a_cost_falling_with_length_is_taken_as_constant(self):
+        from study import estimate
+        short = self.summary(5e-4, 1e-3, 3e-5, 0.0)
+        long = self.summary(5e-3, 5.5e-3, 2.5e-5, 0.0)
+        m = estimate.CostModel.from_two(short, long)
+        self.assertEqual((m.c1, m.beta), (0.0, 1.0))
+        self.assertAlmostEqual(m.d0, 5e-4)
+
+
+if __name__ == "__main__":
+    unittest.main()
