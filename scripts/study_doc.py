@@ -3,12 +3,14 @@
 
 usage: study_doc.py [--doc FILE] [--keep-others] [--full-spec SPEC [--full-dir DIR]] NAME=DIR [NAME=DIR ...]
 
-For every NAME=DIR (a sweep output directory; NAME one of pdf, kb, soil) this runs
+For every NAME=DIR (a sweep output directory; NAME one of pdf, kb, soil, soil_full) this runs
 `scripts/analyze.py DIR --report docs/study/NAME.md --figures docs/figures/study/NAME`,
 then writes the overview FILE (default docs/STUDY.md): what each sweep ran (spec, runs
 done and failed, depths, seeds, K_b values, samples, code versions, core-hours measured
 here) and its main numbers, all read from DIR/results.json and the run directories. With
---full-spec, the cluster-size sweep's `--dry-run` estimate is quoted too. Nothing here
+--full-spec, the cluster-size sweep's `--dry-run` estimate is quoted too; when that sweep is
+one of the NAME=DIR (soil_full), the estimate as it read before any run is made again from its
+prepared samples and set against the CPU time its runs took. Nothing here
 is typed in by hand: rerun this script after the sweeps to refresh the page.
 
 --keep-others refreshes only the named experiments: the sections of the other experiments
@@ -21,8 +23,10 @@ import glob
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 
 import yaml
 
@@ -34,6 +38,7 @@ TITLES = {
     "pdf": "Experiment 1: the cap-force signal and its pdf",
     "kb": "Experiment 2: ⟨F⟩(K_b) at s = 0.86 and the penetrometer's H",
     "soil": "Experiment 3: soil series and the scaling collapse",
+    "soil_full": "Experiment 3 at full size: the series for a cluster, run",
 }
 
 
@@ -220,7 +225,56 @@ def full_estimate(spec, out_dir):
     p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "sweep.py"), spec, "-o", out_dir,
                         "--dry-run"], cwd=REPO, capture_output=True, text=True)
     lines = [l for l in (p.stdout + p.stderr).splitlines() if l.startswith("[sweep]")]
-    return lines
+    rows = {}
+    for l in p.stdout.splitlines():
+        f = l.split("\t")
+        if len(f) == 8 and f[0].isdigit():
+            over = dict(kv.split("=", 1) for kv in f[7].split(",") if "=" in kv)
+            rows[f[1]] = (f[2], f[3], over, float(f[6]) if f[6] != "?" else None)
+    return lines, rows
+
+
+def estimate_before(spec, sweep_dir):
+    """The dry run as it reads before any run: in a scratch directory holding only the sweep's
+    prepared samples (and its defaults record), so that it times them instead of reading the
+    finished runs."""
+    with tempfile.TemporaryDirectory(prefix="rhizodem-estimate-") as tmp:
+        for name in ("samples", "defaults.yaml"):
+            src = os.path.join(sweep_dir, name)
+            if os.path.isdir(src):
+                shutil.copytree(src, os.path.join(tmp, name))
+            elif os.path.isfile(src):
+                shutil.copy2(src, tmp)
+        lines, rows = full_estimate(spec, tmp)
+    return [l.replace(tmp, os.path.relpath(sweep_dir, REPO)) for l in lines], rows
+
+
+def estimate_check(rows, sweep_dir):
+    """Estimated against measured core-hours of the runs done, by kind and K_b and by sample."""
+    by_kb, by_sample, total = {}, {}, [0, 0.0, 0.0]
+    for run_id, (kind, sample, over, est) in rows.items():
+        nums_, _ = read_summary(os.path.join(sweep_dir, "runs", run_id))
+        cpu = nums_.get("cpu_seconds")
+        if est is None or not cpu:
+            continue
+        for table, key in ((by_kb, kind + (" K_b = %s N m" % over["root.kb"] if kind == "grow" and
+                                           "root.kb" in over else "")), (by_sample, sample)):
+            t = table.setdefault(key, [0, 0.0, 0.0])
+            t[0], t[1], t[2] = t[0] + 1, t[1] + est, t[2] + cpu
+        total = [total[0] + 1, total[1] + est, total[2] + cpu]
+    if not total[0]:
+        return ["No run of the sweep is done: nothing to compare the estimate with."]
+
+    def table(title, t):
+        out = ["| %s | runs | estimated core-h | measured core-h | measured / estimated |" % title,
+               "|---|---|---|---|---|"]
+        for k, (n, e, m) in sorted(t.items(), key=lambda kv: -kv[1][2]):
+            out.append("| %s | %d | %.3f | %.3f | %.2f |" % (k, n, e / 3600, m / 3600, m / e))
+        return out
+    return ["The estimate against the CPU time the %d runs took (their growth loops' threads): %.2f "
+            "core-hours estimated, %.2f measured, %.2f times the estimate." % (
+                total[0], total[1] / 3600, total[2] / 3600, total[2] / total[1]), ""] + \
+        table("kind", by_kb) + [""] + table("sample", by_sample)
 
 
 def old_sections(doc):
@@ -249,7 +303,7 @@ def kept_section(title, lines, made):
     while body and not body[0].strip():
         body.pop(0)
     if not (body and body[0].startswith("Kept from the page ")):
-        body = ["Kept from the page %s (not refreshed with the sections above)." %
+        body = ["Kept from the page %s (not refreshed with the other sections)." %
                 (made[:1].lower() + made[1:]), ""] + body
     return ["## " + title, ""] + body
 
@@ -297,13 +351,13 @@ def main():
         facts = run_facts(d)
         out += ["## " + TITLES[name], ""] + size_lines(name, d, facts) + \
                ["- the whole analysis: [%s](%s)" % (report, report), ""]
-        if name in ("pdf", "soil", "kb") and res["pdf"]:
+        if res["pdf"]:
             out += ["Force pdf fits (maximum likelihood each side of the mean, bootstrap over runs):", ""] + \
                    pdf_table(res) + [""]
         if res["kb"]:
             out += ["⟨F⟩(K_b) = F0 + (H − F0)(1 − exp(−a′K_b)), next to the penetrometer:", ""] + kb_table(res) + \
                 unresolved_lines(res) + [""]
-        if name == "soil":
+        if name in ("soil", "soil_full"):
             out += collapse_lines(res) + [""]
         for png in sorted(glob.glob(os.path.join(figs, "*.png"))):
             rel = os.path.relpath(png, os.path.dirname(a.doc))
@@ -323,10 +377,19 @@ def main():
                    "(docs/TIME_POLICY.md), so they are other samples of the same chaotic process, not "
                    "the same run." % (n - comparable)), ""]
     if a.full_spec:
-        out += ["## For a cluster", "", "`scripts/rhizodem sweep %s -o %s --dry-run` here (steps per CPU second "
-                "from a short timing run per sample and kind):" % (os.path.relpath(a.full_spec, REPO),
-                                                      os.path.relpath(a.full_dir, REPO)), "", "```"] + \
-               full_estimate(a.full_spec, a.full_dir) + ["```", ""]
+        full = os.path.abspath(a.full_dir)
+        ran = any(d == full for _, d in parts)
+        out += ["## For a cluster", ""]
+        if ran:
+            lines, rows = estimate_before(a.full_spec, full)
+            out += ["`scripts/rhizodem sweep %s -o %s --dry-run` as it reads before any run (made again in a "
+                    "scratch directory holding only the sweep's prepared samples; its timing runs on this "
+                    "machine):" % (os.path.relpath(a.full_spec, REPO), os.path.relpath(full, REPO)),
+                    "", "```"] + lines + ["```", ""] + estimate_check(rows, full) + [""]
+        else:
+            out += ["`scripts/rhizodem sweep %s -o %s --dry-run` here (steps per CPU second from timing runs "
+                    "per sample and kind):" % (os.path.relpath(a.full_spec, REPO), os.path.relpath(full, REPO)),
+                    "", "```"] + full_estimate(a.full_spec, full)[0] + ["```", ""]
     with open(a.doc + ".tmp", "w") as f:
         f.write("\n".join(re.sub(r"\s+$", "", l) for l in out) + "\n")
     os.replace(a.doc + ".tmp", a.doc)

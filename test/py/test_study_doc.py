@@ -19,7 +19,7 @@ Made by `scripts/study_doc.py pdf=runs/pdf kb=runs/kb` on 2026-12-15 (AMD EPYC, 
 
 ## Experiment 2: ⟨F⟩(K_b) at s = 0.86 and the penetrometer's H
 
-Kept from the page made by `x` on 2026-12-01 (Intel, 2 cores) (not refreshed with the sections above).
+Kept from the page made by `x` on 2026-12-01 (Intel, 2 cores) (not refreshed with the other sections).
 
 - sweep `kb_s086`: 35 runs
 """
@@ -49,7 +49,7 @@ class KeepOthers(unittest.TestCase):
         self.assertEqual(lines[0], "## " + title)
         self.assertEqual(lines[2], "Kept from the page made by `scripts/study_doc.py pdf=runs/pdf "
                                    "kb=runs/kb` on 2026-12-15 (AMD EPYC, 2 cores) (not refreshed with "
-                                   "the sections above).")
+                                   "the other sections).")
         self.assertEqual(lines[4:], sections[title][1:])
 
     def test_an_already_kept_section_keeps_its_own_mark(self):
@@ -63,10 +63,6 @@ class KeepOthers(unittest.TestCase):
         with self.assertRaises(SystemExit) as e:
             study_doc.old_sections(os.path.join(self.tmp.name, "none.md"))
         self.assertIn("none.md", str(e.exception))
-
-
-if __name__ == "__main__":
-    unittest.main()
 
 
 class Unresolved(unittest.TestCase):
@@ -86,3 +82,34 @@ class Unresolved(unittest.TestCase):
 
     def test_nothing_when_every_curve_is_resolved(self):
         self.assertEqual(study_doc.unresolved_lines({"kb": [self.curve("sample=b", 15.0, 4.0, 2.0)]}), [])
+
+
+
+class EstimateCheck(unittest.TestCase):
+    """The dry run's estimate set against the runs' CPU time, by kind and K_b and by sample."""
+
+    def test_ratios_by_kind_and_sample(self):
+        with tempfile.TemporaryDirectory() as d:
+            for run_id, cpu in (("a__kb1", 300.0), ("a__pen", 100.0), ("b__kb1", 900.0)):
+                os.makedirs(os.path.join(d, "runs", run_id))
+                with open(os.path.join(d, "runs", run_id, "summary.yaml"), "w") as f:
+                    f.write("steps: 1000\ncpu_seconds: %g\n" % cpu)
+            rows = {"a__kb1": ("grow", "a", {"root.kb": "1"}, 200.0),
+                    "a__pen": ("penetrometer", "a", {}, 100.0),
+                    "b__kb1": ("grow", "b", {"root.kb": "1"}, 400.0),
+                    "b__kb2": ("grow", "b", {"root.kb": "2"}, 400.0)}  # not run: left out
+            text = "\n".join(study_doc.estimate_check(rows, d))
+        self.assertIn("The estimate against the CPU time the 3 runs took", text)
+        self.assertIn("0.19 core-hours estimated, 0.36 measured, 1.86 times the estimate", text)
+        self.assertIn("| grow K_b = 1 N m | 2 | 0.167 | 0.333 | 2.00 |", text)
+        self.assertIn("| penetrometer | 1 | 0.028 | 0.028 | 1.00 |", text)
+        self.assertIn("| b | 1 | 0.111 | 0.250 | 2.25 |", text)
+
+    def test_nothing_done_is_said(self):
+        with tempfile.TemporaryDirectory() as d:
+            lines = study_doc.estimate_check({"x": ("grow", "a", {}, 10.0)}, d)
+        self.assertEqual(lines, ["No run of the sweep is done: nothing to compare the estimate with."])
+
+
+if __name__ == "__main__":
+    unittest.main()
