@@ -209,23 +209,23 @@ def run_sweep(spec_path, kdir, cli, engine, jobs):
 
 
 def estimate_knob(spec_path, kdir, cli, levels_of_run):
-    """Estimated seconds for the knob's runs not done: one short timing run per level (the
-    sweep's estimate.timing_run), steps = (depth + d0) / (u_g dt) over its steps/s."""
+    """Estimated seconds for the knob's runs not done: timing runs per level and their cost
+    model (the sweep's estimate.timed_model: one 0.5 mm run, and a 5 mm one for a deeper run)."""
     spec, plan = make_plan(spec_path, kdir, cli)
     by_level, total, missing = {}, 0.0, []
     for e in plan["runs"]:
         lv = levels_of_run(e)
         if plan_mod.read_status(plan_mod.run_dir(kdir, e)) == "done":
             continue
+        depth = float(e["overrides"]["root.max_depth"])
         if lv not in by_level:
-            r, how = estimate.timing_run(plan, e)
-            by_level[lv] = r or how
-        r = by_level[lv]
-        if isinstance(r, str):
-            missing.append("%s: %s" % (e["run_id"], r))
+            model, how = estimate.timed_model(plan, e, depth)
+            by_level[lv] = model or how
+        model = by_level[lv]
+        if isinstance(model, str):
+            missing.append("%s: %s" % (e["run_id"], model))
             continue
-        sps, ug, dt, d0 = r
-        total += (float(e["overrides"]["root.max_depth"]) + d0) / (ug * dt) / sps
+        total += model.seconds(depth)
     return total, missing
 
 

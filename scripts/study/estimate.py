@@ -141,14 +141,6 @@ def timing_summary(plan, e, depth):
     return (s, None) if rates(s) else (None, "timing run wrote no usable summary.yaml")
 
 
-def timing_run(plan, e):
-    """A short grow of the group's first run; (rates, how) or (None, why)."""
-    s, why = timing_summary(plan, e, TIMING_DEPTH)
-    if s is None:
-        return None, why
-    return rates(s), "a %.1f mm timing run of %s" % (TIMING_DEPTH * 1e3, e["run_id"])
-
-
 def timed_model(plan, e, depth):
     """(CostModel, how) of the group of e from timing runs: one TIMING_DEPTH deep, and for a
     run deeper than TIMING_DEPTH_LONG a second one that deep; (None, why) if none ran."""
