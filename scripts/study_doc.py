@@ -55,13 +55,17 @@ def read_summary(run_dir):
     except OSError:
         return {}, None
     m = re.search(r"^code_version:\s*(\S+)", text, re.M)
-    return runs_io.summary_values(text), m.group(1) if m else None
+    values = runs_io.summary_values(text)
+    stop = re.search(r"^stop_reason:\s*(\S+)", text, re.M)
+    if stop:
+        values["stop_reason"] = stop.group(1)
+    return values, m.group(1) if m else None
 
 
 def run_facts(sweep_dir):
     """Sizes of a sweep from its run directories."""
     facts = {"done": 0, "failed": 0, "missing": 0, "core_s": 0.0, "steps": 0, "versions": set(),
-             "depths": set(), "seeds": set(), "kbs": set(), "samples": [], "kinds": {}}
+             "depths": set(), "seeds": set(), "kbs": set(), "samples": [], "kinds": {}, "stops": {}}
     for d in sorted(glob.glob(os.path.join(sweep_dir, "runs", "*", ""))):
         try:
             with open(os.path.join(d, "run.yaml")) as f:
@@ -84,7 +88,25 @@ def run_facts(sweep_dir):
             facts["core_s"] += nums.get("cpu_seconds") or nums.get("wall_seconds") or 0.0
             facts["steps"] += int(nums.get("steps") or 0)
             facts["versions"].add(version or str(meta.get("code_version")))
+            stop = facts["stops"].setdefault(nums.get("stop_reason", "?"), {})
+            kb = "%g" % float(over["root.kb"]) if kind == "grow" and "root.kb" in over else kind
+            stop[kb] = stop.get(kb, 0) + 1
     return facts
+
+
+def stop_line(stops):
+    """How the done runs ended: each stop reason's count, and for all but the most common, the
+    K_b values (or kinds) of its runs."""
+    if not stops:
+        return []
+    order = sorted(stops, key=lambda r: -sum(stops[r].values()))
+    parts = []
+    for i, reason in enumerate(order):
+        n = sum(stops[reason].values())
+        where = "" if i == 0 else " (%s)" % ", ".join(
+            "%s: %d" % ("K_b = %s N m" % k if k[:1].isdigit() else k, c) for k, c in sorted(stops[reason].items()))
+        parts.append("%s %d%s" % (reason, n, where))
+    return ["- how the done runs stopped: " + "; ".join(parts)]
 
 
 def nums(values, unit=""):
@@ -137,7 +159,8 @@ def size_lines(name, sweep_dir, facts):
                 ", ".join(facts["samples"]), nums({1e3 * d for d in facts["depths"]}), nums(facts["seeds"]),
                 nums(facts["kbs"])),
             "- %.3g steps in all, %.2f core-hours of the growth loops here; code (the binaries' versions) %s" % (
-                facts["steps"], facts["core_s"] / 3600, ", ".join(sorted(facts["versions"])))]
+                facts["steps"], facts["core_s"] / 3600, ", ".join(sorted(facts["versions"])))] + \
+        stop_line(facts["stops"])
 
 
 def pdf_table(res):

@@ -111,5 +111,14 @@ class EstimateCheck(unittest.TestCase):
         self.assertEqual(lines, ["No run of the sweep is done: nothing to compare the estimate with."])
 
 
+
+class StopLine(unittest.TestCase):
+    def test_the_rarer_stops_name_their_kb(self):
+        stops = {"depth": {"0.1": 5, "penetrometer": 5}, "max_time": {"0.01": 3}}
+        self.assertEqual(study_doc.stop_line(stops),
+                         ["- how the done runs stopped: depth 10; max_time 3 (K_b = 0.01 N m: 3)"])
+        self.assertEqual(study_doc.stop_line({}), [])
+
+
 if __name__ == "__main__":
     unittest.main()
