@@ -69,11 +69,21 @@ def grow_table(knob, rows):
             num(r["steps"], "%.3g"), num(r["substeps"], "%d"), mean_text(r["values"]["mean"]),
             fe, se, te, ae, be, etext, ee, within))
     for r in rows:
-        for seed, why in sorted(r["failed"].items()):
+        for members, why in failure_groups(r["failed"]):
             lines.append("")
             lines.append("- level %s, %s did not finish: %s" % (
-                level_text(knob, r["value"]), member_text(seed), why.replace("|", "\\|")))
+                level_text(knob, r["value"]), members_text(members), why.replace("|", "\\|")))
     return lines
+
+
+def failure_groups(failed):
+    """[(members, why)] of {member: why}: the members that failed for the same reason
+    together (a sample that could not be prepared fails every seed position grown in it),
+    in the order of their first member."""
+    groups = {}
+    for member, why in sorted(failed.items()):
+        groups.setdefault(why, []).append(member)
+    return [(members, why) for why, members in groups.items()]
 
 
 def prep_table(knob, rows):
@@ -299,6 +309,20 @@ def member_text(member):
     if isinstance(member, tuple):
         return "particles.seed %d, seed x = %s" % (member[0], spec_mod.fmt(member[1]))
     return "seed x = %s" % spec_mod.fmt(member)
+
+
+def members_text(members):
+    """Several ensemble members for the reader, the seed positions of one sample together:
+    "particles.seed 13, seed x = 0.2, 0.32 (2 runs)"."""
+    if len(members) == 1:
+        return member_text(members[0])
+    by_sample = {}
+    for m in members:
+        by_sample.setdefault(m[0] if isinstance(m, tuple) else None, []).append(
+            m[1] if isinstance(m, tuple) else m)
+    parts = [("seed x = " if ps is None else "particles.seed %d, seed x = " % ps)
+             + ", ".join(spec_mod.fmt(x) for x in xs) for ps, xs in by_sample.items()]
+    return "%s (%d runs)" % ("; ".join(parts), len(members))
 
 
 def relpath(target, report):

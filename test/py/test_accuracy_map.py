@@ -324,6 +324,19 @@ class EndToEnd(unittest.TestCase):
         rec = data[1e5][(9, 0.2)]
         self.assertIn("could not be prepared: the overlap guard", rec["failed"])
 
+    def test_runs_that_failed_for_one_reason_are_listed_once(self):
+        why = "sample kn1e05__p13 could not be prepared: the overlap guard"
+        failed = {(13, 0.2): why, (13, 0.5): why, (13, 0.8): why, (2, 0.5): "exit 3: NaN"}
+        groups = ar.failure_groups(failed)
+        self.assertEqual(groups, [([(2, 0.5)], "exit 3: NaN"),
+                                  ([(13, 0.2), (13, 0.5), (13, 0.8)], why)])
+        self.assertEqual(ar.members_text(groups[1][0]),
+                         "particles.seed 13, seed x = 0.2, 0.5, 0.8 (3 runs)")
+        self.assertEqual(ar.members_text([(1, 0.2), (2, 0.2)]),
+                         "particles.seed 1, seed x = 0.2; particles.seed 2, seed x = 0.2 (2 runs)")
+        self.assertEqual(ar.members_text([0.2, 0.4]), "seed x = 0.2, 0.4 (2 runs)")
+        self.assertEqual(ar.members_text([0.2]), "seed x = 0.2")
+
     def test_samples_per_level_only_for_sample_knobs(self):
         p = self.tool("--quick", "--knobs", "time.safety", "--samples-per-level", "3", "--dry-run",
                       "-o", os.path.join(self.tmp, "bad"))
