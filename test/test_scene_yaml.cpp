@@ -32,6 +32,7 @@ using rhizodem::Scene;
 using rhizodem::RootOptions;
 using rhizodem::SceneKind;
 using rhizodem::sceneToYaml;
+using rhizodem::sceneKeyRange;
 
 namespace {
 
@@ -1006,4 +1007,28 @@ TEST(SceneOverrides, ReplaceKeysBeforeValidationAndAreCheckedLikeTheFile) {
     EXPECT_NE(std::string(e.what()).find("root.kb"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parseScene(text, "grow_default.yaml", {{"root.stiffness", 1.0}}), ConfigError);
+}
+
+TEST(SceneOverrides, KeepEveryBitAndShowTheirShortestForm) {
+  const std::string text = readText(sourceDir() / "config" / "grow_default.yaml");
+  const double odd = 0.1 + 0.2;  // 0.30000000000000004
+  EXPECT_EQ(parseScene(text, "grow_default.yaml", {{"root.seed_x", odd}}).root.seed_x, odd);
+  try {
+    parseScene(text, "grow_default.yaml", {{"root.max_depth", -1e-9}});
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("root.max_depth = -1e-9 is out of range (0, 100]"),
+              std::string::npos)
+        << e.what();
+  }
+  const std::string sediment = readText(sourceDir() / "config" / "reference_sample.yaml");
+  EXPECT_EQ(parseScene(sediment, "reference_sample.yaml", {{"particles.seed", 1e12}}).particles.seed,
+            1000000000000u);
+}
+
+TEST(SceneKeyRange, SaysWhatAKeyAllows) {
+  EXPECT_EQ(sceneKeyRange("root.kb"), "(0, 1e6]");
+  EXPECT_EQ(sceneKeyRange("root.seed_x"), "(0, 1)");
+  EXPECT_EQ(sceneKeyRange("gravity"), "(0, 1000]");
+  EXPECT_THROW(sceneKeyRange("root.stiffness"), ConfigError);
 }

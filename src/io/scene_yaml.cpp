@@ -274,6 +274,17 @@ std::string num17(double v) {
   return buf;
 }
 
+// An override as the scene's text: a whole number in full (an integer key
+// reads it), any other value in its shortest form, as messages show it.
+std::string overrideText(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e17) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  return num(v);
+}
+
 std::string rangeText(const Field& f) {
   if (f.type == Type::UInt64) return "[0, 18446744073709551615]";
   auto bound = [&](double v) {
@@ -608,7 +619,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& origin,
       throw ConfigError(origin + ": override of unknown key '" + path + "'");
     if (!docs[0].IsMap())
       throw ConfigError(origin + ": the scene is not a map of keys, cannot override " + path);
-    docs[0][path.substr(0, dot)][path.substr(dot + 1)] = value;
+    docs[0][path.substr(0, dot)][path.substr(dot + 1)] = overrideText(value);
   }
   Parser p;
   try {
@@ -631,6 +642,14 @@ Scene loadScene(const std::string& path, const SceneOverrides& overrides) {
   text << in.rdbuf();
   if (in.bad()) throw ConfigError("cannot read scene file '" + path + "': read error");
   return parseScene(text.str(), path, overrides);
+}
+
+std::string sceneKeyRange(const std::string& path) {
+  const auto dot = path.find('.');
+  const Field* f = dot == std::string::npos ? findField("", path)
+                                            : findField(path.substr(0, dot), path.substr(dot + 1));
+  if (!f) throw ConfigError("unknown scene key '" + path + "'");
+  return rangeText(*f);
 }
 
 std::string sceneToYaml(const Scene& scene) {

@@ -16,13 +16,13 @@ ExperimentScene readExperimentScene(ParamReader& params) {
                    {"seed_x", "root.seed_x", "- (fraction of the box width)"},
                    {"max_depth", "root.max_depth", "m"}};
   for (const auto& o : overrides)
-    if (const auto v = params.optionalNumber(o.param, -1e300, 1e300, o.unit))
+    if (const auto v = params.optionalNumber(o.param, sceneKeyRange(o.key), o.unit))
       e.overrides.emplace_back(o.key, *v);
   try {
     e.scene = loadScene(e.path, e.overrides);
   } catch (const ConfigError& err) {
     std::string from;
-    for (const auto& [key, v] : e.overrides) from += " " + key + " = " + std::to_string(v);
+    for (const auto& [key, v] : e.overrides) from += " " + key + " = " + paramText(v);
     throw ParamError(std::string(err.what()) +
                      (from.empty() ? "" : " (with the launch overrides:" + from + ")"));
   }

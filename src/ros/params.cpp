@@ -2,16 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace rhizodem {
 namespace {
 
+// The shortest text that reads back as v ("0.1", not "0.10000000000000001").
 std::string num(double v) {
   std::ostringstream os;
-  os.precision(17);
-  os << v;
+  for (int p = 1; p <= 17; ++p) {
+    os.str("");
+    os.precision(p);
+    os << v;
+    if (!std::isfinite(v) || std::strtod(os.str().c_str(), nullptr) == v) break;
+  }
   return os.str();
 }
 
@@ -53,13 +59,18 @@ double ParamReader::number(const std::string& key, double def, double lo, double
   return v;
 }
 
-std::optional<double> ParamReader::optionalNumber(const std::string& key, double lo, double hi,
+std::optional<double> ParamReader::optionalNumber(const std::string& key,
+                                                  const std::string& allowed,
                                                   const std::string& unit) {
-  if (!pnh_.hasParam(key)) {
-    read_.push_back(key);
-    return std::nullopt;
-  }
-  return number(key, 0.0, lo, hi, unit);
+  read_.push_back(key);
+  XmlRpc::XmlRpcValue x;
+  if (!pnh_.getParam(key, x)) return std::nullopt;
+  double v = 0.0;
+  if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) v = static_cast<double>(x);
+  else if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) v = static_cast<int>(x);
+  else fail(key, "= " + paramText(x) + ": expected a number in " + allowed + " " + unit);
+  record_.push_back(key + ": " + num(v));
+  return v;
 }
 
 int ParamReader::integer(const std::string& key, int def, int lo, int hi) {

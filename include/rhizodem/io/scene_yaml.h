@@ -24,6 +24,11 @@ Scene parseScene(const std::string& yaml_text, const std::string& origin,
 // Reads and parses a file; a missing/unreadable file is a ConfigError.
 Scene loadScene(const std::string& path, const SceneOverrides& overrides = {});
 
+// What a scene key allows, as its errors say it: "root.kb" → "(0, 1000000]"
+// (a static range; some keys are also checked against others, e.g.
+// particles.r_max against r_min). An unknown key is a ConfigError.
+std::string sceneKeyRange(const std::string& path);
+
 // Writes every key of the scene (only the sections that apply to its kind and
 // effects) so that parseScene(sceneToYaml(s)) reproduces s exactly
 // (doubles printed with 17 significant digits).

@@ -28,8 +28,10 @@ class ParamReader {
   // In [lo, hi], or in (lo, hi] with `above_lo` (hi may be infinity).
   double number(const std::string& key, double def, double lo, double hi, const std::string& unit,
                 bool above_lo = false);
-  // Unset: nothing (the scene file's value stays).
-  std::optional<double> optionalNumber(const std::string& key, double lo, double hi,
+  // Unset: nothing (the scene file's value stays). Set: a number, which the
+  // scene it overrides range-checks; `allowed` (that key's range) and `unit`
+  // say what is expected when it is not a number.
+  std::optional<double> optionalNumber(const std::string& key, const std::string& allowed,
                                        const std::string& unit);
   int integer(const std::string& key, int def, int lo, int hi);
   bool flag(const std::string& key, bool def);
