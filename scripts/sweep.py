@@ -50,6 +50,9 @@ def parse_args(argv):
                     help="each run through the ROS node graph (experiment.launch), checked by bag_report.py")
     ap.add_argument("--throttle", type=positive_int,
                     help="slurm: at most K array tasks at a time (default: no limit)")
+    ap.add_argument("--sbatch", action="append", default=[], metavar="OPTION",
+                    help="slurm: an option for sbatch, for the array and the analysis job (repeat "
+                    "it; write it with '='): --sbatch=--partition=short --sbatch=--time=00:30:00")
     ap.add_argument("--wait", action="store_true",
                     help="slurm: wait for the array and the analysis job, showing progress")
     ap.add_argument("--checkpoint-every", type=non_negative_float, default=plan_mod.CHECKPOINT_EVERY,
@@ -130,6 +133,10 @@ def main(argv):
         return run_one.run_one(argv[1], int(argv[2]))
     a = parse_args(argv)
     engine = a.engine or ("parallel" if shutil.which("parallel") else "local")
+    if a.sbatch and engine != "slurm":
+        raise SpecError("--sbatch %s: only with --engine slurm (the engine here: %s)"
+                        % (" ".join(a.sbatch), engine))
+    engines.check_sbatch_args(a.sbatch)
     spec = Spec(a.spec)
     if a.graph:
         bad = plan_mod.graph_refusals(spec)
@@ -190,7 +197,7 @@ def run_engine(engine, plan, out_dir, indices, jobs, a):
     elif engine == "parallel":
         engines.run_parallel(plan, out_dir, indices, jobs)
     else:
-        return engines.run_slurm(plan, out_dir, indices, a.throttle, a.wait)
+        return engines.run_slurm(plan, out_dir, indices, a.throttle, a.wait, a.sbatch)
     return True
 
 

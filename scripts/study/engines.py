@@ -19,6 +19,47 @@ STATE_DIR = os.environ.get("RHIZODEM_SLURM_DIR", "/tmp/rhizodem-slurm")
 SIGNAL_LEAD = 120
 
 
+# sbatch options the sweep sets itself, which --sbatch may not change: the array, its
+# logs, the requeue on a signal and the analysis job that depends on it rest on them.
+OWN_SBATCH = {"--array": "-a", "--job-name": "-J", "--output": "-o", "--parsable": None,
+              "--dependency": "-d", "--chdir": "-D", "--requeue": None, "--no-requeue": None,
+              "--signal": None, "--open-mode": None, "--cpus-per-task": "-c", "--wrap": None}
+
+
+def check_sbatch_args(args):
+    """--sbatch values: sbatch options, one option (and its value) each, none of those the
+    sweep sets itself (sbatch takes a unique prefix of a long option, so a prefix of one of
+    them is refused too)."""
+    for a in args:
+        if not a.startswith("-") or a in ("-", "--"):
+            raise SpecError("--sbatch=%s: not an sbatch option; allowed: one option each, e.g. "
+                            "--sbatch=--partition=short --sbatch=--time=00:30:00 "
+                            "--sbatch=--account=NAME" % a)
+        name = a.split("=", 1)[0]
+        for long, short in OWN_SBATCH.items():
+            mine = (name.startswith("--") and len(name) > 2 and long.startswith(name)) or \
+                   (short is not None and not name.startswith("--") and name[:2] == short)
+            if mine:
+                raise SpecError("--sbatch=%s: %s is set by the sweep itself (its array, logs, requeue "
+                                "and analysis job need it); allowed: any other sbatch option, e.g. "
+                                "--partition, --time, --account, --qos, --mem" % (a, long))
+
+
+def slurm_jobs(plan, sdir, run, array, extra):
+    """The sbatch arguments of the array of runs, and those of the analysis job without its
+    --dependency on the array and its script (run_slurm adds them once the array has an id)."""
+    name = "sweep-" + plan["sweep"]
+    common = ["--chdir", plan["repo"], "--cpus-per-task", "1"] + list(extra)
+    # Requeueable tasks (preemption, node failure, scontrol requeue, or their own requeue
+    # at SIGUSR1 before a time limit) go on from their checkpoint; the requeued task's
+    # output is appended to its log.
+    tasks = common + ["--job-name", name, "--array", array, "--requeue",
+                      "--signal", "B:USR1@%d" % SIGNAL_LEAD, "--open-mode", "append",
+                      "--output", os.path.join(sdir, "task-%a.out"), run]
+    analysis = common + ["--job-name", name + "-analyze", "--output", os.path.join(sdir, "analyze.out")]
+    return tasks, analysis
+
+
 def run_one_cmd(out_dir, index):
     return [PY, SWEEP, "run-one", os.path.abspath(out_dir), str(index)]
 
@@ -112,22 +153,17 @@ def sbatch(args, env):
     return p.stdout.strip().split(";")[0]
 
 
-def run_slurm(plan, out_dir, indices, throttle, wait, poll=3.0):
+def run_slurm(plan, out_dir, indices, throttle, wait, extra=(), poll=3.0):
+    check_sbatch_args(extra)
     env = slurm_env()
     sdir, run, ana = write_scripts(plan, out_dir)
     array = ",".join(str(i) for i in indices) + ("%%%d" % throttle if throttle else "")
-    name = "sweep-" + plan["sweep"]
-    common = ["--chdir", plan["repo"], "--cpus-per-task", "1"]
-    # Requeueable tasks (preemption, node failure, scontrol requeue, or their own requeue
-    # at SIGUSR1 before a time limit) go on from their checkpoint; the requeued task's
-    # output is appended to its log.
-    job = sbatch(common + ["--job-name", name, "--array", array, "--requeue",
-                           "--signal", "B:USR1@%d" % SIGNAL_LEAD, "--open-mode", "append",
-                           "--output", os.path.join(sdir, "task-%a.out"), run], env)
-    ajob = sbatch(common + ["--job-name", name + "-analyze", "--dependency", "afterany:" + job,
-                            "--output", os.path.join(sdir, "analyze.out"), ana], env)
-    print("[sweep] slurm: array job %s (%d tasks, --array=%s, --requeue --signal=B:USR1@%d), "
-          "analysis job %s (afterany:%s)" % (job, len(indices), array, SIGNAL_LEAD, ajob, job), flush=True)
+    tasks, analysis = slurm_jobs(plan, sdir, run, array, extra)
+    job = sbatch(tasks, env)
+    ajob = sbatch(analysis + ["--dependency", "afterany:" + job, ana], env)
+    print("[sweep] slurm: array job %s (%d tasks, --array=%s, --requeue --signal=B:USR1@%d%s), "
+          "analysis job %s (afterany:%s)" % (job, len(indices), array, SIGNAL_LEAD,
+                                             "".join(" " + e for e in extra), ajob, job), flush=True)
     print("[sweep] slurm: task logs in %s; SLURM_CONF=%s" % (sdir, env.get("SLURM_CONF", "(default)")),
           flush=True)
     if not wait:

@@ -133,7 +133,8 @@ class SlurmArrayTest(unittest.TestCase):
         Slurm stops it (SIGTERM: it checkpoints again and exits 75) and runs it again (3 s later:
         the test shortens Slurm's 121 s hold on requeued jobs); then SIGUSR1 to its batch shell, as
         --signal=B:USR1@T sends before a time limit: it checkpoints and requeues itself. It goes
-        on with --resume to the cap force, shape and summary of an uninterrupted run."""
+        on with --resume to the cap force, shape and summary of an uninterrupted run. The sweep
+        passes its --sbatch options (a time limit, a partition, a comment) to the task."""
         self.assertTrue(os.access(CLI, os.X_OK), "rhizodem_cli not built at %s" % CLI)
         up = self.cluster("up")  # the cluster of the first test, or a new one when run alone
         self.assertEqual(up.returncode, 0, up.stdout + up.stderr)
@@ -158,8 +159,9 @@ class SlurmArrayTest(unittest.TestCase):
         sweep_log = os.path.join(self.tmp, "requeue-sweep.out")
         with open(sweep_log, "w") as f:
             sweep = subprocess.Popen([sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm", "--wait",
-                                      "--checkpoint-every", "0.3"], env=self.env, stdout=f,
-                                     stderr=subprocess.STDOUT, text=True)
+                                      "--checkpoint-every", "0.3", "--sbatch=--time=00:20:00",
+                                      "--sbatch=--partition=main", "--sbatch=--comment=rhizodem-test"],
+                                     env=self.env, stdout=f, stderr=subprocess.STDOUT, text=True)
 
         def story():
             """What the sweep, the task and the run said, for a failure's message."""
@@ -183,6 +185,11 @@ class SlurmArrayTest(unittest.TestCase):
             task = subprocess.run(["squeue", "-h", "--name", "sweep-requeue", "-t", "R", "-o", "%i"],
                                   env=self.env, capture_output=True, text=True).stdout.split()
             self.assertEqual(len(task), 1, "one running task, got %r" % task)
+            # The --sbatch options reached the task (a time limit, as a real cluster's would be).
+            shown = subprocess.run(["scontrol", "show", "job", task[0]], env=self.env, capture_output=True,
+                                   text=True).stdout
+            for want in ("TimeLimit=00:20:00", "Partition=main", "Comment=rhizodem-test"):
+                self.assertIn(want, shown)
             q = subprocess.run(["scontrol", "requeue", task[0]], env=self.env, capture_output=True, text=True)
             self.assertEqual(q.returncode, 0, q.stdout + q.stderr)
             t_requeue = time.monotonic() - t1

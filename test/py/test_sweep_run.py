@@ -196,6 +196,34 @@ class SweepRunTest(unittest.TestCase):
         self.assertIn("key 'root.kbb' is not a key of the scene", p.stderr)
         self.assertFalse(os.path.exists(os.path.join(out, "runs")))
 
+    def test_sbatch_options_are_checked_before_any_run(self):
+        spec = self.write_spec("sb", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        out = os.path.join(self.tmp, "sb")
+        for args, want in (
+                (["--engine", "local", "--sbatch=--time=10"], "--sbatch --time=10: only with --engine slurm"),
+                (["--engine", "slurm", "--sbatch=--array=1-3"], "--sbatch=--array=1-3: --array is set by the sweep"),
+                (["--engine", "slurm", "--sbatch=--out=log"], "--output is set by the sweep itself"),
+                (["--engine", "slurm", "--sbatch=-c4"], "--cpus-per-task is set by the sweep itself"),
+                (["--engine", "slurm", "--sbatch=partition=short"], "not an sbatch option")):
+            p = self.sweep(spec, out, *args)
+            self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+            self.assertIn(want, p.stderr)
+            self.assertFalse(os.path.exists(os.path.join(out, "runs")))
+
+    def test_sbatch_options_go_to_both_jobs(self):
+        sys.path.insert(0, os.path.join(REPO, "scripts"))
+        from study import engines
+        engines.check_sbatch_args(["--partition=short", "--time=00:30:00", "-Aplants", "--mem=2G", "--cpu-freq=low"])
+        plan = {"sweep": "s", "repo": "/repo"}
+        tasks, analysis = engines.slurm_jobs(plan, "/out/slurm", "/out/slurm/run.sbatch", "0-2%2",
+                                             ["--partition=short", "--time=00:30:00"])
+        for args in (tasks, analysis):
+            self.assertIn("--partition=short", args)
+            self.assertIn("--time=00:30:00", args)
+        self.assertEqual(tasks[-1], "/out/slurm/run.sbatch")
+        self.assertIn("--requeue", tasks)
+        self.assertEqual(tasks[tasks.index("--array") + 1], "0-2%2")
+
 
 if __name__ == "__main__":
     unittest.main()
