@@ -4,15 +4,17 @@
 usage: sweep.py SPEC.yaml -o DIR [--engine slurm|parallel|local] [--jobs N] [--dry-run]
                 [--graph] [--throttle K] [--wait] [--checkpoint-every S]
        sweep.py run-one DIR INDEX        (one run of a planned sweep; what the engines call)
+       sweep.py prepare-one DIR K        (the plan's sample K, a Slurm task)
 
 The spec (scripts/study/spec.py) gives a base scene, samples, fixed overrides and axes;
 the run list is the product of the axes per sample (plus penetrometer runs). Each run is
 one `rhizodem_cli grow ... --quiet` (or, with --graph, one experiment.launch on its own
 loopback master) into DIR/runs/<run_id>/ with run.yaml, log.txt and status. Samples to
-prepare are prepared first, once, into DIR/samples/. Runs whose status is `done` are
+prepare are prepared once, into DIR/samples/ (scripts/study/prepare.py): here, before or
+beside the runs, or with the slurm engine one task each, which their runs wait for. Runs whose status is `done` are
 skipped, so the same command resumes a sweep. Engines: local (a pool of N processes),
-parallel (GNU parallel, the default when installed), slurm (a job array of sbatch, then
-the analysis job afterany; returns after submitting unless --wait).
+parallel (GNU parallel, the default when installed), slurm (job arrays of sbatch: the
+preparations, the runs, the analysis job afterany; returns after submitting unless --wait).
 Batch runs checkpoint every S wall seconds (default 300) and when they are stopped by
 SIGTERM or SIGUSR1, and start with --resume: a run that was stopped (Ctrl-C, scancel, a
 requeued Slurm task) goes on from its checkpoint when it runs again. Slurm tasks are
@@ -28,10 +30,9 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import engines, estimate, plan as plan_mod, progress, run_one, sample_origin  # noqa: E402
+from study import engines, estimate, plan as plan_mod, prepare, progress, run_one  # noqa: E402
 from study.cli_args import non_negative_float, positive_int  # noqa: E402
 from study.spec import Spec, SpecError  # noqa: E402
 
@@ -83,54 +84,17 @@ def check_keys(cli, spec):
                             % (spec.path, key, scene, os.path.basename(cli), p.stderr.strip().splitlines()[-1]))
 
 
-def prepare_samples(plan, out_dir, jobs):
-    """Prepare the samples that are missing; the runs of a sample that fails get its diagnosis."""
-    unprepared = [s for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])]
-    if not unprepared:
-        return set()
-    os.makedirs(os.path.join(out_dir, "samples"), exist_ok=True)
-
-    def prep(s):
-        log = s["file"][:-len(".sample")] + ".log"
-        over = s.get("prepare_set", "")
-        what = sample_origin.described(s["prepare"], over)
-        print("[sweep] preparing sample %s from %s (log %s)" % (s["name"], what, log), flush=True)
-        # --resume: a removal scene goes on from its last relaxation's checkpoint (FILE.ckpt);
-        # the log of an earlier attempt is kept above this one's, and the diagnosis is this
-        # attempt's. Not --quiet: a long preparation's log shows its progress lines.
-        with open(log, "a") as f:
-            start = f.tell()
-            f.write("[sweep] %s: prepare %s\n" % (time.strftime("%Y-%m-%d %H:%M:%S"), what))
-            f.flush()
-            cmd = [plan["cli"], "prepare", s["prepare"], "-o", s["file"], "--resume"]
-            rc = subprocess.call(cmd + (["--set", over] if over else []),
-                                 stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
-        return s, rc, log, start
-
-    failed = set()
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        for s, rc, log, start in pool.map(prep, unprepared):
-            if rc == 0 and os.path.exists(s["file"]):
-                sample_origin.record(s["file"], s["prepare"], s.get("prepare_set", ""))
-                continue
-            why = "sample %s could not be prepared (exit %d, log %s): %s" % (
-                s["name"], rc, log, run_one.diagnosis(log, start))
-            print("[sweep] " + why, file=sys.stderr)
-            failed.add(s["name"])
-            for e in plan["runs"]:
-                if e["sample"] == s["name"]:
-                    rdir = plan_mod.run_dir(out_dir, e)
-                    os.makedirs(rdir, exist_ok=True)
-                    plan_mod.atomic_write(os.path.join(rdir, "status"), "failed %d %s\n" % (rc or 1, why))
-    return failed
-
-
 def main(argv):
     if argv and argv[0] == "run-one":
         if len(argv) != 3 or not argv[2].isdigit():
             print("usage: sweep.py run-one DIR INDEX", file=sys.stderr)
             return 2
         return run_one.run_one(argv[1], int(argv[2]))
+    if argv and argv[0] == "prepare-one":
+        if len(argv) != 3 or not argv[2].isdigit():
+            print("usage: sweep.py prepare-one DIR K", file=sys.stderr)
+            return 2
+        return prepare.prepare_one(argv[1], int(argv[2]))
     a = parse_args(argv)
     engine = a.engine or ("parallel" if shutil.which("parallel") else "local")
     if a.sbatch and engine != "slurm":
@@ -169,36 +133,38 @@ def main(argv):
         if os.path.exists(stale):
             os.remove(stale)
     ready = [i for i in pending if plan["runs"][i]["sample"] not in waiting]
-    if waiting and ready and engine != "slurm" and a.jobs > 1:
+    if engine == "slurm":
+        # The preparations are Slurm tasks too; the runs of their samples wait for them.
+        if pending and not engines.run_slurm(plan, out_dir, pending, a.throttle, a.wait, a.sbatch,
+                                             prepare=waiting):
+            return 0  # submitted; not waiting
+        return 1 if progress.report(plan, out_dir) else 0
+    if waiting and ready and a.jobs > 1:
         # The runs of the samples at hand do not wait for the others' preparation: they
         # share the jobs with it, and the prepared samples' runs follow.
         prep_jobs = min(len(waiting), a.jobs // 2)
         print("[sweep] %d runs start while %d sample(s) are prepared (%d of the %d jobs)" % (
             len(ready), len(waiting), prep_jobs, a.jobs), flush=True)
         with concurrent.futures.ThreadPoolExecutor(max_workers=1) as bg:
-            prepared = bg.submit(prepare_samples, plan, out_dir, prep_jobs)
+            prepared = bg.submit(prepare.prepare_here, plan, out_dir, prep_jobs)
             run_engine(engine, plan, out_dir, ready, a.jobs - prep_jobs, a)
             unprepared = prepared.result()
         rest = [i for i in pending if plan["runs"][i]["sample"] in waiting - unprepared]
     else:
-        unprepared = prepare_samples(plan, out_dir, a.jobs)
+        unprepared = prepare.prepare_here(plan, out_dir, a.jobs)
         rest = [i for i in pending if plan["runs"][i]["sample"] not in unprepared]
-    if rest and not run_engine(engine, plan, out_dir, rest, a.jobs, a):
-        return 0
+    run_engine(engine, plan, out_dir, rest, a.jobs, a)
     return 1 if progress.report(plan, out_dir) else 0
 
 
 def run_engine(engine, plan, out_dir, indices, jobs, a):
-    """Run these runs through the engine; False when Slurm took them without --wait."""
+    """Run these runs through the local or parallel engine."""
     if not indices:
-        return True
+        return
     if engine == "local":
         engines.run_local(plan, out_dir, indices, jobs)
-    elif engine == "parallel":
-        engines.run_parallel(plan, out_dir, indices, jobs)
     else:
-        return engines.run_slurm(plan, out_dir, indices, a.throttle, a.wait, a.sbatch)
-    return True
+        engines.run_parallel(plan, out_dir, indices, jobs)
 
 
 if __name__ == "__main__":

@@ -17,8 +17,8 @@ import time
 import numpy as np
 import yaml
 
-import sweep as sweep_mod
 from study import engines, estimate, plan as plan_mod, progress, runs_io, sample_origin, stats
+from study import prepare as prepare_mod
 from study import spec as spec_mod
 from study.accuracy_knobs import same
 
@@ -194,7 +194,7 @@ def run_sweep(spec_path, kdir, cli, engine, jobs):
     """What `sweep.py SPEC -o KDIR --engine E --jobs N` does; returns the number of runs not done."""
     spec, plan = make_plan(spec_path, kdir, cli)
     plan_mod.write_plan(spec, plan, kdir)
-    unprepared = sweep_mod.prepare_samples(plan, kdir, jobs)
+    unprepared = prepare_mod.prepare_here(plan, kdir, jobs)
     to_run = [i for i in plan_mod.pending(plan, kdir) if plan["runs"][i]["sample"] not in unprepared]
     n = len(plan["runs"])
     print("[accuracy] %s: %d runs, %d done already, %d to run (engine %s, %d jobs)" % (

@@ -45,19 +45,35 @@ def check_sbatch_args(args):
                                 "--partition, --time, --account, --qos, --mem" % (a, long))
 
 
-def slurm_jobs(plan, sdir, run, array, extra):
-    """The sbatch arguments of the array of runs, and those of the analysis job without its
-    --dependency on the array and its script (run_slurm adds them once the array has an id)."""
-    name = "sweep-" + plan["sweep"]
-    common = ["--chdir", plan["repo"], "--cpus-per-task", "1"] + list(extra)
+def common_args(plan, extra):
+    return ["--chdir", plan["repo"], "--cpus-per-task", "1"] + list(extra)
+
+
+def array_job(plan, sdir, script, array, extra, after=None):
+    """sbatch arguments of an array of runs (`after`: a job they wait for, afterany)."""
     # Requeueable tasks (preemption, node failure, scontrol requeue, or their own requeue
     # at SIGUSR1 before a time limit) go on from their checkpoint; the requeued task's
     # output is appended to its log.
-    tasks = common + ["--job-name", name, "--array", array, "--requeue",
-                      "--signal", "B:USR1@%d" % SIGNAL_LEAD, "--open-mode", "append",
-                      "--output", os.path.join(sdir, "task-%a.out"), run]
-    analysis = common + ["--job-name", name + "-analyze", "--output", os.path.join(sdir, "analyze.out")]
-    return tasks, analysis
+    return (common_args(plan, extra) + ["--job-name", "sweep-" + plan["sweep"], "--array", array,
+                                        "--requeue", "--signal", "B:USR1@%d" % SIGNAL_LEAD,
+                                        "--open-mode", "append"]
+            + (["--dependency", "afterany:" + after] if after else [])
+            + ["--output", os.path.join(sdir, "task-%a.out"), script])
+
+
+def prepare_job(plan, sdir, script, samples, extra):
+    """sbatch arguments of the preparations: one task per sample, K its place in the plan
+    (a requeued one goes on with `prepare --resume`)."""
+    return common_args(plan, extra) + [
+        "--job-name", "sweep-%s-prepare" % plan["sweep"], "--array", ",".join(str(k) for k in samples),
+        "--requeue", "--open-mode", "append", "--output", os.path.join(sdir, "prepare-%a.out"), script]
+
+
+def analysis_job(plan, sdir, script, extra, after):
+    """sbatch arguments of the analysis, after every array (afterany)."""
+    return common_args(plan, extra) + [
+        "--job-name", "sweep-%s-analyze" % plan["sweep"], "--dependency", "afterany:" + ":".join(after),
+        "--output", os.path.join(sdir, "analyze.out"), script]
 
 
 def run_one_cmd(out_dir, index):
@@ -138,12 +154,16 @@ def write_scripts(plan, out_dir):
     with open(run, "w") as f:
         f.write(head + 'exec %s %s run-one "%s" "$SLURM_ARRAY_TASK_ID"\n'
                 % (PY, SWEEP, os.path.abspath(out_dir)))
+    prep = os.path.join(sdir, "prepare.sbatch")
+    with open(prep, "w") as f:
+        f.write(head + 'exec %s %s prepare-one "%s" "$SLURM_ARRAY_TASK_ID"\n'
+                % (PY, SWEEP, os.path.abspath(out_dir)))
     ana = os.path.join(sdir, "analyze.sbatch")
     out = os.path.abspath(out_dir)
     with open(ana, "w") as f:
         f.write(head + 'rm -f "%s/analysis.exit"\n%s %s/scripts/analyze.py "%s"\necho $? > "%s/analysis.exit"\n'
                 % (out, PY, plan["repo"], out, out))
-    return sdir, run, ana
+    return sdir, run, prep, ana
 
 
 def sbatch(args, env):
@@ -153,17 +173,37 @@ def sbatch(args, env):
     return p.stdout.strip().split(";")[0]
 
 
-def run_slurm(plan, out_dir, indices, throttle, wait, extra=(), poll=3.0):
+def run_slurm(plan, out_dir, indices, throttle, wait, extra=(), prepare=(), poll=3.0):
+    """The runs `indices` as sbatch job arrays, then the analysis job after them. The samples
+    named in `prepare` are prepared first, one task each (`sweep.py prepare-one`): the runs of
+    those samples are an array that waits for them, the others an array that starts at once
+    (`throttle`: at most that many tasks at a time, per array). With `wait`, follows them all;
+    False when it returns at once."""
     check_sbatch_args(extra)
     env = slurm_env()
-    sdir, run, ana = write_scripts(plan, out_dir)
-    array = ",".join(str(i) for i in indices) + ("%%%d" % throttle if throttle else "")
-    tasks, analysis = slurm_jobs(plan, sdir, run, array, extra)
-    job = sbatch(tasks, env)
-    ajob = sbatch(analysis + ["--dependency", "afterany:" + job, ana], env)
-    print("[sweep] slurm: array job %s (%d tasks, --array=%s, --requeue --signal=B:USR1@%d%s), "
-          "analysis job %s (afterany:%s)" % (job, len(indices), array, SIGNAL_LEAD,
-                                             "".join(" " + e for e in extra), ajob, job), flush=True)
+    sdir, run, prep, ana = write_scripts(plan, out_dir)
+    limit = "%%%d" % throttle if throttle else ""
+    pjob = None
+    if prepare:
+        samples = [k for k, s in enumerate(plan["samples"]) if s["name"] in prepare]
+        pjob = sbatch(prepare_job(plan, sdir, prep, samples, extra), env)
+        print("[sweep] slurm: preparation job %s (%d sample(s): %s, --array=%s; logs %s/prepare-K.out)"
+              % (pjob, len(samples), ", ".join(sorted(prepare)), ",".join(str(k) for k in samples), sdir),
+              flush=True)
+    arrays = []
+    for group, after in (([i for i in indices if plan["runs"][i]["sample"] not in prepare], None),
+                         ([i for i in indices if plan["runs"][i]["sample"] in prepare], pjob)):
+        if not group:
+            continue
+        array = ",".join(str(i) for i in group) + limit
+        job = sbatch(array_job(plan, sdir, run, array, extra, after), env)
+        arrays.append(job)
+        print("[sweep] slurm: array job %s (%d task%s, --array=%s, --requeue --signal=B:USR1@%d%s%s)"
+              % (job, len(group), "" if len(group) == 1 else "s", array, SIGNAL_LEAD,
+                 "".join(" " + e for e in extra),
+                 ", after the preparations (afterany:%s)" % after if after else ""), flush=True)
+    ajob = sbatch(analysis_job(plan, sdir, ana, extra, arrays), env)
+    print("[sweep] slurm: analysis job %s (afterany:%s)" % (ajob, ":".join(arrays)), flush=True)
     print("[sweep] slurm: task logs in %s; SLURM_CONF=%s" % (sdir, env.get("SLURM_CONF", "(default)")),
           flush=True)
     if not wait:
@@ -171,7 +211,7 @@ def run_slurm(plan, out_dir, indices, throttle, wait, extra=(), poll=3.0):
         return False
     prog = Progress(plan, out_dir, indices, jobs=throttle or None)
     prog.poll()
-    while in_queue(job, env):
+    while any(in_queue(j, env) for j in ([pjob] if pjob else []) + arrays):
         time.sleep(poll)
         prog.poll()
     prog.poll()

@@ -143,6 +143,17 @@ def run_one(out_dir, index):
         return 0
     os.makedirs(rdir, exist_ok=True)
     status = os.path.join(rdir, "status")
+    if not os.path.exists(e["sample_file"]):
+        # A sample to prepare that is not there: its preparation failed (and gave this run
+        # its diagnosis, kept) or has not run.
+        line = plan_mod.read_status(rdir)
+        if not (line or "").startswith("failed"):
+            prepared = any(s["name"] == e["sample"] and s["prepare"] for s in plan["samples"])
+            line = "failed 1 sample %s: no file %s%s" % (
+                e["sample"], e["sample_file"], " (its preparation has not run: prepare-one)" if prepared else "")
+            plan_mod.atomic_write(status, line + "\n")
+        print("[sweep] %s: %s" % (e["run_id"], line), flush=True)
+        return 1
     if os.path.exists(status):
         os.remove(status)
     meta = {k: e[k] for k in ("run_id", "kind", "sample", "sample_file", "scene", "overrides", "group")}

@@ -98,6 +98,45 @@ class SlurmArrayTest(unittest.TestCase):
         print("\n[test_slurm_array] cluster up %.1f s, 3-run sweep through sbatch %.1f s, total %.1f s"
               % (t_up, t_sweep, time.monotonic() - t0), file=sys.stderr)
 
+    def test_preparations_are_slurm_tasks(self):
+        """Samples to prepare are prepared by an array of their own (not where sweep runs); the
+        runs of a sample at hand start at once, the others wait for it (afterany); a sample that
+        cannot be prepared fails its runs with the preparation's diagnosis."""
+        up = self.cluster("up")
+        self.assertEqual(up.returncode, 0, up.stdout + up.stderr)
+        spec = os.path.join(self.tmp, "prep.yaml")
+        with open(spec, "w") as f:
+            f.write("sweep: prep3\nscene: config/grow_default.yaml\nsamples:\n  small: %s\n"
+                    "  seed2: {prepare: config/small_sample.yaml, prepare_set: {particles.seed: 2}}\n"
+                    "  broken: {prepare: config/small_sample.yaml, prepare_set: {diagnostics.max_overlap: 0.001}}\n"
+                    "set: {root.max_depth: 0.002}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        out = os.path.join(self.tmp, "prep")
+        p = subprocess.run([sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm", "--wait"],
+                           env=self.env, capture_output=True, text=True, timeout=240)
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)  # the broken sample's run failed
+        self.assertIn("preparation job", p.stdout)
+        self.assertNotIn("preparing sample", p.stdout + p.stderr)  # not here: in the tasks
+        pjob = p.stdout.split("preparation job ")[1].split(" ")[0]
+        self.assertIn("after the preparations (afterany:%s)" % pjob, p.stdout)
+        self.assertIn("progress: 2/3 done, 1 failed, 0 left", p.stdout)
+        status = {}
+        for name in ("small", "seed2", "broken"):
+            with open(os.path.join(out, "runs", name + "__x0.5", "status")) as f:
+                status[name] = f.read().strip()
+        self.assertEqual(status["small"], "done")
+        self.assertEqual(status["seed2"], "done")
+        self.assertTrue(status["broken"].startswith("failed"), status)
+        self.assertIn("sample broken could not be prepared", status["broken"])
+        self.assertIn("above diagnostics.max_overlap = 0.001", status["broken"])
+        self.assertTrue(os.path.exists(os.path.join(out, "samples", "seed2.sample")))
+        logs = ""
+        for name in os.listdir(os.path.join(out, "slurm")):
+            if name.startswith("prepare-"):
+                with open(os.path.join(out, "slurm", name)) as f:
+                    logs += f.read()
+        self.assertIn("preparing sample seed2", logs)
+        self.assertIn("preparing sample broken", logs)
+
     def task_state(self, task):
         return subprocess.run(["squeue", "-h", "-j", task, "-o", "%T"], env=self.env,
                               capture_output=True, text=True).stdout.strip()

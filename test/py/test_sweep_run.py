@@ -215,15 +215,19 @@ class SweepRunTest(unittest.TestCase):
         from study import engines
         engines.check_sbatch_args(["--partition=short", "--time=00:30:00", "-Aplants", "--mem=2G", "--cpu-freq=low"])
         plan = {"sweep": "s", "repo": "/repo"}
-        tasks, analysis = engines.slurm_jobs(plan, "/out/slurm", "/out/slurm/run.sbatch", "0-2%2",
-                                             ["--partition=short", "--time=00:30:00"])
-        for args in (tasks, analysis):
-            self.assertIn("--partition=short", args)
-            self.assertIn("--time=00:30:00", args)
+        extra = ["--partition=short", "--time=00:30:00"]
+        prep = engines.prepare_job(plan, "/out/slurm", "/out/slurm/prepare.sbatch", [1, 3], extra)
+        tasks = engines.array_job(plan, "/out/slurm", "/out/slurm/run.sbatch", "0-2%2", extra, after="17")
+        analysis = engines.analysis_job(plan, "/out/slurm", "/out/slurm/analyze.sbatch", extra, ["16", "18"])
+        for args in (prep, tasks, analysis):
+            self.assertEqual(args[4:6], extra)
+        self.assertEqual(prep[prep.index("--array") + 1], "1,3")
         self.assertEqual(tasks[-1], "/out/slurm/run.sbatch")
         self.assertIn("--requeue", tasks)
         self.assertEqual(tasks[tasks.index("--array") + 1], "0-2%2")
-
+        self.assertEqual(tasks[tasks.index("--dependency") + 1], "afterany:17")
+        self.assertNotIn("--dependency", engines.array_job(plan, "/o", "/o/run.sbatch", "0", []))
+        self.assertEqual(analysis[analysis.index("--dependency") + 1], "afterany:16:18")
 
 if __name__ == "__main__":
     unittest.main()
