@@ -119,7 +119,13 @@ def main(argv):
     plan = plan_mod.make_plan(spec, out_dir, cli, a.graph, a.checkpoint_every)
     if a.dry_run:
         print("[sweep] %s: dry run, engine %s, output %s" % (spec.name, engine, out_dir))
-        estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))
+        rows = estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))
+        hint = estimate.time_limit_hint(rows) if engine == "slurm" else None
+        if hint:
+            print("[sweep] slurm: the longest run to run, %s, is estimated at %.0f s of this machine's CPU; "
+                  "a task's time limit with room for a slower CPU (3x) and the checkpoint's warning "
+                  "(120 s): --sbatch=--time=%s (a task that reaches its limit checkpoints and requeues "
+                  "itself, so a short one costs requeues, not work)" % (hint[1], hint[2], hint[0]))
         return 0
     plan_mod.write_plan(spec, plan, out_dir)
     waiting = {s["name"] for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])}

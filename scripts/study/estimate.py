@@ -229,3 +229,16 @@ def print_dry_run(plan, out_dir, timing=True):
                                  TIMING_DEPTH_LONG * 1e3, TIMING_DEPTH * 1e3, TIMING_DEPTH_LONG * 1e3))
     for n in notes:
         print("[sweep]   " + n)
+    return rows
+
+
+def time_limit_hint(rows, factor=3.0, lead=120.0):
+    """A Slurm --time for the runs still to run: `factor` × the longest one's estimate plus
+    the checkpoint's warning (`lead` s), rounded up to 5 min; (text, longest run id, its
+    seconds), or None without an estimate."""
+    est = [(secs, e["run_id"]) for e, st, steps, secs in rows if st != "done" and secs is not None]
+    if not est:
+        return None
+    secs, run_id = max(est)
+    minutes = int(-(-(factor * secs + lead) // 300)) * 5
+    return "%02d:%02d:00" % divmod(minutes, 60), run_id, secs

@@ -228,6 +228,16 @@ class SweepRunTest(unittest.TestCase):
         self.assertEqual(tasks[tasks.index("--dependency") + 1], "afterany:17")
         self.assertNotIn("--dependency", engines.array_job(plan, "/o", "/o/run.sbatch", "0", []))
         self.assertEqual(analysis[analysis.index("--dependency") + 1], "afterany:16:18")
+    def test_time_limit_hint_from_the_longest_run_to_run(self):
+        sys.path.insert(0, os.path.join(REPO, "scripts"))
+        from study import estimate
+        rows = [({"run_id": "a"}, "done", 1e5, 9000.0), ({"run_id": "b"}, "", 1e5, 1000.0),
+                ({"run_id": "c"}, "failed 3 x", 1e5, 400.0), ({"run_id": "d"}, "", None, None)]
+        # 3 x 1000 s + 120 s = 52 min, rounded up to 55; the done run does not count
+        self.assertEqual(estimate.time_limit_hint(rows), ("00:55:00", "b", 1000.0))
+        self.assertEqual(estimate.time_limit_hint([({"run_id": "b"}, "", 1e5, 3600.0)])[0], "03:05:00")
+        self.assertIsNone(estimate.time_limit_hint(rows[:1] + rows[3:]))
+
 
 if __name__ == "__main__":
     unittest.main()
