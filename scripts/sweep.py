@@ -32,7 +32,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import engines, estimate, plan as plan_mod, prepare, progress, run_one  # noqa: E402
+from study import engines, estimate, guard, plan as plan_mod, prepare, progress, run_one  # noqa: E402
 from study.cli_args import non_negative_float, positive_int  # noqa: E402
 from study.spec import Spec, SpecError  # noqa: E402
 
@@ -127,6 +127,8 @@ def main(argv):
                   "(120 s): --sbatch=--time=%s (a task that reaches its limit checkpoints and requeues "
                   "itself, so a short one costs requeues, not work)" % (hint[1], hint[2], hint[0]))
         return 0
+    guard.lock(out_dir)
+    guard.check_no_jobs_queued(out_dir, engines.in_queue, engines.query_env())
     plan_mod.write_plan(spec, plan, out_dir)
     waiting = {s["name"] for s in plan["samples"] if s["prepare"] and not os.path.exists(s["file"])}
     n = len(plan["runs"])

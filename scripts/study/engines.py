@@ -8,6 +8,7 @@ import sys
 import threading
 import time
 
+from study import guard
 from study.progress import Progress
 from study.spec import SpecError
 
@@ -137,6 +138,15 @@ def slurm_env():
     return env
 
 
+def query_env():
+    """The environment squeue needs to see this user's jobs (slurm_env without its refusals)."""
+    env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
+    ours = os.path.join(STATE_DIR, "slurm.conf")
+    if not env.get("SLURM_CONF") and os.path.exists(ours) and cluster_up():
+        env["SLURM_CONF"] = ours
+    return env
+
+
 def cluster_up():
     try:
         with open(os.path.join(STATE_DIR, "slurmctld.pid")) as f:
@@ -187,6 +197,7 @@ def run_slurm(plan, out_dir, indices, throttle, wait, extra=(), prepare=(), poll
     if prepare:
         samples = [k for k, s in enumerate(plan["samples"]) if s["name"] in prepare]
         pjob = sbatch(prepare_job(plan, sdir, prep, samples, extra), env)
+        guard.record_jobs(out_dir, [("prepare", pjob)])
         print("[sweep] slurm: preparation job %s (%d sample(s): %s, --array=%s; logs %s/prepare-K.out)"
               % (pjob, len(samples), ", ".join(sorted(prepare)), ",".join(str(k) for k in samples), sdir),
               flush=True)
@@ -197,12 +208,14 @@ def run_slurm(plan, out_dir, indices, throttle, wait, extra=(), prepare=(), poll
             continue
         array = ",".join(str(i) for i in group) + limit
         job = sbatch(array_job(plan, sdir, run, array, extra, after), env)
+        guard.record_jobs(out_dir, [("array", job)])
         arrays.append(job)
         print("[sweep] slurm: array job %s (%d task%s, --array=%s, --requeue --signal=B:USR1@%d%s%s)"
               % (job, len(group), "" if len(group) == 1 else "s", array, SIGNAL_LEAD,
                  "".join(" " + e for e in extra),
                  ", after the preparations (afterany:%s)" % after if after else ""), flush=True)
     ajob = sbatch(analysis_job(plan, sdir, ana, extra, arrays), env)
+    guard.record_jobs(out_dir, [("analysis", ajob)])
     print("[sweep] slurm: analysis job %s (afterany:%s)" % (ajob, ":".join(arrays)), flush=True)
     print("[sweep] slurm: task logs in %s; SLURM_CONF=%s" % (sdir, env.get("SLURM_CONF", "(default)")),
           flush=True)

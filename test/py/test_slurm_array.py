@@ -137,6 +137,38 @@ class SlurmArrayTest(unittest.TestCase):
         self.assertIn("preparing sample seed2", logs)
         self.assertIn("preparing sample broken", logs)
 
+    def test_a_second_submission_is_refused_while_the_first_is_queued(self):
+        """Submitting the same sweep again while its array is still in the queue would run its
+        runs twice at once into the same folders: refused, naming the jobs; once they are gone
+        (scancel), the same command submits again."""
+        up = self.cluster("up")
+        self.assertEqual(up.returncode, 0, up.stdout + up.stderr)
+        spec = os.path.join(self.tmp, "twice.yaml")
+        with open(spec, "w") as f:
+            f.write("sweep: twice\nscene: config/grow_default.yaml\nsamples: {small: %s}\n"
+                    "set: {root.max_depth: 0.002}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        out = os.path.join(self.tmp, "twice")
+        sweep = [sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm"]
+        first = subprocess.run(sweep + ["--sbatch=--begin=now+300"], env=self.env, capture_output=True,
+                               text=True, timeout=60)
+        self.assertEqual(first.returncode, 0, first.stdout + first.stderr)
+        job = first.stdout.split("array job ")[1].split(" ")[0]
+        ajob = first.stdout.split("analysis job ")[1].split(" ")[0]
+        again = subprocess.run(sweep, env=self.env, capture_output=True, text=True, timeout=60)
+        self.assertEqual(again.returncode, 2, again.stdout + again.stderr)
+        self.assertIn("Slurm jobs of an earlier submission are still in the queue: %s (array), %s (analysis)"
+                      % (job, ajob), again.stderr)
+        self.assertEqual(again.stdout.count("array job"), 0)
+        subprocess.run(["scancel", job, ajob], env=self.env, check=True, timeout=30)
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 60 and subprocess.run(
+                ["squeue", "-h", "-j", "%s,%s" % (job, ajob)], env=self.env, capture_output=True,
+                text=True).stdout.strip():
+            time.sleep(0.5)
+        third = subprocess.run(sweep + ["--wait"], env=self.env, capture_output=True, text=True, timeout=240)
+        self.assertEqual(third.returncode, 0, third.stdout + third.stderr)
+        self.assertIn("progress: 1/1 done, 0 failed, 0 left", third.stdout)
+
     def task_state(self, task):
         return subprocess.run(["squeue", "-h", "-j", task, "-o", "%T"], env=self.env,
                               capture_output=True, text=True).stdout.strip()

@@ -3,9 +3,11 @@ and parallel engines: status files, run.yaml, skip on rerun, bad points reported
 diagnosis while the others finish; the dry run's list and estimate; unknown keys refused."""
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import yaml
@@ -195,6 +197,30 @@ class SweepRunTest(unittest.TestCase):
         self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
         self.assertIn("key 'root.kbb' is not a key of the scene", p.stderr)
         self.assertFalse(os.path.exists(os.path.join(out, "runs")))
+
+    def test_a_second_sweep_in_the_same_directory_is_refused_while_the_first_works(self):
+        spec = os.path.join(self.tmp, "busy.yaml")  # runs of a few seconds each
+        with open(spec, "w") as f:
+            f.write("sweep: busy\nscene: config/grow_default.yaml\nset: {root.max_depth: 0.06}\n"
+                    "samples: {small: %s}\naxes: {root.seed_x: [0.3, 0.5, 0.7]}\n" % self.sample)
+        out = os.path.join(self.tmp, "busy")
+        env = dict(os.environ, RHIZODEM_CLI=CLI, RHIZODEM_SOURCE_DIR=REPO)
+        first = subprocess.Popen([sys.executable, SWEEP, spec, "-o", out, "--engine", "local", "--jobs", "1"],
+                                 env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                 start_new_session=True)
+        try:
+            lock = os.path.join(out, "sweep.lock")
+            t0 = time.monotonic()
+            while not (os.path.exists(lock) and read(lock)) and time.monotonic() - t0 < 60:
+                time.sleep(0.05)
+            self.assertIn("pid %d" % first.pid, read(lock))
+            p = self.sweep(spec, out, "--engine", "local")
+            self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+            self.assertIn("another sweep is working in this directory (pid %d" % first.pid, p.stderr)
+            self.assertIsNone(first.poll(), "the first sweep ended before the second was tried")
+        finally:
+            os.killpg(first.pid, signal.SIGKILL)
+            first.wait()
 
     def test_sbatch_options_are_checked_before_any_run(self):
         spec = self.write_spec("sb", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
