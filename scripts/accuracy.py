@@ -35,6 +35,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from study import accuracy_knobs as ak  # noqa: E402
+from study import guard  # noqa: E402
 from study import machine  # noqa: E402
 from study.cli_args import positive_int  # noqa: E402
 from study import accuracy_metrics as am  # noqa: E402
@@ -169,6 +170,8 @@ def main(argv):
     if a.report and not os.path.isdir(os.path.dirname(report)):
         return usage_error("--report %s: its directory does not exist" % a.report)
     os.makedirs(out, exist_ok=True)
+    if not a.dry_run:
+        guard.lock(out)  # one map at a time in OUT: two would run the same runs at once
     cfg["cli"] = cli
     cfg["scene"] = os.path.join(REPO, "config", "grow_default.yaml")
     cfg["sample_scene"] = absrepo(cfg["sample_scene"])
