@@ -84,6 +84,19 @@ def check_keys(cli, spec):
                             % (spec.path, key, scene, os.path.basename(cli), p.stderr.strip().splitlines()[-1]))
 
 
+def dry_run(spec, plan, out_dir, cli, engine):
+    """The run list and the estimate (and for Slurm a task time limit); runs nothing."""
+    print("[sweep] %s: dry run, engine %s, output %s" % (spec.name, engine, out_dir))
+    rows = estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))
+    hint = estimate.time_limit_hint(rows) if engine == "slurm" else None
+    if hint:
+        print("[sweep] slurm: the longest run to run, %s, is estimated at %.0f s of this machine's CPU; "
+              "a task's time limit with room for a slower CPU (3x) and the checkpoint's warning "
+              "(120 s): --sbatch=--time=%s (a task that reaches its limit checkpoints and requeues "
+              "itself, so a short one costs requeues, not work)" % (hint[1], hint[2], hint[0]))
+    return 0
+
+
 def main(argv):
     if argv and argv[0] == "run-one":
         if len(argv) != 3 or not argv[2].isdigit():
@@ -118,15 +131,7 @@ def main(argv):
     out_dir = os.path.abspath(a.out)
     plan = plan_mod.make_plan(spec, out_dir, cli, a.graph, a.checkpoint_every)
     if a.dry_run:
-        print("[sweep] %s: dry run, engine %s, output %s" % (spec.name, engine, out_dir))
-        rows = estimate.print_dry_run(plan, out_dir, timing=os.access(cli, os.X_OK))
-        hint = estimate.time_limit_hint(rows) if engine == "slurm" else None
-        if hint:
-            print("[sweep] slurm: the longest run to run, %s, is estimated at %.0f s of this machine's CPU; "
-                  "a task's time limit with room for a slower CPU (3x) and the checkpoint's warning "
-                  "(120 s): --sbatch=--time=%s (a task that reaches its limit checkpoints and requeues "
-                  "itself, so a short one costs requeues, not work)" % (hint[1], hint[2], hint[0]))
-        return 0
+        return dry_run(spec, plan, out_dir, cli, engine)
     guard.lock(out_dir)
     guard.check_no_jobs_queued(out_dir, engines.in_queue, engines.query_env())
     plan_mod.write_plan(spec, plan, out_dir)
