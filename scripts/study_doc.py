@@ -246,7 +246,7 @@ def shared_runs(results):
 
 def full_estimate(spec, out_dir):
     p = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "sweep.py"), spec, "-o", out_dir,
-                        "--dry-run"], cwd=REPO, capture_output=True, text=True)
+                        "--engine", "slurm", "--dry-run"], cwd=REPO, capture_output=True, text=True)
     lines = [l for l in (p.stdout + p.stderr).splitlines() if l.startswith("[sweep]")]
     rows = {}
     for l in p.stdout.splitlines():
@@ -405,12 +405,12 @@ def main():
         out += ["## For a cluster", ""]
         if ran:
             lines, rows = estimate_before(a.full_spec, full)
-            out += ["`scripts/rhizodem sweep %s -o %s --dry-run` as it reads before any run (made again in a "
+            out += ["`scripts/rhizodem sweep %s -o %s --engine slurm --dry-run` as it reads before any run (made again in a "
                     "scratch directory holding only the sweep's prepared samples; its timing runs on this "
                     "machine):" % (os.path.relpath(a.full_spec, REPO), os.path.relpath(full, REPO)),
                     "", "```"] + lines + ["```", ""] + estimate_check(rows, full) + [""]
         else:
-            out += ["`scripts/rhizodem sweep %s -o %s --dry-run` here (steps per CPU second from timing runs "
+            out += ["`scripts/rhizodem sweep %s -o %s --engine slurm --dry-run` here (steps per CPU second from timing runs "
                     "per sample and kind):" % (os.path.relpath(a.full_spec, REPO), os.path.relpath(full, REPO)),
                     "", "```"] + full_estimate(a.full_spec, full)[0] + ["```", ""]
     with open(a.doc + ".tmp", "w") as f:
