@@ -2,7 +2,7 @@
 """Parameter sweeps of root runs (scripts/rhizodem sweep).
 
 usage: sweep.py SPEC.yaml -o DIR [--engine slurm|parallel|local] [--jobs N] [--dry-run]
-                [--graph] [--throttle K] [--wait] [--checkpoint-every S]
+                [--graph] [--throttle K] [--sbatch=OPTION ...] [--wait] [--checkpoint-every S]
        sweep.py run-one DIR INDEX        (one run of a planned sweep; what the engines call)
        sweep.py prepare-one DIR K        (the plan's sample K, a Slurm task)
 
@@ -11,8 +11,9 @@ the run list is the product of the axes per sample (plus penetrometer runs). Eac
 one `rhizodem_cli grow ... --quiet` (or, with --graph, one experiment.launch on its own
 loopback master) into DIR/runs/<run_id>/ with run.yaml, log.txt and status. Samples to
 prepare are prepared once, into DIR/samples/ (scripts/study/prepare.py): here, before or
-beside the runs, or with the slurm engine one task each, which their runs wait for. Runs whose status is `done` are
-skipped, so the same command resumes a sweep. Engines: local (a pool of N processes),
+beside the runs, or with the slurm engine one task each, which their runs wait for. Runs
+whose status is `done` are skipped, so the same command resumes a sweep; one sweep at a
+time works in DIR (scripts/study/guard.py). Engines: local (a pool of N processes),
 parallel (GNU parallel, the default when installed), slurm (job arrays of sbatch: the
 preparations, the runs, the analysis job afterany; returns after submitting unless --wait).
 Batch runs checkpoint every S wall seconds (default 300) and when they are stopped by
@@ -52,7 +53,7 @@ def parse_args(argv):
     ap.add_argument("--throttle", type=positive_int,
                     help="slurm: at most K array tasks at a time (default: no limit)")
     ap.add_argument("--sbatch", action="append", default=[], metavar="OPTION",
-                    help="slurm: an option for sbatch, for the array and the analysis job (repeat "
+                    help="slurm: an option for sbatch, for every job it submits (repeat "
                     "it; write it with '='): --sbatch=--partition=short --sbatch=--time=00:30:00")
     ap.add_argument("--wait", action="store_true",
                     help="slurm: wait for the array and the analysis job, showing progress")
