@@ -31,7 +31,7 @@ import tempfile
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import machine, runs_io  # noqa: E402
+from study import collapse, machine, runs_io  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TITLES = {
@@ -210,9 +210,18 @@ def collapse_lines(res):
         return ["Collapse fit not made: %s." % col["note"]]
     out = ["One fit over all samples: a = %s, F0/H = %s (χ²/dof = %.3g/%d)." % (
         pm(col["a"], col["a_err"]), pm(col["F0_over_H"], col["F0_over_H_err"]), col["chi2"], col["dof"])]
-    out += ["", "| sample | H from | points | mean residual | rms residual | χ² |", "|---|---|---|---|---|---|"]
-    out += ["| %s | %s | %d | %.3g | %.3g | %.3g |" % (r["sample"], r["H_source"], r["points"], r["mean_residual"],
-                                                    r["rms_residual"], r["chi2"]) for r in col.get("residuals", [])]
+    w = col.get("with_H")
+    if w:
+        out += ["", "With the uncertainty of each sample's H carried (common to its points): a = %s, F0/H = %s "
+                "(χ²/dof = %.3g/%d, p = %.2g). %s" % (
+                    pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]), w["chi2"], w["dof"],
+                    w["p"], collapse.verdict(col))]
+    out += ["", "| sample | H from | σ_H/H | points | mean residual | rms residual | χ² | χ² with H's error |",
+            "|---|---|---|---|---|---|---|---|"]
+    out += ["| %s | %s | %s | %d | %.3g | %.3g | %.3g | %s |" % (
+        r["sample"], r["H_source"], "%.2g" % r["H_rel_err"] if r.get("H_rel_err") is not None else "–",
+        r["points"], r["mean_residual"], r["rms_residual"], r["chi2"],
+        "%.3g" % r["chi2_with_H"] if "chi2_with_H" in r else "–") for r in col.get("residuals", [])]
     return out + ["- left out: " + x for x in col.get("left_out", [])]
 
 

@@ -5,6 +5,8 @@ import os
 
 import numpy as np
 
+from study import collapse
+
 
 def pm(v, e, fmt="%.4g"):
     """'v +- e', or 'v' without an error, or '–' without a value."""
@@ -98,11 +100,19 @@ def collapse_section(col, figs):
                       col["points"], len(col["samples"]), pm(col["a"], col["a_err"]),
                       pm(col["F0_over_H"], col["F0_over_H_err"]), col["chi2"], col["dof"],
                       "" if col["weighted"] else " (unweighted)"), "",
-                  "| sample | H from | points | mean residual | rms residual | χ² |", "|---|---|---|---|---|---|"]
+                  "| sample | H from | σ_H/H | points | mean residual | rms residual | χ² | χ² with H's error |",
+                  "|---|---|---|---|---|---|---|---|"]
         for r in col["residuals"]:
-            lines.append("| %s | %s | %d | %.4g | %.4g | %s |" % (
-                r["sample"], r["H_source"], r["points"], r["mean_residual"], r["rms_residual"],
-                pm(r.get("chi2"), None, "%.3g")))
+            lines.append("| %s | %s | %s | %d | %.4g | %.4g | %s | %s |" % (
+                r["sample"], r["H_source"], pm(r.get("H_rel_err"), None, "%.2g"), r["points"],
+                r["mean_residual"], r["rms_residual"], pm(r.get("chi2"), None, "%.3g"),
+                pm(r.get("chi2_with_H"), None, "%.3g")))
+        w = col.get("with_H")
+        if w:
+            lines += ["", "The same fit with the uncertainty of each sample's H (common to its points: "
+                      "their covariance diag(σ²) + y yᵀ (σ_H/H)²): a = %s, F0/H = %s, χ²/dof = %.3g/%d, "
+                      "p = %.2g." % (pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]),
+                                     w["chi2"], w["dof"], w["p"]), "", collapse.verdict(col)]
     lines += ["- left out: %s" % n for n in col.get("left_out", [])]
     return lines + [""] + figs
 

@@ -61,6 +61,41 @@ class CollapseTest(unittest.TestCase):
             self.assertGreater(res["off"]["chi2"], 5 * res[n]["chi2"])
         self.assertGreater(fit["chi2"] / fit["dof"], 5.0)
 
+    def test_the_error_of_h_is_carried_by_the_second_fit(self):
+        """Each sample's points scaled together by an error of its H (8 % here, known): the fit
+        without it sees far more than its errors allow; with it, chi2/dof near 1 and the claim of
+        one curve holds (p >= 0.05). A sample on another curve fails it either way."""
+        rng = np.random.default_rng(11)
+        rel_h = 0.08
+        samples = []
+        for s in make(6) + make(7, samples=[("extra1", 35.0, 0.1, 2.2e-3), ("extra2", 55.0, 0.3, 3.8e-3)]):
+            e = rel_h * rng.standard_normal()
+            s["y"] = s["y"] / (1.0 + e)  # the H used was off by e
+            s["H_rel_err"] = rel_h
+            samples.append(s)
+        fit = collapse.fit_collapse(samples)
+        self.assertGreater(fit["chi2"] / fit["dof"], 3.0)
+        self.assertLess(fit["p"], 1e-6)
+        w = fit["with_H"]
+        self.assertTrue(w["consistent"], w)
+        self.assertGreater(w["p"], collapse.P_CONSISTENT)
+        self.assertLess(abs(w["a"] - A), 3 * w["a_err"])
+        self.assertLess(abs(w["F0_over_H"] - F0_H), 3 * w["F0_over_H_err"])
+        self.assertAlmostEqual(sum(r["chi2_with_H"] for r in fit["residuals"]), w["chi2"], places=6)
+        self.assertIn("consistent with one curve", collapse.verdict(fit))
+        off = make(8, a=A / 4, samples=[("off", 50.0, 0.19, 3.1e-3)])
+        off[0]["H_rel_err"] = rel_h
+        bad = collapse.fit_collapse(samples + off)
+        self.assertFalse(bad["with_H"]["consistent"])
+        self.assertLess(bad["with_H"]["p"], 1e-3)
+        self.assertIn("not one curve", collapse.verdict(bad))
+        self.assertIn("off ", collapse.verdict(bad))  # the largest part of chi2
+
+    def test_without_every_h_error_the_second_fit_is_not_made(self):
+        fit = collapse.fit_collapse(make(9))  # sample_points without h_err_mg
+        self.assertNotIn("with_H", fit)
+        self.assertIsNone(collapse.verdict(fit))
+
     def test_too_few_points_say_so(self):
         s = make(5)[0]
         for k in ("x", "y", "sigma"):
@@ -83,6 +118,8 @@ class CollapseTest(unittest.TestCase):
         self.assertEqual(len(notes), 1)
         self.assertIn("c:", notes[0])
         self.assertAlmostEqual(samples[0]["sigma"][0], 0.5 / 40.0)
+        self.assertAlmostEqual(samples[0]["H_rel_err"], 1.0 / np.sqrt(3) / 40.0)  # std / sqrt(n) / H
+        self.assertIsNone(samples[1]["H_rel_err"])  # the plateau's fit gave no error here
 
 
 if __name__ == "__main__":
