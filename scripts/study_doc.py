@@ -212,10 +212,8 @@ def collapse_lines(res):
         pm(col["a"], col["a_err"]), pm(col["F0_over_H"], col["F0_over_H_err"]), col["chi2"], col["dof"])]
     w = col.get("with_H")
     if w:
-        out += ["", "With the uncertainty of each sample's H carried (common to its points): a = %s, F0/H = %s "
-                "(χ²/dof = %.3g/%d, p = %.2g). %s" % (
-                    pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]), w["chi2"], w["dof"],
-                    w["p"], collapse.verdict(col))]
+        out += ["", "With the uncertainty of each sample's H carried (common to its points): a = %s, F0/H = %s. %s"
+                % (pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]), collapse.verdict(col))]
     out += ["", "| sample | H from | σ_H/H | points | mean residual | rms residual | χ² | χ² with H's error |",
             "|---|---|---|---|---|---|---|---|"]
     out += ["| %s | %s | %s | %d | %.3g | %.3g | %.3g | %s |" % (

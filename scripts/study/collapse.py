@@ -163,10 +163,9 @@ def verdict(col):
         return None
     head = "χ²/dof = %.3g/%d, p = %.2g" % (w["chi2"], w["dof"], w["p"])
     if w["consistent"]:
-        return ("With the uncertainty of H, the points are consistent with one curve (%s, at least %g): "
-                "a = %.3g ± %.2g, F0/H = %.3g ± %.2g." % (head, P_CONSISTENT, w["a"], w["a_err"],
-                                                          w["F0_over_H"], w["F0_over_H_err"]))
+        return ("With the uncertainty of H, the points are consistent with one curve (%s, at least %g)."
+                % (head, P_CONSISTENT))
     worst = sorted(col["residuals"], key=lambda r: -r["chi2_with_H"])[:3]
     return ("Even with the uncertainty of H, the points are not one curve within their errors (%s, "
-            "below %g); the largest parts of χ²: %s." % (
+            "below %g; each point's σ is itself estimated from its seeds); the largest parts of χ²: %s." % (
                 head, P_CONSISTENT, ", ".join("%s %.3g" % (r["sample"], r["chi2_with_H"]) for r in worst)))

@@ -110,9 +110,8 @@ def collapse_section(col, figs):
         w = col.get("with_H")
         if w:
             lines += ["", "The same fit with the uncertainty of each sample's H (common to its points: "
-                      "their covariance diag(σ²) + y yᵀ (σ_H/H)²): a = %s, F0/H = %s, χ²/dof = %.3g/%d, "
-                      "p = %.2g." % (pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]),
-                                     w["chi2"], w["dof"], w["p"]), "", collapse.verdict(col)]
+                      "their covariance diag(σ²) + y yᵀ (σ_H/H)²): a = %s, F0/H = %s. %s" % (
+                          pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]), collapse.verdict(col))]
     lines += ["- left out: %s" % n for n in col.get("left_out", [])]
     return lines + [""] + figs
 
