@@ -84,7 +84,8 @@ def kb_figure(curves, label, out_dir):
 
 
 def collapse_figure(samples, fit, out_dir):
-    """Writes collapse.png: every sample's points and the one fitted curve."""
+    """Writes collapse.png: every sample's points and the fitted curve (dashed: the fit that
+    carries the uncertainty of H)."""
     fig, ax = plt.subplots(figsize=(7, 5))
     for i, s in enumerate(samples):
         ax.errorbar(s["x"], s["y"], yerr=s["sigma"], fmt="o", color="C%d" % (i % 10),
@@ -96,6 +97,10 @@ def collapse_figure(samples, fit, out_dir):
             else np.linspace(0.0, xs.max() * 1.05, 200)
         ax.plot(xm, collapse_model(xm, fit["a"], fit["F0_over_H"]), "k-", lw=1,
                 label="fit: a = %.3g, F0/H = %.3g" % (fit["a"], fit["F0_over_H"]))
+        w = fit.get("with_H")
+        if w:
+            ax.plot(xm, collapse_model(xm, w["a"], w["F0_over_H"]), "k--", lw=1,
+                    label="with H's error: a = %.3g, F0/H = %.3g, p = %.2g" % (w["a"], w["F0_over_H"], w["p"]))
     if logx:
         ax.set_xscale("log")
     return _finish(fig, ax, out_dir, "collapse.png", "K_b / (H <d>)", "<F> / H", "scaling collapse")
