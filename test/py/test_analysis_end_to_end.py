@@ -174,6 +174,15 @@ class EndToEndTest(unittest.TestCase):
         for r in col["residuals"]:
             self.assertLess(r["rms_residual"], 0.05, r["sample"])
         self.assertIn("Scaling collapse", self.report)
+        # the fit that carries each sample's H error (std of its 2 penetrometer runs / sqrt 2)
+        w = col["with_H"]
+        self.assertLess(abs(w["a"] - A), 3 * w["a_err"] + 0.05 * A)
+        self.assertEqual(w["dof"], col["dof"])
+        self.assertTrue(0.0 <= w["p"] <= 1.0)
+        for r in col["residuals"]:
+            self.assertGreater(r["H_rel_err"], 0.0)
+        self.assertIn("χ² with H's error", self.report)
+        self.assertIn("the points are", self.report)
 
 
 class BadUsageTest(unittest.TestCase):
