@@ -14,6 +14,7 @@ fitted by generalized least squares; its chi^2 and p-value test the claim that a
 lie on one curve within the errors of <F> and of H.
 """
 import numpy as np
+from scipy.linalg import block_diag
 from scipy.optimize import curve_fit
 from scipy.stats import chi2 as chi2_dist
 
@@ -36,18 +37,8 @@ def sample_points(name, kb, mean_mg, sem_mg, h_mg, mg, mean_d, h_source="", h_er
 
 def covariance(samples):
     """The points' covariance with the error of each sample's H (block diagonal)."""
-    blocks = []
-    for s in samples:
-        c = np.diag(s["sigma"] ** 2)
-        if s.get("H_rel_err"):
-            c = c + np.outer(s["y"], s["y"]) * s["H_rel_err"] ** 2
-        blocks.append(c)
-    n = sum(len(b) for b in blocks)
-    cov, k = np.zeros((n, n)), 0
-    for b in blocks:
-        cov[k:k + len(b), k:k + len(b)] = b
-        k += len(b)
-    return cov
+    return block_diag(*(np.diag(s["sigma"] ** 2) + np.outer(s["y"], s["y"]) * (s.get("H_rel_err") or 0.0) ** 2
+                        for s in samples))
 
 
 def fit_with_h_errors(samples, x, y, starts):

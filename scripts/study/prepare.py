@@ -52,12 +52,12 @@ def prepare(plan, out_dir, s):
 
 def prepare_here(plan, out_dir, jobs):
     """Prepare the missing samples, `jobs` at a time; the names of those that failed."""
-    todo = missing(plan)
-    if not todo:
+    wanted = missing(plan)
+    if not wanted:
         return set()
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        done = list(pool.map(lambda s: prepare(plan, out_dir, s), todo))
-    return {s["name"] for s, ok in zip(todo, done) if not ok}
+        done = list(pool.map(lambda s: prepare(plan, out_dir, s), wanted))
+    return {s["name"] for s, ok in zip(wanted, done) if not ok}
 
 
 def prepare_one(out_dir, k):
