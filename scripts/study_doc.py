@@ -31,7 +31,7 @@ import tempfile
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import collapse, machine, runs_io  # noqa: E402
+from study import collapse, machine, report, runs_io  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TITLES = {
@@ -214,12 +214,7 @@ def collapse_lines(res):
     if w:
         out += ["", "With the uncertainty of each sample's H carried (common to its points): a = %s, F0/H = %s. %s"
                 % (pm(w["a"], w["a_err"]), pm(w["F0_over_H"], w["F0_over_H_err"]), collapse.verdict(col))]
-    out += ["", "| sample | H from | σ_H/H | points | mean residual | rms residual | χ² | χ² with H's error |",
-            "|---|---|---|---|---|---|---|---|"]
-    out += ["| %s | %s | %s | %d | %.3g | %.3g | %.3g | %s |" % (
-        r["sample"], r["H_source"], "%.2g" % r["H_rel_err"] if r.get("H_rel_err") is not None else "–",
-        r["points"], r["mean_residual"], r["rms_residual"], r["chi2"],
-        "%.3g" % r["chi2_with_H"] if "chi2_with_H" in r else "–") for r in col.get("residuals", [])]
+    out += [""] + report.residual_table(col, "%.3g")
     return out + ["- left out: " + x for x in col.get("left_out", [])]
 
 

@@ -121,29 +121,25 @@ def run_parallel(plan, out_dir, indices, jobs, poll=2.0):
 
 
 # -- slurm ----------------------------------------------------------------------------
-def slurm_env():
-    """SLURM_CONF from the environment, else our one-node cluster's config when it is up."""
-    env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
-    if not shutil.which("sbatch", path=env["PATH"]):
-        raise SpecError("--engine slurm: sbatch not found (Debian package 'slurm-wlm'); allowed "
-                        "engines here: local, parallel")
-    if env.get("SLURM_CONF"):
-        return env
-    ours = os.path.join(STATE_DIR, "slurm.conf")
-    if os.path.exists(ours) and cluster_up():
-        env["SLURM_CONF"] = ours
-    elif not os.path.exists("/etc/slurm/slurm.conf"):
-        raise SpecError("--engine slurm: SLURM_CONF is not set, there is no /etc/slurm/slurm.conf and "
-                        "the one-node cluster is down: start it with `scripts/rhizodem cluster up`")
-    return env
-
-
 def query_env():
-    """The environment squeue needs to see this user's jobs (slurm_env without its refusals)."""
+    """The environment Slurm's commands need: SLURM_CONF from the environment, else our
+    one-node cluster's config when it is up (else unset: Slurm's own default)."""
     env = dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""))
     ours = os.path.join(STATE_DIR, "slurm.conf")
     if not env.get("SLURM_CONF") and os.path.exists(ours) and cluster_up():
         env["SLURM_CONF"] = ours
+    return env
+
+
+def slurm_env():
+    """query_env, refused where there is no sbatch or no cluster to submit to."""
+    env = query_env()
+    if not shutil.which("sbatch", path=env["PATH"]):
+        raise SpecError("--engine slurm: sbatch not found (Debian package 'slurm-wlm'); allowed "
+                        "engines here: local, parallel")
+    if not env.get("SLURM_CONF") and not os.path.exists("/etc/slurm/slurm.conf"):
+        raise SpecError("--engine slurm: SLURM_CONF is not set, there is no /etc/slurm/slurm.conf and "
+                        "the one-node cluster is down: start it with `scripts/rhizodem cluster up`")
     return env
 
 

@@ -90,6 +90,18 @@ def kb_section(kbs, figs):
     return (lines if kbs else ["No grow run with a K_b value."]) + figs
 
 
+def residual_table(col, fmt="%.4g"):
+    """The collapse's table of each sample's residuals (`fmt`: the residuals' digits)."""
+    lines = ["| sample | H from | σ_H/H | points | mean residual | rms residual | χ² | χ² with H's error |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in col.get("residuals", []):
+        lines.append("| %s | %s | %s | %d | %s | %s | %s | %s |" % (
+            r["sample"], r["H_source"], pm(r.get("H_rel_err"), None, "%.2g"), r["points"],
+            fmt % r["mean_residual"], fmt % r["rms_residual"], pm(r.get("chi2"), None, "%.3g"),
+            pm(r.get("chi2_with_H"), None, "%.3g")))
+    return lines
+
+
 def collapse_section(col, figs):
     lines = []
     if "note" in col:
@@ -100,13 +112,7 @@ def collapse_section(col, figs):
                       col["points"], len(col["samples"]), pm(col["a"], col["a_err"]),
                       pm(col["F0_over_H"], col["F0_over_H_err"]), col["chi2"], col["dof"],
                       "" if col["weighted"] else " (unweighted)"), "",
-                  "| sample | H from | σ_H/H | points | mean residual | rms residual | χ² | χ² with H's error |",
-                  "|---|---|---|---|---|---|---|---|"]
-        for r in col["residuals"]:
-            lines.append("| %s | %s | %s | %d | %.4g | %.4g | %s | %s |" % (
-                r["sample"], r["H_source"], pm(r.get("H_rel_err"), None, "%.2g"), r["points"],
-                r["mean_residual"], r["rms_residual"], pm(r.get("chi2"), None, "%.3g"),
-                pm(r.get("chi2_with_H"), None, "%.3g")))
+                  ] + residual_table(col)
         w = col.get("with_H")
         if w:
             lines += ["", "The same fit with the uncertainty of each sample's H (common to its points: "
