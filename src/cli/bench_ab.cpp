@@ -6,7 +6,9 @@
 // size, so that a small bed's reload into the cache after a large one weighs
 // no more than a large one's. Prints one JSON line per bed, with the touching
 // particle pairs and the neighbor-list entries the force pass evaluated at
-// its last step (the work per disk, to compare beds by).
+// its last step (the work per disk, to compare beds by). Each bed starts from
+// its sample's positions and velocities with the springs released, as
+// bench-run's timed runs do.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

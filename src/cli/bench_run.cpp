@@ -122,7 +122,9 @@ int benchRun(const Args& args) {
   if (steps <= 0) return 0;
 
   if (a.has("dt")) {
-    // Re-time the same state with another δt (checked against the bound).
+    // The same positions and velocities with another δt (checked against the
+    // bound), the tangential springs released: the state LAMMPS starts from
+    // when it reads the bed's data file (bench/README.md, "Both codes start").
     Scene s = sim->scene();
     s.time.dt = a.num("dt", 0);
     Simulation timed(s, sim->particles(), sim->boxWidth());

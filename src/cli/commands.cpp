@@ -94,7 +94,8 @@ std::string usage() {
          "                                           step the beds in turn in one process, K (48)\n"
          "                                           steps each per round (or P / N steps: about\n"
          "                                           P particle-steps), R (25) rounds, at DT\n"
-         "                                           (3e-7 s); :strips renumbers a bed first;\n"
+         "                                           (3e-7 s), springs released; :strips\n"
+         "                                           renumbers a bed first;\n"
          "                                           one JSON line per bed: ns per particle-step\n";
 }
 
