@@ -67,6 +67,8 @@ void exportLammps(const Simulation& sim, const std::string& path) {
 // The sample's disks under the effect set `effects` (the soil's and the
 // root's, comma-separated), the root of the grow scene planted and grown
 // `depth` deep before the timing starts: the cost of an effect on a root run.
+// The sample's springs are released, so that every effect set, with friction
+// or without, starts from the same state.
 std::unique_ptr<Simulation> plantRoot(const Simulation& sample, const std::string& grow_path,
                                       const std::string& effects, double depth) {
   Scene grow = loadScene(grow_path);
