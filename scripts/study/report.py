@@ -6,6 +6,7 @@ import os
 import numpy as np
 
 from study import collapse
+from study.pdf_fit import SINGLE_RUN_BLOCKS
 
 
 def pm(v, e, fmt="%.4g"):
@@ -43,11 +44,13 @@ def pdf_section(pdfs, figs):
     lines = ["F/⟨F⟩ pooled over the runs of each group (each run normalized by its own ⟨F⟩). "
              "Maximum likelihood on the truncated distributions: the power law on "
              "[c, 1), the exponential on [1, ∞); records below the cutoff c (F = 0 among them) "
-             "are left out of the fit and counted. Errors: bootstrap over runs. "
+             "are left out of the fit and counted. Errors: bootstrap over runs (a group of one "
+             "run: over %d contiguous blocks of it, which leaves out the run-to-run spread). "
              "β_pred = √((1−α)(2−α)); z = (β − β_pred)/σ of the difference over the bootstrap; p: "
-             "two-sided, Student's t with (runs − 1) degrees of freedom (few runs give uncertain "
-             "error bars); verdict: consistent p > 0.0455 (2σ), marginal down to 0.0027 (3σ), "
-             "else inconsistent (undecided with fewer than 3 runs). Grow runs only.", "",
+             "two-sided, Student's t with (runs − 1) degrees of freedom (blocks − 1 for one run; "
+             "few give uncertain error bars); verdict: consistent p > 0.0455 (2σ), marginal down "
+             "to 0.0027 (3σ), else inconsistent (undecided with fewer than 3 runs). Grow runs "
+             "only." % SINGLE_RUN_BLOCKS, "",
              "| group | runs | records | zero fraction | below c | α | β | β_pred | z | p | verdict |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     notes = []
