@@ -188,6 +188,7 @@ add_executable(rhizodem_cli
   src/cli/main.cpp
   src/cli/progress.cpp
   src/cli/commands.cpp
+  src/cli/check.cpp
   src/cli/bench_ab.cpp
   src/cli/bench_run.cpp
   src/cli/grow.cpp

@@ -28,12 +28,10 @@ import argparse
 import concurrent.futures
 import os
 import shutil
-import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study import engines, estimate, guard, plan as plan_mod, prepare, progress, run_one  # noqa: E402
+from study import engines, estimate, guard, plan as plan_mod, prepare, progress, run_one, spec_check  # noqa: E402
 from study.cli_args import non_negative_float, positive_int  # noqa: E402
 from study.spec import Spec, SpecError  # noqa: E402
 
@@ -61,28 +59,6 @@ def parse_args(argv):
                     metavar="S", help="batch runs: a checkpoint every S wall seconds (0: only when "
                     "stopped by a signal; default %(default)s)")
     return ap.parse_args(argv)
-
-
-def check_keys(cli, spec):
-    """Override keys the scene does not know, found with one quick CLI call per scene: the
-    scene and its overrides are read before the sample, so a missing sample shows that the
-    keys were accepted. (Values are checked per run: a bad point fails only its run.)"""
-    by_scene = {}
-    for r in spec.runs:
-        by_scene.setdefault(r.scene, {}).update(r.overrides)
-    for scene, over in by_scene.items():
-        if not over:
-            continue
-        with tempfile.TemporaryDirectory(prefix="rhizodem-keys-") as tmp:
-            cmd = [cli, "grow", scene, "--sample", os.path.join(tmp, "none.sample"), "-o",
-                   os.path.join(tmp, "out"), "--quiet", "--set", ",".join("%s=1" % k for k in over)]
-            p = subprocess.run(cmd, capture_output=True, text=True)
-        marker = "override of unknown key '"
-        if marker in p.stderr:
-            key = p.stderr.split(marker, 1)[1].split("'", 1)[0]
-            raise SpecError("%s: key '%s' is not a key of the scene %s (%s: %s); allowed: the scene "
-                            "keys of README.md, 'Scene files' (root.*, time.*, neighbor.*, diagnostics.*)"
-                            % (spec.path, key, scene, os.path.basename(cli), p.stderr.strip().splitlines()[-1]))
 
 
 def dry_run(spec, plan, out_dir, cli, engine):
@@ -128,7 +104,7 @@ def main(argv):
             raise SpecError("rhizodem_cli not found at %s (set RHIZODEM_CLI, or build with "
                             "`scripts/rhizodem build`)" % cli)
     else:
-        check_keys(cli, spec)
+        spec_check.check(cli, spec)
     out_dir = os.path.abspath(a.out)
     plan = plan_mod.make_plan(spec, out_dir, cli, a.graph, a.checkpoint_every)
     if a.dry_run:

@@ -11,13 +11,12 @@ import concurrent.futures
 import os
 import re
 import subprocess
-import tempfile
 import time
 
 import numpy as np
 import yaml
 
-from study import engines, estimate, plan as plan_mod, progress, runs_io, sample_origin, stats
+from study import engines, estimate, plan as plan_mod, progress, runs_io, sample_origin, spec_check, stats
 from study import prepare as prepare_mod
 from study import spec as spec_mod
 from study.accuracy_knobs import same
@@ -36,16 +35,11 @@ def read_yaml(path):
 
 
 def key_refusal(cli, scene, key, value):
-    """None when `grow` accepts an override of KEY, else the CLI's message (exit 2 naming the
-    key). The scene and overrides are read before the sample, so a missing sample shows that
-    the key was accepted."""
-    with tempfile.TemporaryDirectory(prefix="rhizodem-acc-key-") as tmp:
-        p = subprocess.run([cli, "grow", scene, "--sample", os.path.join(tmp, "none.sample"), "-o",
-                            os.path.join(tmp, "o"), "--quiet", "--set", "%s=%s" % (key, spec_mod.fmt(value))],
-                           capture_output=True, text=True)
-    err = p.stderr.strip()
-    if p.returncode == 2 and (UNKNOWN + key + "'" in err or "section is given but scene is" in err):
-        return err.splitlines()[-1]
+    """None when the scene takes an override of KEY (`rhizodem_cli check`), else the CLI's
+    reason (naming the key)."""
+    why = spec_check.check_lists(cli, scene, ["%s=%s" % (key, spec_mod.fmt(value))])[0]
+    if why and (UNKNOWN + key + "'" in why or "section is given but scene is" in why):
+        return why
     return None
 
 

@@ -12,6 +12,7 @@ int prepare(const Args& args);   // prepare SCENE.yaml -o FILE [--resume] [--qui
 int removal(const Args& args);   // removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]] [--quiet]
 int summary(const Args& args);   // summary FILE
 int defaults(const Args& args);  // defaults: every scene key at this build's default
+int check(const Args& args);     // check SCENE.yaml [--set K=V,… | --sets FILE]: the scene loads?
 int benchRun(const Args& args);  // bench-run ... (see usage)
 int benchAb(const Args& args);   // bench-ab ... (see usage)
 int grow(const Args& args);      // grow SCENE.yaml --sample FILE -o OUTDIR [--set K=V,…] [--quiet]

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
       {"removal", cli::removal},
       {"summary", cli::summary},
       {"defaults", cli::defaults},
+      {"check", cli::check},
       {"bench-run", cli::benchRun},
       {"bench-ab", cli::benchAb},
       {"grow", cli::grow},

@@ -1,5 +1,5 @@
 """sweep --graph: each run through experiment.launch on its own loopback master, judged by
-bag_report.py; a bad point fails with the node's diagnosis; keys the launch file does not
+bag_report.py; a run that fails (a corrupt sample) fails with the node's diagnosis; keys the launch file does not
 expose are refused."""
 import os
 import shutil
@@ -25,17 +25,20 @@ class SweepGraphTest(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def spec(self, axes):
+    def spec(self, axes, samples="{small: {prepare: config/small_sample.yaml}}"):
         path = os.path.join(self.tmp, "spec.yaml")
         with open(path, "w") as f:
-            f.write("sweep: g\nscene: config/grow_default.yaml\n"
-                    "samples: {small: {prepare: config/small_sample.yaml}}\n"
-                    "set: {root.max_depth: 0.002}\naxes: %s\n" % axes)
+            f.write("sweep: g\nscene: config/grow_default.yaml\nsamples: %s\n"
+                    "set: {root.max_depth: 0.002}\naxes: %s\n" % (samples, axes))
         return path
 
-    def test_graph_runs_and_bad_point(self):
+    def test_graph_runs_and_a_failing_run(self):
         out = os.path.join(self.tmp, "out")
-        p = subprocess.run([sys.executable, SWEEP, self.spec("{root.gap_ratio: [1.54, 0]}"), "-o", out,
+        broken = os.path.join(self.tmp, "broken.sample")
+        with open(broken, "w") as f:
+            f.write("not a sample\n")
+        samples = "{small: {prepare: config/small_sample.yaml}, broken: %s}" % broken
+        p = subprocess.run([sys.executable, SWEEP, self.spec("{root.gap_ratio: [1.54]}", samples), "-o", out,
                             "--graph", "--engine", "local", "--jobs", "2"],
                            env=self.env, capture_output=True, text=True, timeout=300)
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
@@ -49,10 +52,10 @@ class SweepGraphTest(unittest.TestCase):
         self.assertIn("bag_report.py", log)
         with open(os.path.join(good, "run.yaml")) as f:
             self.assertEqual(yaml.safe_load(f)["engine"], "graph")
-        with open(os.path.join(out, "runs", "small__s0", "status")) as f:
+        with open(os.path.join(out, "runs", "broken__s1.54", "status")) as f:
             st = f.read().strip()
-        self.assertTrue(st.startswith("failed "), st)
-        self.assertIn("root.gap_ratio = 0 is out of range", st)
+        self.assertTrue(st.startswith("failed 2 [FATAL]: parameter /soil_sim/sample = "), st)
+        self.assertIn("line 1: expected 'rhizodem-sample 1'", st)
         self.assertNotIn("\x1b[", st)
         # The same point as a batch run: the analysis reads its CSV and the graph's bag alike,
         # to the last bit (the bag's forces are divided by the summary's <m>g, written in full).

@@ -1,6 +1,8 @@
 """A tiny real sweep (the 200-disk sample, 2 mm deep, a few seconds a run) with the local
-and parallel engines: status files, run.yaml, skip on rerun, bad points reported with their
-diagnosis while the others finish; the dry run's list and estimate; unknown keys refused."""
+and parallel engines: status files, run.yaml, skip on rerun, failing runs reported with their
+diagnosis while the others finish; the dry run's list and estimate; overrides the scenes
+refuse (unknown keys, values out of range, in the runs or in prepare_set) refused before
+anything runs."""
 import os
 import shutil
 import signal
@@ -52,20 +54,21 @@ class SweepRunTest(unittest.TestCase):
         return read(os.path.join(out, "runs", run_id, "status")).strip()
 
     def test_local_engine_bad_point_and_rerun(self):
-        spec = self.write_spec("loc", "samples: {small: %s}\naxes:\n  root.gap_ratio: [1.54, 0]\n"
+        spec = self.write_spec("loc", "samples: {small: %s}\naxes:\n  diagnostics.max_overlap: [0.5, 0.001]\n"
                                       "  root.seed_x: [0.4, 0.6]\n" % self.sample)
         out = os.path.join(self.tmp, "loc")
         p = self.sweep(spec, out, "--engine", "local", "--jobs", "2")
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
-        good, bad = ["small__s1.54__x0.4", "small__s1.54__x0.6"], ["small__s0__x0.4", "small__s0__x0.6"]
+        good = ["small__max_overlap0.5__x0.4", "small__max_overlap0.5__x0.6"]
+        bad = ["small__max_overlap0.001__x0.4", "small__max_overlap0.001__x0.6"]
         for r in good:
             self.assertEqual(self.status(out, r), "done")
             self.assertTrue(os.path.exists(os.path.join(out, "runs", r, "summary.yaml")))
         for r in bad:
             st = self.status(out, r)
-            self.assertTrue(st.startswith("failed 2 "), st)
-            self.assertIn("root.gap_ratio = 0 is out of range", st)
-            self.assertIn("%s (run %d): failed 2" % (r, 2 if r.endswith("0.4") else 3), p.stdout)
+            self.assertTrue(st.startswith("failed 3 rhizodem: run stopped: unstable run"), st)
+            self.assertIn("above diagnostics.max_overlap = 0.001", st)
+            self.assertIn("%s (run %d): failed 3" % (r, 2 if r.endswith("0.4") else 3), p.stdout)
         self.assertIn("progress: 2/4 done, 2 failed, 0 left", p.stdout)
         meta = yaml.safe_load(read(os.path.join(out, "runs", good[1], "run.yaml")))
         self.assertEqual(meta["run_id"], good[1])
@@ -73,14 +76,16 @@ class SweepRunTest(unittest.TestCase):
         self.assertEqual(meta["sample"], "small")
         self.assertEqual(meta["sample_file"], self.sample)
         self.assertEqual(meta["scene"], os.path.join(REPO, "config/grow_default.yaml"))
-        self.assertEqual(meta["overrides"], {"root.max_depth": 0.002, "root.gap_ratio": 1.54, "root.seed_x": 0.6})
-        self.assertEqual(meta["group"], {"root.gap_ratio": 1.54})
+        self.assertEqual(meta["overrides"], {"root.max_depth": 0.002, "diagnostics.max_overlap": 0.5,
+                                             "root.seed_x": 0.6})
+        self.assertEqual(meta["group"], {"diagnostics.max_overlap": 0.5})
         self.assertTrue(meta["code_version"])
         self.assertAlmostEqual(meta["mean_d"], 0.0031, delta=2e-4)
         self.assertIn("[grow] dt", read(os.path.join(out, "runs", good[1], "log.txt")))
         rows = read(os.path.join(out, "runs.tsv")).splitlines()
         self.assertEqual(rows[0], "index\trun_id\tkind\tsample\toverrides")
-        self.assertEqual(rows[2], "1\tsmall__s1.54__x0.6\tgrow\tsmall\troot.max_depth=0.002,root.gap_ratio=1.54,root.seed_x=0.6")
+        self.assertEqual(rows[2], "1\tsmall__max_overlap0.5__x0.6\tgrow\tsmall\t"
+                                  "root.max_depth=0.002,diagnostics.max_overlap=0.5,root.seed_x=0.6")
         self.assertEqual(read(os.path.join(out, "sweep.yaml")), read(spec))
         # Rerun: done runs are skipped, failed ones run again; a run whose status went missing too.
         stamp = os.stat(os.path.join(out, "runs", good[0], "status")).st_mtime_ns
@@ -90,7 +95,7 @@ class SweepRunTest(unittest.TestCase):
         self.assertIn("4 runs, 1 done already, 3 to run", p.stdout)
         self.assertEqual(os.stat(os.path.join(out, "runs", good[0], "status")).st_mtime_ns, stamp)
         self.assertEqual(self.status(out, good[1]), "done")
-        self.assertTrue(self.status(out, bad[0]).startswith("failed 2 "))
+        self.assertTrue(self.status(out, bad[0]).startswith("failed 3 "))
         # A changed fixed override would make a done run wrong: refused, nothing runs.
         changed = read(spec).replace("root.max_depth: 0.002", "root.max_depth: 0.0021")
         with open(spec, "w") as f:
@@ -138,7 +143,7 @@ class SweepRunTest(unittest.TestCase):
     def test_samples_prepared_with_other_particle_seeds(self):
         body = ("samples:\n  s1: {prepare: config/small_sample.yaml}\n"
                 "  s2: {prepare: config/small_sample.yaml, prepare_set: {particles.seed: %s}}\n"
-                "  s9: {prepare: config/small_sample.yaml, prepare_set: {particles.sed: 2}}\n"
+                "  s9: {prepare: config/small_sample.yaml, prepare_set: {diagnostics.max_overlap: 0.001}}\n"
                 "axes: {root.seed_x: [0.5]}\n")
         spec = self.write_spec("seeds", body % 2)
         out = os.path.join(self.tmp, "seeds")
@@ -156,7 +161,7 @@ class SweepRunTest(unittest.TestCase):
             self.assertEqual(self.status(out, r), "done")
         st = self.status(out, "s9__x0.5")
         self.assertIn("sample s9 could not be prepared", st)
-        self.assertIn("override of unknown key 'particles.sed'", st)
+        self.assertIn("above diagnostics.max_overlap = 0.001", st)
         # Another seed for s2 in the same directory: refused by name, nothing overwritten
         before = read(os.path.join(samples, "s2.sample"))
         p = self.sweep(self.write_spec("seeds", body % 3), out, "--engine", "local")
@@ -165,6 +170,43 @@ class SweepRunTest(unittest.TestCase):
                       p.stderr)
         self.assertIn("--set particles.seed=3 now gives", p.stderr)
         self.assertEqual(read(os.path.join(samples, "s2.sample")), before)
+
+    def test_overrides_refused_before_anything_runs(self):
+        out = os.path.join(self.tmp, "refused")
+        good = self.write_spec("refused", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        p = self.sweep(good, out, "--engine", "local")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        stamp = os.stat(os.path.join(out, "runs", "small__x0.5", "status")).st_mtime_ns
+        good_text = read(good)
+        bad = self.write_spec("refused", "samples:\n  small: %s\n"
+                                         "  s9: {prepare: config/small_sample.yaml, prepare_set: {particles.sed: 2}}\n"
+                                         "axes: {root.kb: [1, -1], root.seed_x: [0.4, 0.6]}\n" % self.sample)
+        for args in (["--engine", "local"], ["--dry-run"]):
+            p = self.sweep(bad, out, *args)
+            self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+            self.assertIn("5 of the spec's runs and preparations have overrides their scene refuses, "
+                          "so nothing was run", p.stderr)
+            self.assertIn("root.kb = -1 is out of range (0, 1e6] (run small__kb-1__x0.4, run "
+                          "small__kb-1__x0.6, run s9__kb-1__x0.4, and 1 more)", p.stderr)
+            self.assertIn("override of unknown key 'particles.sed' (sample s9 (prepare_set))", p.stderr)
+            self.assertNotIn("[sweep]", p.stdout)
+        # Nothing in the folder changed: the done run, the spec it holds, no new runs or samples.
+        self.assertEqual(sorted(os.listdir(os.path.join(out, "runs"))), ["small__x0.5"])
+        self.assertEqual(os.stat(os.path.join(out, "runs", "small__x0.5", "status")).st_mtime_ns, stamp)
+        self.assertEqual(read(os.path.join(out, "sweep.yaml")), good_text)
+        self.assertFalse(os.path.exists(os.path.join(out, "samples")))
+        # The check itself: one line per override list, exit 2 when one is refused.
+        lists = os.path.join(self.tmp, "lists.txt")
+        with open(lists, "w") as f:
+            f.write("root.kb=0.5\n\nroot.kb=-1,root.seed_x=0.4\nroot.kbb=2\n")
+        scene = os.path.join(REPO, "config/grow_default.yaml")
+        p = subprocess.run([CLI, "check", scene, "--sets", lists], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertEqual(p.stdout.splitlines(), [
+            "ok", "ok", "refused: %s: root.kb = -1 is out of range (0, 1e6]" % scene,
+            "refused: %s: override of unknown key 'root.kbb'" % scene])
+        p = subprocess.run([CLI, "check", scene, "--set", "root.kb=0.5"], capture_output=True, text=True)
+        self.assertEqual((p.returncode, p.stdout), (0, "ok\n"), p.stderr)
 
     def test_dry_run_lists_runs_and_estimates(self):
         spec = self.write_spec("dry", "samples: {small: %s}\naxes: {root.kb: [1, 3]}\n" % self.sample)

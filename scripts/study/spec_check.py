@@ -1,0 +1,79 @@
+"""A sweep's overrides checked by the build before anything runs (`rhizodem_cli check`): every
+key a scene knows, every run's values within their ranges, every preparation's `prepare_set`.
+A spec that fails is refused as a whole (SpecError, exit 2) with the runs and the reasons, so
+that a typo does not become a failed run on a cluster's queue, and nothing in DIR changes."""
+import os
+import subprocess
+import tempfile
+
+from study.spec import SpecError
+
+UNKNOWN = "override of unknown key '"
+SHOWN = 5  # reasons named in the message; the rest are counted
+
+
+def check_lists(cli, scene, lists):
+    """`rhizodem_cli check SCENE --sets FILE` of these --set values: one reason per list,
+    None where the scene loads."""
+    with tempfile.TemporaryDirectory(prefix="rhizodem-check-") as tmp:
+        path = os.path.join(tmp, "sets.txt")
+        with open(path, "w") as f:
+            f.write("".join(l + "\n" for l in lists))
+        p = subprocess.run([cli, "check", scene, "--sets", path], capture_output=True, text=True)
+    out = p.stdout.splitlines()
+    if len(out) != len(lists) or p.returncode not in (0, 2):
+        raise SpecError("%s check %s failed (exit %d): %s" % (
+            os.path.basename(cli), scene, p.returncode, (p.stderr.strip() or p.stdout.strip())[-400:]))
+    return [None if line == "ok" else line.split(": ", 1)[-1] for line in out]
+
+
+def check_keys(cli, spec):
+    """Override keys the scenes do not know (each key at 1: only the key is judged here)."""
+    by_scene = {}
+    for r in spec.runs:
+        by_scene.setdefault(r.scene, {}).update(r.overrides)
+    for scene, over in by_scene.items():
+        if not over:
+            continue
+        why = check_lists(cli, scene, [",".join("%s=1" % k for k in over)])[0]
+        if why and UNKNOWN in why:
+            key = why.split(UNKNOWN, 1)[1].split("'", 1)[0]
+            raise SpecError("%s: key '%s' is not a key of the scene %s (%s: %s); allowed: the scene "
+                            "keys of README.md, 'Scene files' (root.*, time.*, neighbor.*, diagnostics.*)"
+                            % (spec.path, key, scene, os.path.basename(cli), why))
+
+
+def check_values(cli, spec):
+    """Every run's overrides in its scene, and every preparation's prepare_set in the sample
+    scene: the reasons of those refused, grouped by reason, in one SpecError."""
+    refused = {}  # reason -> names
+    by_scene = {}
+    for r in spec.runs:
+        by_scene.setdefault(r.scene, []).append(r)
+    for scene, runs in by_scene.items():
+        lists = sorted({r.set_arg() for r in runs})
+        reasons = dict(zip(lists, check_lists(cli, scene, lists)))
+        for r in runs:
+            if reasons[r.set_arg()]:
+                refused.setdefault(reasons[r.set_arg()], []).append("run " + r.run_id)
+    for s in spec.samples:
+        if s.prepare:
+            why = check_lists(cli, s.prepare, [s.prepare_arg()])[0]
+            if why:
+                refused.setdefault(why, []).append("sample %s (prepare_set)" % s.name)
+    if not refused:
+        return
+    total = sum(len(v) for v in refused.values())
+    parts = []
+    for why, names in list(refused.items())[:SHOWN]:
+        parts.append("%s (%s)" % (why, ", ".join(names[:3]) + (
+            ", and %d more" % (len(names) - 3) if len(names) > 3 else "")))
+    more = len(refused) - SHOWN
+    raise SpecError("%s: %d of the spec's runs and preparations have overrides their scene refuses, "
+                    "so nothing was run: %s%s" % (spec.path, total, "; ".join(parts),
+                                                  "; and %d more reasons" % more if more > 0 else ""))
+
+
+def check(cli, spec):
+    check_keys(cli, spec)
+    check_values(cli, spec)
