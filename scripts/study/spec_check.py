@@ -1,7 +1,9 @@
-"""A sweep's overrides checked by the build before anything runs (`rhizodem_cli check`): every
-key a scene knows, every run's values within their ranges, every preparation's `prepare_set`.
-A spec that fails is refused as a whole (SpecError, exit 2) with the runs and the reasons, so
-that a typo does not become a failed run on a cluster's queue, and nothing in DIR changes."""
+"""A sweep checked by the build before anything runs: every key a scene knows, every run's
+values within their ranges, every preparation's `prepare_set` (`rhizodem_cli check`), and
+every sample file given that the build reads (`rhizodem_cli summary`: its format, its
+checksum, its contact histories). A spec that fails is refused as a whole (SpecError, exit 2)
+with the runs and the reasons, so that a typo or a broken file does not become failed runs on
+a cluster's queue, and nothing in DIR changes."""
 import os
 import subprocess
 import tempfile
@@ -74,6 +76,19 @@ def check_values(cli, spec):
                                                   "; and %d more reasons" % more if more > 0 else ""))
 
 
+def check_samples(cli, spec):
+    """The sample files the spec gives, read by the build as a run reads them."""
+    for s in spec.samples:
+        if not s.file:
+            continue
+        p = subprocess.run([cli, "summary", s.file], capture_output=True, text=True)
+        if p.returncode != 0:
+            why = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
+            raise SpecError("%s: sample %s: %s; allowed: a sample file of rhizodem_cli prepare "
+                            "(nothing was run)" % (spec.path, s.name, why.replace("rhizodem: error: ", "")))
+
+
 def check(cli, spec):
     check_keys(cli, spec)
     check_values(cli, spec)
+    check_samples(cli, spec)

@@ -1,5 +1,6 @@
 """sweep --graph: each run through experiment.launch on its own loopback master, judged by
-bag_report.py; a run that fails (a corrupt sample) fails with the node's diagnosis; keys the launch file does not
+bag_report.py; a run that fails (its seed in a side wall of its sample) fails with the node's
+diagnosis; keys the launch file does not
 expose are refused."""
 import os
 import shutil
@@ -34,10 +35,8 @@ class SweepGraphTest(unittest.TestCase):
 
     def test_graph_runs_and_a_failing_run(self):
         out = os.path.join(self.tmp, "out")
-        broken = os.path.join(self.tmp, "broken.sample")
-        with open(broken, "w") as f:
-            f.write("not a sample\n")
-        samples = "{small: {prepare: config/small_sample.yaml}, broken: %s}" % broken
+        samples = ("{small: {prepare: config/small_sample.yaml}, walled: {prepare: "
+                   "config/small_sample.yaml, set: {root.seed_x: 0.001}}}")
         p = subprocess.run([sys.executable, SWEEP, self.spec("{root.gap_ratio: [1.54]}", samples), "-o", out,
                             "--graph", "--engine", "local", "--jobs", "2"],
                            env=self.env, capture_output=True, text=True, timeout=300)
@@ -52,10 +51,10 @@ class SweepGraphTest(unittest.TestCase):
         self.assertIn("bag_report.py", log)
         with open(os.path.join(good, "run.yaml")) as f:
             self.assertEqual(yaml.safe_load(f)["engine"], "graph")
-        with open(os.path.join(out, "runs", "broken__s1.54", "status")) as f:
+        with open(os.path.join(out, "runs", "walled__s1.54", "status")) as f:
             st = f.read().strip()
-        self.assertTrue(st.startswith("failed 2 [FATAL]: parameter /soil_sim/sample = "), st)
-        self.assertIn("line 1: expected 'rhizodem-sample 1'", st)
+        self.assertTrue(st.startswith("failed "), st)
+        self.assertIn("root.seed_x = 0.001 puts the seed (radius 0.0005 m) into a side wall", st)
         self.assertNotIn("\x1b[", st)
         # The same point as a batch run: the analysis reads its CSV and the graph's bag alike,
         # to the last bit (the bag's forces are divided by the summary's <m>g, written in full).

@@ -1,8 +1,8 @@
 """A tiny real sweep (the 200-disk sample, 2 mm deep, a few seconds a run) with the local
 and parallel engines: status files, run.yaml, skip on rerun, failing runs reported with their
 diagnosis while the others finish; the dry run's list and estimate; overrides the scenes
-refuse (unknown keys, values out of range, in the runs or in prepare_set) refused before
-anything runs."""
+refuse (unknown keys, values out of range, in the runs or in prepare_set) and sample files the
+build cannot read refused before anything runs."""
 import os
 import shutil
 import signal
@@ -195,6 +195,17 @@ class SweepRunTest(unittest.TestCase):
         self.assertEqual(os.stat(os.path.join(out, "runs", "small__x0.5", "status")).st_mtime_ns, stamp)
         self.assertEqual(read(os.path.join(out, "sweep.yaml")), good_text)
         self.assertFalse(os.path.exists(os.path.join(out, "samples")))
+        # A sample file given that the build cannot read: refused before anything runs too.
+        broken = os.path.join(self.tmp, "broken.sample")
+        with open(self.sample) as f, open(broken, "w") as g:
+            g.write("".join(f.readlines()[:150]))
+        spec = self.write_spec("refused_sample", "samples: {small: %s, broken: %s}\n"
+                                                 "axes: {root.seed_x: [0.5]}\n" % (self.sample, broken))
+        p = self.sweep(spec, out, "--engine", "local")
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("sample broken: sample file '%s' line 150: file ends early" % broken, p.stderr)
+        self.assertIn("(nothing was run)", p.stderr)
+        self.assertEqual(sorted(os.listdir(os.path.join(out, "runs"))), ["small__x0.5"])
         # The check itself: one line per override list, exit 2 when one is refused.
         lists = os.path.join(self.tmp, "lists.txt")
         with open(lists, "w") as f:
