@@ -1,7 +1,11 @@
 #include "args.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "commands.h"
 #include "rhizodem/core/errors.h"
@@ -31,6 +35,16 @@ SceneOverrides Parsed::overrides() const {
     o.emplace_back(item.substr(0, eq), one.num("set " + item.substr(0, eq), 0.0));
   }
   return o;
+}
+
+void checkWritable(const std::string& path, const std::string& option) {
+  const std::string probe = path + ".tmp";
+  const bool existed = std::filesystem::exists(probe);
+  errno = 0;
+  if (!std::ofstream(probe, std::ios::app))
+    throw ConfigError("option " + option + " '" + path + "': cannot write there (" +
+                      (errno ? std::strerror(errno) : "open failed") + "); nothing was run");
+  if (!existed) std::filesystem::remove(probe);
 }
 
 Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,

@@ -24,6 +24,11 @@ struct Parsed {
   SceneOverrides overrides() const;
 };
 
+// Before a long run: whether the file `path`, which `option` names, can be
+// written where the run will write it (a sample goes to path.tmp first, then
+// is renamed); ConfigError naming the option, the path and the reason if not.
+void checkWritable(const std::string& path, const std::string& option);
+
 // `valued`: options that take a value ("out" is -o); `flags`: options without.
 // `npos`: the number of positional arguments required.
 Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,

@@ -108,6 +108,7 @@ int prepare(const Args& args) {
   const Parsed a = parse(args, {"out", "set"}, {"quiet", "resume"}, 1, "prepare");
   if (!a.has("out")) throw ConfigError("prepare: -o FILE is required");
   const Scene scene = loadScene(a.pos[0], a.overrides());
+  checkWritable(a.get("out"), "-o");
   if (scene.kind == SceneKind::Removal) {
     Args r = {a.pos[0], "-o", a.get("out") + ".phi.csv", "--sample", a.get("out"),
               "--checkpoint", a.get("out") + ".ckpt"};
@@ -159,6 +160,8 @@ int removal(const Args& args) {
   Simulation sim(scene, std::move(lat.particles),
                  scene.box.width > 0 ? scene.box.width : lat.box_width);
   const std::string ckpt = a.get("checkpoint");
+  if (a.has("sample")) checkWritable(a.get("sample"), "--sample");
+  if (!ckpt.empty()) checkWritable(ckpt, "--checkpoint");
   const std::string identity = ckpt.empty() ? "" : runIdentity(sim);
   RemovalCheckpoint from;
   const bool resumed = a.has("resume") && std::filesystem::exists(ckpt);

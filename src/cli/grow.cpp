@@ -177,7 +177,9 @@ int grow(const Args& args) {
   } else if (resume) {
     std::fprintf(stderr, "[grow] --resume: no checkpoint %s, starting the run\n", ckpt.c_str());
   }
-  std::filesystem::create_directories(out);
+  std::error_code made;
+  std::filesystem::create_directories(out, made);
+  if (made) throw ConfigError("grow: -o '" + out + "': cannot create the directory (" + made.message() + ")");
   if (!resumed) {
     // A checkpoint of an earlier run here would not match the outputs this one writes.
     std::filesystem::remove(ckpt);
@@ -189,8 +191,9 @@ int grow(const Args& args) {
     snapshots->write(sim);  // step 0: the root planted
   }
   // The effective scene (file, overrides and defaults together), every key.
-  std::ofstream(out + "/scene.yaml") << "# effective scene of " << scene_path << " with its overrides\n"
-                                      << sceneToYaml(run);
+  if (!(std::ofstream(out + "/scene.yaml") << "# effective scene of " << scene_path
+                                            << " with its overrides\n" << sceneToYaml(run)))
+    throw ConfigError("grow: -o '" + out + "': cannot write '" + out + "/scene.yaml'");
 
   const double tg = sim.relaxationTime(), mg = sim.particles().meanMass() * sim.scene().gravity;
   const Root& root = sim.root();

@@ -37,5 +37,9 @@ int main(int argc, char** argv) {
   } catch (const SimulationError& e) {
     std::fprintf(stderr, "\nrhizodem: run stopped: %s\n", e.what());
     return 3;
+  } catch (const std::exception& e) {
+    // A file system or memory failure, or a bug: said, not an abort.
+    std::fprintf(stderr, "\nrhizodem: error: %s\n", e.what());
+    return 1;
   }
 }

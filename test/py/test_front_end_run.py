@@ -1,9 +1,12 @@
 """scripts/rhizodem run: an argument that launch/experiment.launch does not declare, or one
 that is not NAME:=VALUE, is refused before any set-up or launch (roslaunch itself would
-ignore it and run the default experiment), naming the argument and the allowed ones."""
+ignore it and run the default experiment), naming the argument and the allowed ones; so is a
+bag in a directory that is not there or a bag that exists (without overwrite:=true), a
+relative bag path taken from the directory the command was given in."""
 import os
 import re
 import subprocess
+import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -38,6 +41,25 @@ class RunArguments(unittest.TestCase):
         p = run("kb=0.5")
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
         self.assertIn("'kb=0.5' is not NAME:=VALUE", p.stderr)
+
+    def test_a_bag_that_cannot_be_written_is_refused_before_any_set_up(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            missing = os.path.join(tmp, "no_such_dir", "r.bag")
+            p = run("bag:=" + missing)
+            self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+            self.assertIn("run: bag:=%s: '%s' is not a directory this user can write to"
+                          % (missing, os.path.dirname(missing)), p.stderr)
+            self.assertNotIn("roslaunch", p.stdout + p.stderr)
+            # A relative path is taken from the directory the command was given in.
+            with open(os.path.join(tmp, "done.bag"), "w") as f:
+                f.write("an earlier run\n")
+            p = subprocess.run([FRONT, "run", "bag:=done.bag"], capture_output=True, text=True,
+                               timeout=60, cwd=tmp, env=dict(os.environ, PATH="/usr/bin:/bin"))
+            self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+            self.assertIn("run: bag:=%s exists; pass overwrite:=true" % os.path.join(tmp, "done.bag"),
+                          p.stderr)
+            with open(os.path.join(tmp, "done.bag")) as f:
+                self.assertEqual(f.read(), "an earlier run\n")
 
 
 if __name__ == "__main__":
