@@ -91,6 +91,8 @@ def main(argv):
         raise SpecError("--sbatch %s: only with --engine slurm (the engine here: %s)"
                         % (" ".join(a.sbatch), engine))
     engines.check_sbatch_args(a.sbatch)
+    if engine == "slurm" and not a.dry_run:
+        engines.slurm_env()  # a cluster to submit to, before anything is written
     spec = Spec(a.spec)
     if a.graph:
         bad = plan_mod.graph_refusals(spec)

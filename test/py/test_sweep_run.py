@@ -219,6 +219,21 @@ class SweepRunTest(unittest.TestCase):
         p = subprocess.run([CLI, "check", scene, "--set", "root.kb=0.5"], capture_output=True, text=True)
         self.assertEqual((p.returncode, p.stdout), (0, "ok\n"), p.stderr)
 
+    def test_slurm_without_a_cluster_is_refused_before_anything_is_written(self):
+        if os.path.exists("/etc/slurm/slurm.conf"):
+            self.skipTest("this machine has a Slurm configuration of its own")
+        spec = self.write_spec("noslurm", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        out = os.path.join(self.tmp, "noslurm")
+        env = dict(os.environ, RHIZODEM_CLI=CLI, RHIZODEM_SOURCE_DIR=REPO,
+                   RHIZODEM_SLURM_DIR=os.path.join(self.tmp, "no_cluster"))
+        env.pop("SLURM_CONF", None)
+        p = subprocess.run([sys.executable, SWEEP, spec, "-o", out, "--engine", "slurm"], env=env,
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--engine slurm: SLURM_CONF is not set, there is no /etc/slurm/slurm.conf and "
+                      "the one-node cluster is down", p.stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_dry_run_lists_runs_and_estimates(self):
         spec = self.write_spec("dry", "samples: {small: %s}\naxes: {root.kb: [1, 3]}\n" % self.sample)
         out = os.path.join(self.tmp, "dry")
