@@ -55,10 +55,14 @@ def summary_value(summary, key):
 
 
 def write_csv(bag, topic, mg, out_dir):
-    os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, "cap_force.csv")
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+        f = open(path, "w", newline="")
+    except OSError as e:
+        fail("--csv %s: cannot write %s (%s)" % (out_dir, path, e.strerror))
     g = lambda x: format(x, ".17g")
-    with open(path, "w", newline="") as f:
+    with f:
         w = csv.writer(f)
         w.writerow(["step", "time", "force_mg", "axial", "fx", "fy", "contacts", "tip_x",
                     "tip_y", "depth", "elements"])

@@ -513,7 +513,12 @@ def export(src, out, every=1, quiet=True):
         gens = {"particles": _bag_particles(bag, src, topics["particles"]) if topics["particles"] else iter(()),
                 "contacts": _bag_contacts(bag, src, topics["contacts"], centres) if topics["contacts"] else iter(()),
                 "root": _bag_root(bag, src, topics["root"]) if topics["root"] else iter(())}
-    os.makedirs(out, exist_ok=True)
+    try:
+        os.makedirs(out, exist_ok=True)
+    except OSError as e:
+        if bag is not None:
+            bag.close()
+        raise ExportError("-o %s: cannot make the output folder (%s); nothing was written" % (out, e.strerror))
     _clear_old(out)
     build = {"particles": particles_poly, "contacts": contacts_poly, "root": root_poly}
     written = {}

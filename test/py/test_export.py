@@ -338,6 +338,15 @@ class ExportTest(unittest.TestCase):
         self.assertIn("not a number", err)
         r = export(self.run_dir, "-o", os.path.join(self.tmp, "x"), "--every", "0")
         self.assertEqual(r.returncode, 2, r.stderr)
+        # An output folder that cannot be made: said, not a traceback.
+        a_file = os.path.join(self.tmp, "a_file")
+        with open(a_file, "w") as f:
+            f.write("x\n")
+        r = export(self.run_dir, "-o", os.path.join(a_file, "out"))
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("export: error: -o %s: cannot make the output folder (Not a directory); "
+                      "nothing was written" % os.path.join(a_file, "out"), r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
 
 
 if __name__ == "__main__":

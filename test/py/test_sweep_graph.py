@@ -49,6 +49,17 @@ class SweepGraphTest(unittest.TestCase):
             log = f.read()
         self.assertIn("roslaunch -p", log)
         self.assertIn("bag_report.py", log)
+        # bag_report --csv into a folder it cannot make: said, after the summary, not a traceback.
+        a_file = os.path.join(self.tmp, "a_file")
+        with open(a_file, "w") as f:
+            f.write("x\n")
+        r = subprocess.run([sys.executable, os.path.join(REPO, "scripts", "bag_report.py"),
+                            os.path.join(good, "run.bag"), "--csv", os.path.join(a_file, "csv")],
+                           env=self.env, capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn("bag_report: error: --csv %s: cannot write %s (Not a directory)" % (
+            os.path.join(a_file, "csv"), os.path.join(a_file, "csv", "cap_force.csv")), r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
         with open(os.path.join(good, "run.yaml")) as f:
             self.assertEqual(yaml.safe_load(f)["engine"], "graph")
         with open(os.path.join(out, "runs", "walled__s1.54", "status")) as f:
