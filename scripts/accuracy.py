@@ -169,7 +169,7 @@ def main(argv):
     figdir = os.path.abspath(a.figures or os.path.join(out, "figures"))
     if a.report and not os.path.isdir(os.path.dirname(report)):
         return usage_error("--report %s: its directory does not exist" % a.report)
-    os.makedirs(out, exist_ok=True)
+    guard.make_dir(out)
     if not a.dry_run:
         guard.lock(out)  # one map at a time in OUT: two would run the same runs at once
     cfg["cli"] = cli

@@ -15,9 +15,17 @@ from study.spec import SpecError
 _held = []  # the open lock files of this process (closed, and so released, at exit)
 
 
+def make_dir(out_dir):
+    """DIR and its parents, or SpecError naming DIR and why not."""
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        raise SpecError("-o %s: cannot make the output folder (%s); nothing was run" % (out_dir, e.strerror))
+
+
 def lock(out_dir):
     """Take DIR/sweep.lock for this process, or refuse: another sweep works here."""
-    os.makedirs(out_dir, exist_ok=True)
+    make_dir(out_dir)
     path = os.path.join(out_dir, "sweep.lock")
     f = open(path, "a+")
     try:

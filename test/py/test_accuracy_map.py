@@ -281,6 +281,16 @@ class EndToEnd(unittest.TestCase):
         self.assertIn("unknown knob 'no.such'", p.stderr)
         self.assertIn("allowed: time.safety", p.stderr)
 
+    def test_an_output_folder_that_cannot_be_made_exit_2(self):
+        a_file = os.path.join(self.tmp, "a_file")
+        with open(a_file, "w") as f:
+            f.write("x\n")
+        p = self.tool("--quick", "--knobs", "neighbor.skin", "-o", os.path.join(a_file, "out"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("accuracy: error: -o %s: cannot make the output folder (Not a directory)"
+                      % os.path.join(a_file, "out"), p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+
     def test_seed_range_and_its_refusal(self):
         sys.path.insert(0, os.path.join(REPO, "scripts"))
         import accuracy

@@ -219,6 +219,17 @@ class SweepRunTest(unittest.TestCase):
         p = subprocess.run([CLI, "check", scene, "--set", "root.kb=0.5"], capture_output=True, text=True)
         self.assertEqual((p.returncode, p.stdout), (0, "ok\n"), p.stderr)
 
+    def test_an_output_folder_that_cannot_be_made_is_named(self):
+        spec = self.write_spec("nodir", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        a_file = os.path.join(self.tmp, "a_file")
+        with open(a_file, "w") as f:
+            f.write("x\n")
+        p = self.sweep(spec, os.path.join(a_file, "out"), "--engine", "local")
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("sweep: error: -o %s: cannot make the output folder (Not a directory); nothing "
+                      "was run" % os.path.join(a_file, "out"), p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+
     def test_slurm_without_a_cluster_is_refused_before_anything_is_written(self):
         if os.path.exists("/etc/slurm/slurm.conf"):
             self.skipTest("this machine has a Slurm configuration of its own")
