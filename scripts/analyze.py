@@ -131,12 +131,17 @@ def main(argv=None):
         fail("--bootstrap %d: at least 20 replicates" % a.bootstrap)
     if a.report and not os.path.isdir(os.path.dirname(os.path.abspath(a.report))):
         fail("--report %s: its directory does not exist" % a.report)
-    if a.figures:
-        os.makedirs(a.figures, exist_ok=True)
+    if a.report and os.path.isdir(a.report):
+        fail("--report %s: a directory; allowed: the report's file name (e.g. report.md)" % a.report)
     if not os.path.isdir(a.dir):
         fail("%s: no such directory" % a.dir)
     if not os.path.isdir(os.path.join(a.dir, "runs")):
         fail("%s: not a sweep output directory (no runs/ in it)" % a.dir)
+    if a.figures:
+        try:
+            os.makedirs(a.figures, exist_ok=True)
+        except OSError as e:
+            fail("--figures %s: cannot make the folder (%s)" % (a.figures, e.strerror))
     analyse(a)
     return 0
 

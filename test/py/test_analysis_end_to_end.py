@@ -215,6 +215,15 @@ class BadUsageTest(unittest.TestCase):
         code, err = self.in_process(self.tmp)
         self.assertEqual(code, 2)
         self.assertIn("no runs in", err)
+        a_file = os.path.join(self.tmp, "a_file")
+        with open(a_file, "w") as f:
+            f.write("x\n")
+        for args, words in (([self.tmp, "--report", self.tmp], "a directory; allowed: the report's file name"),
+                            ([self.tmp, "--figures", os.path.join(a_file, "f")],
+                             "--figures %s: cannot make the folder (Not a directory)" % os.path.join(a_file, "f"))):
+            code, err = self.in_process(*args)
+            self.assertEqual(code, 2, args)
+            self.assertIn(words, err, args)
 
     def test_only_failed_runs_write_the_report_and_exit_2(self):
         write_run(self.tmp, "x", "grow", "ref", 1.0, 0.5, np.ones(5), status="failed 3 diverged")
