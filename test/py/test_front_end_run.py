@@ -1,8 +1,9 @@
 """scripts/rhizodem run: an argument that launch/experiment.launch does not declare, or one
 that is not NAME:=VALUE, is refused before any set-up or launch (roslaunch itself would
 ignore it and run the default experiment), naming the argument and the allowed ones; so is a
-bag in a directory that is not there or a bag that exists (without overwrite:=true), a
-relative bag path taken from the directory the command was given in."""
+bag in a directory that is not there or a bag that exists (without overwrite:=true), and a
+sample or scene that is not there, relative paths taken from the directory the command was
+given in."""
 import os
 import re
 import subprocess
@@ -60,6 +61,12 @@ class RunArguments(unittest.TestCase):
                           p.stderr)
             with open(os.path.join(tmp, "done.bag")) as f:
                 self.assertEqual(f.read(), "an earlier run\n")
+            # sample:= and scene:= too: relative to the caller, and there.
+            p = subprocess.run([FRONT, "run", "sample:=mine.sample"], capture_output=True, text=True,
+                               timeout=60, cwd=tmp, env=dict(os.environ, PATH="/usr/bin:/bin"))
+            self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+            self.assertIn("run: sample:=%s: no such readable file" % os.path.join(tmp, "mine.sample"),
+                          p.stderr)
 
 
 if __name__ == "__main__":
