@@ -1,6 +1,6 @@
 // Scene files: every key is known, typed and range-checked; parameters of absent
 // effects are refused; errors name origin, key path, value and what is allowed;
-// sceneToYaml round-trips exactly; every shipped config/*.yaml loads.
+// sceneToYaml round-trips exactly (the shipped files: test_shipped_scenes.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,10 +17,7 @@
 
 #include "rhizodem/core/errors.h"
 #include "rhizodem/io/scene_yaml.h"
-
-#ifndef RHIZODEM_SOURCE_DIR
-#error "RHIZODEM_SOURCE_DIR (the repository root) must be defined by the build"
-#endif
+#include "scene_yaml_testing.h"
 
 namespace fs = std::filesystem;
 using rhizodem::ConfigError;
@@ -33,6 +30,9 @@ using rhizodem::RootOptions;
 using rhizodem::SceneKind;
 using rhizodem::sceneToYaml;
 using rhizodem::sceneKeyRange;
+using rhizodem_test::expectSameScene;
+using rhizodem_test::readText;
+using rhizodem_test::sourceDir;
 
 namespace {
 
@@ -61,57 +61,7 @@ void expectError(const std::string& yaml, const std::vector<std::string>& pieces
     EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
 }
 
-void expectSameScene(const Scene& a, const Scene& b) {
-  EXPECT_EQ(a.kind, b.kind);
-  EXPECT_EQ(a.effects.bits(), b.effects.bits())
-      << a.effects.describe() << " vs " << b.effects.describe();
-  EXPECT_EQ(a.gravity, b.gravity);
-  EXPECT_EQ(a.contact.kn, b.contact.kn);
-  EXPECT_EQ(a.contact.kt_over_kn, b.contact.kt_over_kn);
-  EXPECT_EQ(a.contact.alpha_n, b.contact.alpha_n);
-  EXPECT_EQ(a.contact.gamma_t_factor, b.contact.gamma_t_factor);
-  EXPECT_EQ(a.contact.mu, b.contact.mu);
-  EXPECT_EQ(a.contact.mu_wall, b.contact.mu_wall);
-  EXPECT_EQ(a.contact.cohesion_mg, b.contact.cohesion_mg);
-  EXPECT_EQ(a.contact.debond_distance, b.contact.debond_distance);
-  EXPECT_EQ(a.particles.count, b.particles.count);
-  EXPECT_EQ(a.particles.r_min, b.particles.r_min);
-  EXPECT_EQ(a.particles.r_max, b.particles.r_max);
-  EXPECT_EQ(a.particles.density, b.particles.density);
-  EXPECT_EQ(a.particles.seed, b.particles.seed);
-  EXPECT_EQ(a.particles.columns, b.particles.columns);
-  EXPECT_EQ(a.particles.lattice_gap, b.particles.lattice_gap);
-  EXPECT_EQ(a.box.width, b.box.width);
-  EXPECT_EQ(a.time.dt, b.time.dt);
-  EXPECT_EQ(a.time.safety, b.time.safety);
-  EXPECT_EQ(a.time.unsafe, b.time.unsafe);
-  EXPECT_EQ(a.neighbor.skin, b.neighbor.skin);
-  EXPECT_EQ(a.diagnostics.interval, b.diagnostics.interval);
-  EXPECT_EQ(a.diagnostics.max_overlap, b.diagnostics.max_overlap);
-  EXPECT_EQ(a.diagnostics.window_margin_d, b.diagnostics.window_margin_d);
-  EXPECT_EQ(a.diagnostics.layers, b.diagnostics.layers);
-  EXPECT_EQ(a.settle.speed_ratio, b.settle.speed_ratio);
-  EXPECT_EQ(a.settle.hold_tg, b.settle.hold_tg);
-  EXPECT_EQ(a.settle.max_time, b.settle.max_time);
-  EXPECT_EQ(a.settle.check_tg, b.settle.check_tg);
-  EXPECT_EQ(a.removal.removals, b.removal.removals);
-  EXPECT_EQ(a.removal.pour_mu, b.removal.pour_mu);
-  const RootOptions &ra = a.root, &rb = b.root;
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {ra.diameter, rb.diameter}, {ra.density, rb.density}, {ra.gap_ratio, rb.gap_ratio},
-           {ra.seed_x, rb.seed_x}, {ra.element_length, rb.element_length},
-           {ra.tau_over_tg, rb.tau_over_tg}, {ra.growth_rate, rb.growth_rate}, {ra.kb, rb.kb},
-           {ra.kb_ratio, rb.kb_ratio}, {ra.ke_over_kn, rb.ke_over_kn},
-           {ra.joint_alpha, rb.joint_alpha}, {ra.mu_cap, rb.mu_cap}, {ra.mu_mature, rb.mu_mature},
-           {ra.mass_scale, rb.mass_scale}, {ra.max_depth, rb.max_depth},
-           {ra.floor_margin_d, rb.floor_margin_d}, {ra.max_time, rb.max_time}})
-    EXPECT_EQ(x, y);
-  EXPECT_EQ(ra.meristem_mass_follows_length, rb.meristem_mass_follows_length);
-  EXPECT_EQ(ra.substeps, rb.substeps);
-  EXPECT_EQ(ra.record_interval, rb.record_interval);
-}
 
-fs::path sourceDir() { return fs::path(RHIZODEM_SOURCE_DIR); }
 
 // A scratch file removed at the end of the test.
 class TempFile {
@@ -804,116 +754,6 @@ TEST(SceneYamlWriter, WritesDoublesWith17SignificantDigitsAndTheSeedAsAnInteger)
 }
 
 // ---------------------------------------------------------------------------
-// Shipped config files and docs
-
-namespace {
-
-std::vector<std::string> shippedConfigs() {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(sourceDir() / "config", ec))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
-
-TEST(ShippedSceneFiles, AtLeastFourConfigFilesAreShipped) {
-  EXPECT_GE(shippedConfigs().size(), 4u) << "in " << (sourceDir() / "config");
-}
-
-class ShippedSceneFile : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(ShippedSceneFile, Parses) {
-  Scene s;
-  ASSERT_NO_THROW(s = loadScene(GetParam())) << [&] {
-    try {
-      loadScene(GetParam());
-    } catch (const std::exception& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }();
-  // And what it describes can be written and read back unchanged.
-  expectSameScene(parseScene(sceneToYaml(s), "<sceneToYaml>"), s);
-}
-
-INSTANTIATE_TEST_SUITE_P(ConfigDir, ShippedSceneFile, ::testing::ValuesIn(shippedConfigs()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = fs::path(info.param).stem().string();
-                           for (auto& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
-
-TEST(ShippedSceneFiles, ReferenceSampleIsTheDefaultScene) {
-  // reference_sample.yaml writes out every default; a changed default in
-  // scene.h must be carried into the file (and README.md).
-  expectSameScene(loadScene((sourceDir() / "config/reference_sample.yaml").string()), Scene());
-}
-
-TEST(ShippedSceneFiles, CohesiveSampleIsTheReferenceWithCohesion25) {
-  Scene expected;
-  expected.effects = expected.effects.with(Effect::Cohesion);
-  expected.contact.cohesion_mg = 25;
-  expectSameScene(loadScene((sourceDir() / "config/cohesive_sample.yaml").string()), expected);
-}
-
-TEST(ShippedSceneFiles, RemovalSceneHas2000DisksAnd300RemovalsAndALongerPour) {
-  Scene expected;
-  expected.kind = SceneKind::Removal;
-  expected.particles.count = 2000;
-  expected.particles.columns = 29;
-  expected.removal.removals = 300;
-  expected.removal.pour_mu = 0;
-  expected.settle.max_time = 30.0;  // the frictionless pour takes longer than the default 10 s
-  expectSameScene(loadScene((sourceDir() / "config/removal.yaml").string()), expected);
-}
-
-TEST(ShippedSceneFiles, SmallSampleHas200DisksOn10Columns) {
-  Scene expected;
-  expected.particles.count = 200;
-  expected.particles.columns = 10;
-  expectSameScene(loadScene((sourceDir() / "config/small_sample.yaml").string()), expected);
-}
-
-TEST(ShippedSceneFiles, SceneKeysDocNamesEveryKey) {
-  const std::string doc = readText(sourceDir() / "README.md");
-  ASSERT_FALSE(doc.empty());
-  // Every key the writer knows, with all effects and the removal section on.
-  Scene s;
-  s.kind = SceneKind::Removal;
-  s.effects = EffectSet::soilDefault().with(Effect::Cohesion);
-  std::istringstream in(sceneToYaml(s));
-  std::string line, section;
-  int keys = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    const bool nested = line[0] == ' ';
-    const std::string key =
-        line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' '));
-    if (!nested && colon + 1 == line.size()) {
-      section = key;
-      continue;
-    }
-    const std::string path = nested ? section + "." + key : key;
-    EXPECT_NE(doc.find("`" + path + "`"), std::string::npos) << path << " not in README.md";
-    ++keys;
-  }
-  EXPECT_GE(keys, 30);
-}
-
-// ---------------------------------------------------------------------------
 // Root scenes (grow, penetrometer).
 
 constexpr const char* kGrowHead = "scene: grow\neffects: [elastic, damping, friction, gravity, root]\n";
@@ -963,35 +803,6 @@ TEST(SceneYamlRoot, GrowAndPenetrometerScenesRoundTrip) {
     s.time.dt = 1e-6;
     expectSameScene(parseScene(sceneToYaml(s), "round trip"), s);
   }
-}
-
-TEST(ShippedSceneFiles, GrowDefaultIsTheDefaultRootExperiment) {
-  Scene expected;
-  expected.kind = SceneKind::Grow;
-  expected.effects = EffectSet::soilDefault().with(Effect::Root);
-  expected.root.record_interval = 10;
-  expectSameScene(loadScene((sourceDir() / "config/grow_default.yaml").string()), expected);
-}
-
-TEST(ShippedSceneFiles, SceneKeysDocNamesEveryRootKey) {
-  const std::string doc = readText(sourceDir() / "README.md");
-  Scene s;
-  s.kind = SceneKind::Grow;
-  s.effects = EffectSet::soilDefault().with(Effect::Root);
-  std::istringstream in(sceneToYaml(s));
-  std::string line;
-  int keys = 0;
-  bool in_root = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("root:", 0) == 0) in_root = true;
-    else if (!line.empty() && line[0] != ' ') in_root = false;
-    else if (in_root && line.find(':') != std::string::npos) {
-      const std::string key = line.substr(2, line.find(':') - 2);
-      EXPECT_NE(doc.find("`root." + key + "`"), std::string::npos) << "root." << key;
-      ++keys;
-    }
-  }
-  EXPECT_GE(keys, 20);
 }
 
 TEST(SceneOverrides, ReplaceKeysBeforeValidationAndAreCheckedLikeTheFile) {

@@ -19,6 +19,7 @@ set(RHIZODEM_TESTS
   test_root_stability
   test_sample_file
   test_scene_yaml
+  test_shipped_scenes
   test_sedimentation
   test_step_stability
   test_steps
