@@ -68,6 +68,19 @@ class RunArguments(unittest.TestCase):
             self.assertIn("run: sample:=%s: no such readable file" % os.path.join(tmp, "mine.sample"),
                           p.stderr)
 
+    def test_a_screenshot_into_a_folder_that_cannot_be_made_is_refused_first(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            bag, a_file = os.path.join(tmp, "r.bag"), os.path.join(tmp, "a_file")
+            for path in (bag, a_file):
+                with open(path, "w") as f:
+                    f.write("x\n")
+            out = os.path.join(a_file, "shot.png")
+            p = subprocess.run([FRONT, "screenshot", bag, "-o", out], capture_output=True, text=True,
+                               timeout=60, env=dict(os.environ, PATH="/usr/bin:/bin"))
+            self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+            self.assertIn("screenshot: -o %s: cannot make or write its folder %s" % (out, a_file), p.stderr)
+            self.assertNotIn("rviz", p.stdout)
+
 
 if __name__ == "__main__":
     unittest.main()
