@@ -90,6 +90,9 @@ def main(argv):
     if a.sbatch and engine != "slurm":
         raise SpecError("--sbatch %s: only with --engine slurm (the engine here: %s)"
                         % (" ".join(a.sbatch), engine))
+    if engine != "slurm" and (a.throttle or a.wait):
+        raise SpecError("%s: only with --engine slurm (the engine here: %s, which runs --jobs at a "
+                        "time and waits for them)" % ("--throttle" if a.throttle else "--wait", engine))
     engines.check_sbatch_args(a.sbatch)
     if engine == "slurm" and not a.dry_run:
         engines.slurm_env()  # a cluster to submit to, before anything is written

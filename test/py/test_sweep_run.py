@@ -230,6 +230,16 @@ class SweepRunTest(unittest.TestCase):
                       "was run" % os.path.join(a_file, "out"), p.stderr)
         self.assertNotIn("Traceback", p.stderr)
 
+    def test_slurm_options_with_another_engine_are_refused(self):
+        spec = self.write_spec("opts", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        out = os.path.join(self.tmp, "opts")
+        for opt in (["--throttle", "2"], ["--wait"], ["--sbatch=--partition=x"]):
+            p = self.sweep(spec, out, "--engine", "local", *opt)
+            self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+            self.assertIn("sweep: error: " + opt[0].split("=")[0], p.stderr)
+            self.assertIn(": only with --engine slurm (the engine here: local", p.stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_slurm_without_a_cluster_is_refused_before_anything_is_written(self):
         if os.path.exists("/etc/slurm/slurm.conf"):
             self.skipTest("this machine has a Slurm configuration of its own")
