@@ -155,6 +155,9 @@ def main(argv):
                                "(COUNT ≥ 2 evenly spaced positions from FIRST to LAST)" % a.seeds)
         if not all(0 < s < 1 for s in cfg["seeds"]) or len(set(cfg["seeds"])) != len(cfg["seeds"]):
             return usage_error("--seeds %s: distinct numbers in (0, 1)" % a.seeds)
+    if a.levels == 1:
+        return usage_error("--levels 1: allowed: 2 or more (the finest level and at least one to "
+                           "measure against it)")
     if a.samples_per_level and not any(k.kind == "sample" for k in knobs):
         return usage_error("--samples-per-level %d: only for the knobs prepared per level (%s); "
                            "--knobs has none" % (a.samples_per_level, ", ".join(

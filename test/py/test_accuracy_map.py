@@ -291,6 +291,11 @@ class EndToEnd(unittest.TestCase):
                       % os.path.join(a_file, "out"), p.stderr)
         self.assertNotIn("Traceback", p.stderr)
 
+    def test_one_level_is_refused(self):
+        p = self.tool("--quick", "--levels", "1", "--dry-run", "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--levels 1: allowed: 2 or more", p.stderr)
+
     def test_seed_range_and_its_refusal(self):
         sys.path.insert(0, os.path.join(REPO, "scripts"))
         import accuracy
