@@ -172,6 +172,11 @@ def main(argv):
     figdir = os.path.abspath(a.figures or os.path.join(out, "figures"))
     if a.report and not os.path.isdir(os.path.dirname(report)):
         return usage_error("--report %s: its directory does not exist" % a.report)
+    if os.path.isdir(report):
+        return usage_error("--report %s: a directory; allowed: the report's file name (e.g. ACCURACY.md)"
+                           % (a.report or report))
+    if os.path.exists(figdir) and not os.path.isdir(figdir):
+        return usage_error("--figures %s: not a directory" % (a.figures or figdir))
     guard.make_dir(out)
     if not a.dry_run:
         guard.lock(out)  # one map at a time in OUT: two would run the same runs at once

@@ -295,6 +295,16 @@ class EndToEnd(unittest.TestCase):
         p = self.tool("--quick", "--levels", "1", "--dry-run", "-o", os.path.join(self.tmp, "bad"))
         self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
         self.assertIn("--levels 1: allowed: 2 or more", p.stderr)
+        # Where the report and the figures go is checked before the runs, not after them.
+        p = self.tool("--quick", "--dry-run", "--report", self.tmp, "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--report %s: a directory" % self.tmp, p.stderr)
+        a_file = os.path.join(self.tmp, "a_file_figs")
+        with open(a_file, "w") as f:
+            f.write("x\n")
+        p = self.tool("--quick", "--dry-run", "--figures", a_file, "-o", os.path.join(self.tmp, "bad"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--figures %s: not a directory" % a_file, p.stderr)
 
     def test_seed_range_and_its_refusal(self):
         sys.path.insert(0, os.path.join(REPO, "scripts"))
