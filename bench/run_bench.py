@@ -100,6 +100,11 @@ def parse_args():
             ap.error(f"--sizes {a.sizes!r}: every size must be >= 10")
     else:
         sizes = [1500] if a.quick else list(DEFAULT_SIZES)
+    if a.report:
+        # Written after the whole bench: its place is checked before it.
+        where = os.path.dirname(os.path.abspath(a.report))
+        if os.path.isdir(a.report) or not os.path.isdir(where) or not os.access(where, os.W_OK):
+            ap.error(f"--report {a.report}: allowed: a file name in an existing, writable directory")
     root_vs = None if a.no_root_vs else (a.root_vs or (None if a.quick else ROOT_VS_DEFAULT))
     if a.reps < 3:
         print(f"run_bench: warning: --reps {a.reps} < 3; medians of fewer than 3 runs are not a "

@@ -42,6 +42,11 @@ class BadOptions(unittest.TestCase):
     def test_root_reps_negative(self):
         self.check(["--root-reps", "-2"], "--root-reps -2", ">= 1")
 
+    def test_a_report_where_it_cannot_be_written(self):
+        self.check(["--report", "/no/such/dir/P.md"], "--report /no/such/dir/P.md",
+                   "a file name in an existing, writable directory")
+        self.check(["--report", tempfile.gettempdir()], "--report " + tempfile.gettempdir())
+
 
 if __name__ == "__main__":
     unittest.main()
