@@ -284,7 +284,10 @@ def main():
     reps = a.reps
     pstep = a.particle_steps or (QUICK_PARTICLE_STEPS if a.quick else FULL_PARTICLE_STEPS)
     out = os.path.abspath(a.out)
-    os.makedirs(os.path.join(out, "logs"), exist_ok=True)
+    try:
+        os.makedirs(os.path.join(out, "logs"), exist_ok=True)
+    except OSError as e:
+        sys.exit(f"run_bench: --out {a.out}: cannot make it ({e.strerror})")
     if not os.path.isfile(a.cli):
         sys.exit(f"run_bench: {a.cli} not found; build it first: scripts/rhizodem build")
     if not shutil.which(a.lmp):
