@@ -30,9 +30,30 @@ def fail(msg):
     sys.exit(2)
 
 
+def planned_ids(sweep_dir):
+    """The run ids of the sweep's plan (DIR/runs.tsv), or None without one."""
+    try:
+        with open(os.path.join(sweep_dir, "runs.tsv")) as f:
+            rows = [line.rstrip("\n").split("\t") for line in f]
+    except OSError:
+        return None
+    return [r[1] for r in rows[1:] if len(r) > 1]
+
+
 def load_runs(sweep_dir):
-    """(usable runs with .series and .stats, [(run_id, status, reason)] left out)."""
+    """(usable runs with .series and .stats, [(run_id, status, reason)] left out). With a plan
+    (DIR/runs.tsv), only its runs: one in runs/ that it does not list is left out, named, and
+    one it lists that has no folder is missing."""
     runs, bad = runs_io.discover(sweep_dir)
+    planned = planned_ids(sweep_dir)
+    if planned is not None:
+        known = set(planned)
+        outside = "in runs/ but not in runs.tsv: a run of an earlier plan of this folder"
+        bad = [b if b[0] in known else (b[0], "not in the plan", outside) for b in bad]
+        bad += [(r.run_id, "not in the plan", outside) for r in runs if r.run_id not in known]
+        runs = [r for r in runs if r.run_id in known]
+        found = {r.run_id for r in runs} | {b[0] for b in bad}
+        bad += [(i, "missing", "not run yet (no runs/%s)" % i) for i in planned if i not in found]
     if not runs and not bad:
         fail("no runs in %s" % os.path.join(sweep_dir, "runs"))
     ok = []

@@ -111,6 +111,7 @@ def main(argv):
     else:
         spec_check.check(cli, spec)
     out_dir = os.path.abspath(a.out)
+    plan_mod.check_same_sweep(spec, out_dir)
     plan = plan_mod.make_plan(spec, out_dir, cli, a.graph, a.checkpoint_every)
     if a.dry_run:
         return dry_run(spec, plan, out_dir, cli, engine)

@@ -155,6 +155,22 @@ def load_plan(out_dir):
                                  "`sweep.py SPEC.yaml -o %s`" % (path, e, out_dir))
 
 
+def check_same_sweep(spec, out_dir):
+    """A folder holds one sweep: a spec of another name would put its runs beside that one's
+    (and `analyze DIR` would read both). Its axes may grow: the name stays."""
+    path = os.path.join(out_dir, "sweep.yaml")
+    try:
+        with open(path) as f:
+            old = (yaml.safe_load(f) or {}).get("sweep")
+    except (OSError, yaml.YAMLError, AttributeError):
+        return
+    if old is not None and old != spec.name:
+        raise spec_mod.SpecError(
+            "%s holds the sweep '%s' (%s), this spec is the sweep '%s'; allowed: the same sweep "
+            "(its axes may grow), or another output directory; nothing was run"
+            % (out_dir, old, path, spec.name))
+
+
 def check_done_runs(plan, out_dir):
     """A finished run that the new plan describes differently would be skipped wrongly: refuse."""
     for e in plan["runs"]:

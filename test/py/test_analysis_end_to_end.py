@@ -185,6 +185,34 @@ class EndToEndTest(unittest.TestCase):
         self.assertIn("the points are", self.report)
 
 
+class PlannedRunsTest(unittest.TestCase):
+    """With a plan (DIR/runs.tsv), only its runs are analysed: one in runs/ that it does not
+    list (a run of an earlier plan of the folder) is left out by name, and one it lists that
+    has no folder is missing."""
+
+    def test_only_the_plans_runs(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            rng = np.random.default_rng(3)
+            for rid, kb in (("a", 1.0), ("b", 2.0), ("old", 9.0)):
+                write_run(tmp, rid, "grow", "ref", kb, 0.5, rng.exponential(2.0, 3000))
+            with open(os.path.join(tmp, "runs.tsv"), "w") as f:
+                f.write("index\trun_id\tkind\tsample\toverrides\n0\ta\tgrow\tref\t\n"
+                        "1\tb\tgrow\tref\t\n2\tnew\tgrow\tref\t\n")
+            proc = analyze(tmp, "--bootstrap", "50")
+            self.assertEqual(proc.returncode, 0, proc.stderr)
+            with open(os.path.join(tmp, "results.json")) as f:
+                res = json.load(f)
+            self.assertEqual(sorted(r["run_id"] for r in res["runs"]), ["a", "b"])
+            bad = {b["run_id"]: b for b in res["bad_runs"]}
+            self.assertEqual(bad["old"]["status"], "not in the plan")
+            self.assertIn("not in runs.tsv", bad["old"]["reason"])
+            self.assertEqual(bad["new"]["status"], "missing")
+            self.assertIn("2 run(s) used, 2 left out", proc.stdout)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
 class BadUsageTest(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.mkdtemp()

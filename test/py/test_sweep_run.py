@@ -219,6 +219,20 @@ class SweepRunTest(unittest.TestCase):
         p = subprocess.run([CLI, "check", scene, "--set", "root.kb=0.5"], capture_output=True, text=True)
         self.assertEqual((p.returncode, p.stdout), (0, "ok\n"), p.stderr)
 
+    def test_another_sweep_into_the_same_folder_is_refused(self):
+        out = os.path.join(self.tmp, "one_folder")
+        first = self.write_spec("first", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
+        p = self.sweep(first, out, "--engine", "local")
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        second = self.write_spec("second", "samples: {small: %s}\naxes: {root.seed_x: [0.4]}\n" % self.sample)
+        for args in (["--engine", "local"], ["--dry-run"]):
+            p = self.sweep(second, out, *args)
+            self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+            self.assertIn("%s holds the sweep 'first' (%s), this spec is the sweep 'second'"
+                          % (out, os.path.join(out, "sweep.yaml")), p.stderr)
+        self.assertEqual(sorted(os.listdir(os.path.join(out, "runs"))), ["small__x0.5"])
+        self.assertEqual(read(os.path.join(out, "sweep.yaml")), read(first))
+
     def test_an_output_folder_that_cannot_be_made_is_named(self):
         spec = self.write_spec("nodir", "samples: {small: %s}\naxes: {root.seed_x: [0.5]}\n" % self.sample)
         a_file = os.path.join(self.tmp, "a_file")
