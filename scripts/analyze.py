@@ -22,7 +22,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from study import pdf_fit, runs_io, stats  # noqa: E402
+from study import pdf_fit, plan as plan_mod, runs_io, stats  # noqa: E402
+from study.spec import SpecError  # noqa: E402
 
 
 def fail(msg):
@@ -31,24 +32,24 @@ def fail(msg):
 
 
 def planned_ids(sweep_dir):
-    """The run ids of the sweep's plan (DIR/runs.tsv), or None without one."""
-    try:
-        with open(os.path.join(sweep_dir, "runs.tsv")) as f:
-            rows = [line.rstrip("\n").split("\t") for line in f]
-    except OSError:
+    """The run ids of the sweep's plan (DIR/plan.json, which runs.tsv lists), or None without one."""
+    if not os.path.exists(os.path.join(sweep_dir, "plan.json")):
         return None
-    return [r[1] for r in rows[1:] if len(r) > 1]
+    try:
+        return [e["run_id"] for e in plan_mod.load_plan(sweep_dir)["runs"]]
+    except (SpecError, KeyError, TypeError) as e:
+        fail(str(e))
 
 
 def load_runs(sweep_dir):
     """(usable runs with .series and .stats, [(run_id, status, reason)] left out). With a plan
-    (DIR/runs.tsv), only its runs: one in runs/ that it does not list is left out, named, and
+    (DIR/plan.json), only its runs: one in runs/ that it does not list is left out, named, and
     one it lists that has no folder is missing."""
     runs, bad = runs_io.discover(sweep_dir)
     planned = planned_ids(sweep_dir)
     if planned is not None:
         known = set(planned)
-        outside = "in runs/ but not in runs.tsv: a run of an earlier plan of this folder"
+        outside = "in runs/ but not in runs.tsv (the folder's plan): a run of an earlier plan of this folder"
         bad = [b if b[0] in known else (b[0], "not in the plan", outside) for b in bad]
         bad += [(r.run_id, "not in the plan", outside) for r in runs if r.run_id not in known]
         runs = [r for r in runs if r.run_id in known]

@@ -29,25 +29,10 @@ def check_lists(cli, scene, lists):
     return [None if line == "ok" else line.split(": ", 1)[-1] for line in out]
 
 
-def check_keys(cli, spec):
-    """Override keys the scenes do not know (each key at 1: only the key is judged here)."""
-    by_scene = {}
-    for r in spec.runs:
-        by_scene.setdefault(r.scene, {}).update(r.overrides)
-    for scene, over in by_scene.items():
-        if not over:
-            continue
-        why = check_lists(cli, scene, [",".join("%s=1" % k for k in over)])[0]
-        if why and UNKNOWN in why:
-            key = why.split(UNKNOWN, 1)[1].split("'", 1)[0]
-            raise SpecError("%s: key '%s' is not a key of the scene %s (%s: %s); allowed: the scene "
-                            "keys of README.md, 'Scene files' (root.*, time.*, neighbor.*, diagnostics.*)"
-                            % (spec.path, key, scene, os.path.basename(cli), why))
-
-
 def check_values(cli, spec):
     """Every run's overrides in its scene, and every preparation's prepare_set in the sample
-    scene: the reasons of those refused, grouped by reason, in one SpecError."""
+    scene: a key a run's scene does not know is named on its own; the other reasons, grouped
+    by reason, in one SpecError."""
     refused = {}  # reason -> names
     by_scene = {}
     for r in spec.runs:
@@ -55,6 +40,12 @@ def check_values(cli, spec):
     for scene, runs in by_scene.items():
         lists = sorted({r.set_arg() for r in runs})
         reasons = dict(zip(lists, check_lists(cli, scene, lists)))
+        for why in reasons.values():
+            if why and UNKNOWN in why:
+                key = why.split(UNKNOWN, 1)[1].split("'", 1)[0]
+                raise SpecError("%s: key '%s' is not a key of the scene %s (%s: %s); allowed: the "
+                                "scene keys of README.md, 'Scene files' (root.*, time.*, neighbor.*, "
+                                "diagnostics.*)" % (spec.path, key, scene, os.path.basename(cli), why))
         for r in runs:
             if reasons[r.set_arg()]:
                 refused.setdefault(reasons[r.set_arg()], []).append("run " + r.run_id)
@@ -89,6 +80,5 @@ def check_samples(cli, spec):
 
 
 def check(cli, spec):
-    check_keys(cli, spec)
     check_values(cli, spec)
     check_samples(cli, spec)

@@ -186,7 +186,7 @@ class EndToEndTest(unittest.TestCase):
 
 
 class PlannedRunsTest(unittest.TestCase):
-    """With a plan (DIR/runs.tsv), only its runs are analysed: one in runs/ that it does not
+    """With a plan (DIR/plan.json), only its runs are analysed: one in runs/ that it does not
     list (a run of an earlier plan of the folder) is left out by name, and one it lists that
     has no folder is missing."""
 
@@ -196,9 +196,8 @@ class PlannedRunsTest(unittest.TestCase):
             rng = np.random.default_rng(3)
             for rid, kb in (("a", 1.0), ("b", 2.0), ("old", 9.0)):
                 write_run(tmp, rid, "grow", "ref", kb, 0.5, rng.exponential(2.0, 3000))
-            with open(os.path.join(tmp, "runs.tsv"), "w") as f:
-                f.write("index\trun_id\tkind\tsample\toverrides\n0\ta\tgrow\tref\t\n"
-                        "1\tb\tgrow\tref\t\n2\tnew\tgrow\tref\t\n")
+            with open(os.path.join(tmp, "plan.json"), "w") as f:
+                json.dump({"runs": [{"index": k, "run_id": i} for k, i in enumerate(("a", "b", "new"))]}, f)
             proc = analyze(tmp, "--bootstrap", "50")
             self.assertEqual(proc.returncode, 0, proc.stderr)
             with open(os.path.join(tmp, "results.json")) as f:
