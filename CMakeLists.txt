@@ -87,6 +87,7 @@ add_library(rhizodem_io
   src/io/scene_yaml.cpp
   src/io/cpu_time.cpp
   src/io/checkpoint.cpp
+  src/io/file_format.cpp
   src/io/sample_file.cpp
   src/io/version.cpp
 )

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "rhizodem/core/errors.h"
@@ -118,6 +119,25 @@ TEST(SampleFile, SavingReplacesAFileOnlyWithACompleteOne) {
   saveSample(movingHeap(EffectSet::soilDefault()), path);
   EXPECT_FALSE(fs::exists(path + ".tmp"));
   EXPECT_TRUE(loadError(path).empty());
+
+  // A save that cannot be written leaves the sample that is there as it was.
+  std::ifstream in(path);
+  const std::string before((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Simulation later = movingHeap(EffectSet::soilDefault());
+  later.run(10);
+  fs::create_directory(path + ".tmp");
+  std::string msg;
+  try {
+    saveSample(later, path);
+  } catch (const ConfigError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("cannot write sample file '" + path + ".tmp'"), std::string::npos) << msg;
+  std::ifstream again(path);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>()),
+            before);
+  EXPECT_TRUE(loadError(path).empty());
+  fs::remove(path + ".tmp");
   fs::remove(path);
 }
 

@@ -5,6 +5,7 @@ set(RHIZODEM_TESTS
   test_contact_report
   test_effects
   test_energy
+  test_file_format
   test_growth_limits
   test_growth_rules
   test_hard_cases

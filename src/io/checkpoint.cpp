@@ -1,18 +1,12 @@
 #include "rhizodem/io/checkpoint.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cinttypes>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <type_traits>
 
 #include "rhizodem/core/errors.h"
+#include "rhizodem/io/file_format.h"
 #include "rhizodem/io/scene_yaml.h"
 #include "rhizodem/io/version.h"
 
@@ -22,17 +16,7 @@ namespace {
 constexpr char kMagic[8] = {'R', 'H', 'Z', 'D', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kByteOrder = 0x01020304u;
 
-std::uint64_t fnv(const void* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ull) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < n; ++k) h = (h ^ p[k]) * 0x100000001b3ull;
-  return h;
-}
-
-std::string hexDouble(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
+std::uint64_t fnv(const std::string& s) { return Fnv1a().add(s.data(), s.size()).value(); }
 
 // Section tags: a reader that meets another tag names the section it expected.
 enum Tag : std::uint32_t {
@@ -438,15 +422,6 @@ std::string describeDifference(const std::string& saved, const std::string& now)
   return s;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read checkpoint '" + path + "'");
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) throw ConfigError("error reading checkpoint '" + path + "'");
-  return os.str();
-}
-
 // The header every checkpoint starts with: magic, format, byte order, the
 // writer's code version and the identity it must be resumed against.
 Writer header(const std::string& identity) {
@@ -455,7 +430,7 @@ Writer header(const std::string& identity) {
   w.pod(kCheckpointFormat);
   w.pod(kByteOrder);
   w.str(codeVersion());
-  w.pod(fnv(identity.data(), identity.size()));
+  w.pod(fnv(identity));
   w.str(identity);
   return w;
 }
@@ -475,37 +450,10 @@ std::vector<std::string> getVersions(Reader& r) {
   return out;
 }
 
-// Appends the checksum, then writes to path.tmp, flushes it to disk and
-// renames it over path.
+// Appends the checksum and replaces the file at path with it.
 void writeAtomically(const std::string& path, Writer& w) {
-  const std::uint64_t sum = fnv(w.bytes().data(), w.bytes().size());
-  w.pod(sum);
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw ConfigError("cannot write checkpoint '" + tmp + "': " + std::strerror(errno));
-  const std::string& b = w.bytes();
-  std::size_t done = 0;
-  while (done < b.size()) {
-    const ssize_t k = ::write(fd, b.data() + done, b.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      throw ConfigError("error writing checkpoint '" + tmp + "': " + why);
-    }
-    done += static_cast<std::size_t>(k);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw ConfigError("error writing checkpoint '" + tmp + "': " + std::strerror(errno));
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw ConfigError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
-  // The rename itself reaches the disk with the directory.
-  const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/') + 1);
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  w.pod(fnv(w.bytes()));
+  replaceFileDurably(path, w.bytes(), "checkpoint");
 }
 
 // Checks the file's magic, format, byte order, checksum and identity; returns
@@ -528,7 +476,7 @@ Reader openChecked(const std::string& b, const std::string& path, const std::str
     throw ConfigError("checkpoint '" + path + "': truncated (" + std::to_string(b.size()) + " bytes)");
   std::uint64_t sum;
   std::memcpy(&sum, b.data() + b.size() - 8, 8);
-  if (fnv(b.data(), b.size() - 8) != sum)
+  if (Fnv1a().add(b.data(), b.size() - 8).value() != sum)
     throw ConfigError("checkpoint '" + path + "': checksum mismatch over its " +
                       std::to_string(b.size()) + " bytes (truncated or corrupt); remove it to "
                       "start the run over");
@@ -537,8 +485,8 @@ Reader openChecked(const std::string& b, const std::string& path, const std::str
   version = r.str("code version");
   const std::uint64_t id_hash = r.pod<std::uint64_t>("identity hash");
   const std::string saved = r.str("identity");
-  if (fnv(saved.data(), saved.size()) != id_hash) r.fail("its identity does not match its hash");
-  if (id_hash != fnv(identity.data(), identity.size()) || saved != identity)
+  if (fnv(saved) != id_hash) r.fail("its identity does not match its hash");
+  if (id_hash != fnv(identity) || saved != identity)
     throw ConfigError("checkpoint '" + path + "' was written by another run (scene, overrides or "
                       "sample): " + describeDifference(saved, identity) +
                       "; resume with the scene and sample it was made for, or remove it to start "
@@ -552,9 +500,9 @@ std::string runIdentity(const Simulation& sim) {
   std::ostringstream os;
   for (const std::string& line : flatScene(sceneToYaml(sim.scene()))) os << line << "\n";
   const Particles& p = sim.particles();
-  std::uint64_t h = 0xcbf29ce484222325ull;
+  Fnv1a h;
   const auto mix = [&h](const double* d, Eigen::Index n) {
-    h = fnv(d, sizeof(double) * static_cast<std::size_t>(n), h);
+    h.add(d, sizeof(double) * static_cast<std::size_t>(n));
   };
   mix(p.radius.data(), p.radius.size());
   mix(p.mass.data(), p.mass.size());
@@ -562,12 +510,10 @@ std::string runIdentity(const Simulation& sim) {
   mix(p.theta.data(), p.theta.size());
   mix(p.v.data(), p.v.size());
   mix(p.omega.data(), p.omega.size());
-  char state[20];
-  std::snprintf(state, sizeof state, "%016" PRIx64, h);
   const ContactCoefficients& c = sim.coefficients();
   os << "sample.particles: " << p.size() << "\n"
      << "sample.box_width: " << hexDouble(sim.boxWidth()) << "\n"
-     << "sample.state: " << state << "\n"
+     << "sample.state: " << h.hex() << "\n"
      << "contact.coefficients: kn " << hexDouble(c.kn) << " kt " << hexDouble(c.kt) << " damp_n "
      << hexDouble(c.damp_n) << " damp_t " << hexDouble(c.damp_t) << " mu " << hexDouble(c.mu)
      << " mu_wall " << hexDouble(c.mu_wall) << " fc " << hexDouble(c.fc) << " debond "
@@ -605,7 +551,7 @@ void writeCheckpoint(const std::string& path, const std::string& identity, const
 }
 
 RunCheckpoint readCheckpoint(const std::string& path, const std::string& identity) {
-  const std::string b = readFile(path);
+  const std::string b = readWholeFile(path, "checkpoint");
   std::string version;
   Reader r = openChecked(b, path, identity, version);
   RunCheckpoint c;
@@ -655,7 +601,7 @@ void writeRemovalCheckpoint(const std::string& path, const std::string& identity
 }
 
 RemovalCheckpoint readRemovalCheckpoint(const std::string& path, const std::string& identity) {
-  const std::string b = readFile(path);
+  const std::string b = readWholeFile(path, "checkpoint");
   RemovalCheckpoint c;
   Reader r = openChecked(b, path, identity, c.written_by);
   c.point.state = getState(r);

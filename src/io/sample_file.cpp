@@ -2,15 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cinttypes>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "rhizodem/core/errors.h"
+#include "rhizodem/io/file_format.h"
 #include "rhizodem/io/scene_yaml.h"
 #include "rhizodem/io/version.h"
 
@@ -20,25 +19,6 @@ namespace {
 constexpr const char* kMagic = "rhizodem-sample 1";
 constexpr const char* kDataMark = "--- data";
 constexpr int kParticleColumns = 10;
-
-std::string hex(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
-
-struct Fnv {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  void line(const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
-    h = (h ^ '\n') * 0x100000001b3ull;
-  }
-  std::string str() const {
-    char buf[20];
-    std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
-    return buf;
-  }
-};
 
 // Reads the data section line by line with the file name and line number
 // for every error.
@@ -79,7 +59,7 @@ class Reader {
     throw ConfigError("sample file '" + path_ + "' line " + std::to_string(line_) + ": " + what +
                       " (corrupt or truncated sample)");
   }
-  std::string checksum() const { return fnv_.str(); }
+  std::string checksum() const { return fnv_.hex(); }
   std::istream& stream() { return in_; }
   int lineNumber() const { return line_; }
 
@@ -87,7 +67,7 @@ class Reader {
   std::istream& in_;
   std::string path_;
   int line_;
-  Fnv fnv_;
+  Fnv1a fnv_;
 };
 
 }  // namespace
@@ -103,19 +83,19 @@ void saveSample(const Simulation& sim, const std::string& path) {
                                           p.v(1, i), p.omega[i], p.f(0, i), p.f(1, i),
                                           p.torque[i], p.radius[i]};
     std::string s;
-    for (double v : row) s += (s.empty() ? "" : " ") + hex(v);
+    for (double v : row) s += (s.empty() ? "" : " ") + hexDouble(v);
     data.push_back(s);
   }
   std::vector<std::string> pairs, walls;
   for (const PairHistory& h : nl.pairHistories())
-    pairs.push_back(std::to_string(h.i) + " " + std::to_string(h.j) + " " + hex(h.h));
+    pairs.push_back(std::to_string(h.i) + " " + std::to_string(h.j) + " " + hexDouble(h.h));
   for (const PairHistory& h : nl.wallHistories())
-    walls.push_back(std::to_string(h.i) + " " + std::to_string(h.j) + " " + hex(h.h));
+    walls.push_back(std::to_string(h.i) + " " + std::to_string(h.j) + " " + hexDouble(h.h));
   data.push_back("pairs " + std::to_string(pairs.size()));
   data.insert(data.end(), pairs.begin(), pairs.end());
   data.push_back("walls " + std::to_string(walls.size()));
   data.insert(data.end(), walls.begin(), walls.end());
-  Fnv fnv;
+  Fnv1a fnv;
   for (const auto& s : data) fnv.line(s);
 
   YAML::Emitter y;
@@ -124,23 +104,16 @@ void saveSample(const Simulation& sim, const std::string& path) {
   y << YAML::Key << "seed" << YAML::Value << sim.scene().particles.seed;
   y << YAML::Key << "step" << YAML::Value << sim.stepCount();
   y << YAML::Key << "time" << YAML::Value << sim.time();
-  y << YAML::Key << "dt" << YAML::Value << hex(sim.dt());
-  y << YAML::Key << "box_width" << YAML::Value << hex(sim.boxWidth());
+  y << YAML::Key << "dt" << YAML::Value << hexDouble(sim.dt());
+  y << YAML::Key << "box_width" << YAML::Value << hexDouble(sim.boxWidth());
   y << YAML::Key << "particles" << YAML::Value << n;
   y << YAML::Key << "scene" << YAML::Value << YAML::Literal << sceneToYaml(sim.scene());
   y << YAML::EndMap;
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw ConfigError("cannot write sample file '" + tmp + "'");
-    out << kMagic << "\n" << y.c_str() << "\n" << kDataMark << "\n";
-    for (const auto& s : data) out << s << "\n";
-    out << "checksum " << fnv.str() << "\n";
-    if (!out.flush()) throw ConfigError("error writing sample file '" + tmp + "'");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw ConfigError("cannot rename '" + tmp + "' to '" + path + "'");
+  std::string text = std::string(kMagic) + "\n" + y.c_str() + "\n" + kDataMark + "\n";
+  for (const auto& s : data) text += s + "\n";
+  text += "checksum " + fnv.hex() + "\n";
+  replaceFileDurably(path, text, "sample file");
 }
 
 Simulation loadSample(const std::string& path, SampleInfo* info) {

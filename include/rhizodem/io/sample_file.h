@@ -30,8 +30,9 @@ struct SampleInfo {
   int particles = 0;
 };
 
-// Writes atomically (FILE.tmp, then rename): an existing file is replaced only
-// by a complete one.
+// Writes durably (replaceFileDurably: FILE.tmp, fsync, rename): an existing
+// file is replaced only by a complete one, and a save that fails leaves it as
+// it was (ConfigError naming the path and the system's reason).
 void saveSample(const Simulation& sim, const std::string& path);
 
 // Reads a sample and rebuilds the simulation exactly as it was saved.
