@@ -106,6 +106,28 @@ void checkOutputs(const RunCheckpoint& c, const std::string& ckpt, const std::st
   }
 }
 
+// A run's outputs already in `out` are not replaced by a run that was not
+// asked to (--overwrite) or to go on from them (--resume): an interrupted
+// run's checkpoint, or a finished run's results.
+void refuseToReplace(const std::string& out) {
+  namespace fs = std::filesystem;
+  const auto there = [](const std::string& path) {
+    std::error_code ec;
+    return fs::exists(path, ec);
+  };
+  const std::string ckpt = out + "/checkpoint.bin";
+  if (there(ckpt))
+    throw ConfigError("grow: -o '" + out + "' holds the checkpoint of a run that has not "
+                      "finished (" + ckpt + "): --resume continues it, --overwrite starts the "
+                      "run over (its checkpoint and outputs are replaced), or choose another -o");
+  std::string found;
+  for (const char* name : {"summary.yaml", "cap_force.csv", "shape.csv"})
+    if (there(out + "/" + name)) found += std::string(found.empty() ? "" : ", ") + name;
+  if (!found.empty())
+    throw ConfigError("grow: -o '" + out + "' already holds a run's outputs (" + found +
+                      "): --overwrite replaces them, or choose another -o");
+}
+
 std::uint64_t markOf(const RunCheckpoint& c, const std::string& name) {
   for (const OutputMark& o : c.outputs)
     if (o.name == name) return o.bytes;
@@ -116,12 +138,15 @@ std::uint64_t markOf(const RunCheckpoint& c, const std::string& name) {
 
 int grow(const Args& args) {
   const Parsed a = parse(args, {"sample", "out", "set", "snapshots", "checkpoint-every"},
-                         {"quiet", "resume"}, 1, "grow");
+                         {"quiet", "resume", "overwrite"}, 1, "grow");
   if (!a.has("sample") || !a.has("out"))
     throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,…] [--snapshots N]\n" + usage());
   const std::string scene_path = a.pos[0], sample = a.get("sample"), out = a.get("out");
   const bool quiet = a.has("quiet");
   const bool checkpointing = a.has("checkpoint-every"), resume = a.has("resume");
+  if (resume && a.has("overwrite"))
+    throw ConfigError("grow: --resume and --overwrite together: --resume continues the run in "
+                      "-o, --overwrite starts it over; give one");
   const double every = a.num("checkpoint-every", 0.0);
   if (!(every >= 0) || !std::isfinite(every))
     throw ConfigError("grow: option --checkpoint-every = '" + a.get("checkpoint-every") +
@@ -146,6 +171,7 @@ int grow(const Args& args) {
                         "(a resumed run would write the snapshots since its checkpoint twice); "
                         "take the snapshots in a run without checkpoints");
   }
+  if (!resume && !a.has("overwrite")) refuseToReplace(out);
   Simulation sim = loadSample(sample);
   sim.adoptRunScene(run);
   // The snapshots' contacts carry the parts of their step's force pass

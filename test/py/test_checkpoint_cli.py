@@ -3,7 +3,9 @@ SIGTERM after its first checkpoint exits 75 with DIR/checkpoint.bin; the same co
 --resume finishes it with the cap_force.csv, shape.csv, final state and summary numbers of
 an uninterrupted run, bit for bit, and removes the checkpoint. A checkpoint of another run, a
 corrupt one, or outputs shorter than the checkpoint recorded are refused (exit 2) naming the
-file and what differs, with nothing changed."""
+file and what differs, with nothing changed. Without --resume, a folder that holds a
+checkpoint or a finished run's outputs is refused (exit 2, nothing changed) unless
+--overwrite says to replace them."""
 import os
 import shutil
 import signal
@@ -103,6 +105,42 @@ class CheckpointCliTest(unittest.TestCase):
         self.assertFalse(os.path.exists(os.path.join(out, "checkpoint.bin")), "a finished run keeps no checkpoint")
         print("\n[test_checkpoint_cli] uninterrupted %.1f s, mean_force_mg %s both ways"
               % (self.full_seconds, a["mean_force_mg"]))
+
+    def files(self, out):
+        return {n: read(os.path.join(out, n), "rb") for n in sorted(os.listdir(out))}
+
+    def test_without_resume_an_interrupted_run_is_kept(self):
+        out = os.path.join(self.tmp, "forgot")
+        self.interrupted(out)
+        before = self.files(out)
+        p = self.grow(out)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("grow: -o '%s' holds the checkpoint of a run that has not finished (%s/checkpoint.bin): "
+                      "--resume continues it, --overwrite starts the run over" % (out, out), p.stderr)
+        self.assertEqual(self.files(out), before, "nothing changed")
+        p = self.grow(out, "--resume")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("[grow] resuming from %s/checkpoint.bin" % out, p.stderr)
+        self.assertEqual(read(os.path.join(out, "cap_force.csv"), "rb"),
+                         read(os.path.join(self.full, "cap_force.csv"), "rb"))
+
+    def test_a_finished_run_is_replaced_only_with_overwrite(self):
+        out = os.path.join(self.tmp, "again")
+        shutil.copytree(self.full, out)
+        before = self.files(out)
+        p = self.grow(out, sets=(DEPTH, "root.kb=0.5"))
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("grow: -o '%s' already holds a run's outputs (summary.yaml, cap_force.csv, "
+                      "shape.csv): --overwrite replaces them" % out, p.stderr)
+        self.assertEqual(self.files(out), before, "nothing changed")
+        p = self.grow(out, "--resume", "--overwrite")
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("--resume and --overwrite together", p.stderr)
+        self.assertEqual(self.files(out), before, "nothing changed")
+        p = self.grow(out, "--overwrite", sets=(DEPTH, "root.kb=0.5"))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertRegex(read(os.path.join(out, "scene.yaml")), r"\n  kb: 0\.5 ")
+        self.assertNotEqual(read(os.path.join(out, "cap_force.csv"), "rb"), before["cap_force.csv"])
 
     def test_resume_without_a_checkpoint_starts_the_run(self):
         out = os.path.join(self.tmp, "fresh")
