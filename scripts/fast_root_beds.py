@@ -70,7 +70,7 @@ def run(cmd):
 def prepare(cli, out, seed, level):
     """The bed, prepared anew by this build (a tenth of a second: nothing is reused)."""
     path = os.path.join(out, "bed_s%d_safety%g.sample" % (seed, level))
-    r = run([cli, "prepare", os.path.join(REPO, BED), "-o", path, "--quiet", "--set",
+    r = run([cli, "prepare", os.path.join(REPO, BED), "-o", path, "--quiet", "--overwrite", "--set",
              "%s,particles.seed=%d,time.safety=%g" % (BED_SET, seed, level)])
     if r.returncode != 0:
         fail("preparing %s failed (exit %d): %s" % (path, r.returncode, r.stderr.strip()[-400:]))

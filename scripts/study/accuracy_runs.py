@@ -52,7 +52,7 @@ def prepare(cli, scene, out, log):
     if not (os.path.exists(out) and os.path.exists(log)):
         os.makedirs(os.path.dirname(out), exist_ok=True)
         with open(log, "w") as f:
-            rc = subprocess.call([cli, "prepare", scene, "-o", out, "--quiet"], stdout=f,
+            rc = subprocess.call([cli, "prepare", scene, "-o", out, "--quiet", "--overwrite"], stdout=f,
                                  stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         if rc != 0:
             text = open(log, errors="replace").read().strip().splitlines()
@@ -69,7 +69,7 @@ def probe(cli, scene, sample, out_dir):
     d = os.path.join(out_dir, "probe")
     os.makedirs(d, exist_ok=True)
     with open(os.path.join(d, "log.txt"), "w") as log:
-        rc = subprocess.call([cli, "grow", scene, "--sample", sample, "-o", d, "--quiet", "--set",
+        rc = subprocess.call([cli, "grow", scene, "--sample", sample, "-o", d, "--quiet", "--overwrite", "--set",
                               "root.max_depth=0.0002"], stdout=log, stderr=subprocess.STDOUT)
     if rc != 0:
         raise RuntimeError("the probe run failed (exit %d, log %s)" % (rc, os.path.join(d, "log.txt")))

@@ -47,6 +47,34 @@ void checkWritable(const std::string& path, const std::string& option) {
   if (!existed) std::filesystem::remove(probe);
 }
 
+Replacing replacing(const Parsed& a, const char* cmd) {
+  Replacing r{a.has("resume"), a.has("overwrite")};
+  if (r.resume && r.overwrite)
+    throw ConfigError(std::string(cmd) + ": --resume and --overwrite together: --resume goes on "
+                      "from the checkpoint, --overwrite starts over; give one");
+  return r;
+}
+
+void refuseToReplace(const Replacing& r, const char* cmd, const std::string& what,
+                     const std::string& checkpoint, const std::vector<std::string>& outputs) {
+  if (r.resume || r.overwrite) return;
+  const auto there = [](const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::exists(path, ec);
+  };
+  if (!checkpoint.empty() && there(checkpoint))
+    throw ConfigError(std::string(cmd) + ": '" + checkpoint + "' is the checkpoint of a " + what +
+                      " that has not finished: --resume goes on from it, --overwrite starts " +
+                      "over (the checkpoint and the outputs are replaced); nothing was changed");
+  std::string found;
+  for (const std::string& o : outputs)
+    if (there(o)) found += (found.empty() ? "'" : ", '") + o + "'";
+  if (!found.empty())
+    throw ConfigError(std::string(cmd) + ": " + found + " already there: --overwrite replaces " +
+                      (found.find(", ") == std::string::npos ? "it" : "them") +
+                      ", or write elsewhere; nothing was changed");
+}
+
 Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,
              const std::vector<std::string>& flags, std::size_t npos, const char* cmd) {
   Parsed p;

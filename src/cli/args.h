@@ -29,6 +29,20 @@ struct Parsed {
 // is renamed); ConfigError naming the option, the path and the reason if not.
 void checkWritable(const std::string& path, const std::string& option);
 
+// What an earlier run left where this one writes is not replaced unless the
+// command was told what to do with it (`resume`: go on from `checkpoint`;
+// `overwrite`: replace it all). Otherwise ConfigError, before any work: the
+// checkpoint of a `what` that has not finished (give --resume or
+// --overwrite), or the outputs that are already there (--overwrite), each
+// named. With --resume and no checkpoint the command starts over. An empty `checkpoint`: the command keeps none. Both flags together
+// are refused too.
+struct Replacing {
+  bool resume = false, overwrite = false;
+};
+Replacing replacing(const Parsed& a, const char* cmd);
+void refuseToReplace(const Replacing& r, const char* cmd, const std::string& what,
+                     const std::string& checkpoint, const std::vector<std::string>& outputs);
+
 // `valued`: options that take a value ("out" is -o); `flags`: options without.
 // `npos`: the number of positional arguments required.
 Parsed parse(const std::vector<std::string>& args, const std::vector<std::string>& valued,

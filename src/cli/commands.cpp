@@ -64,13 +64,16 @@ void writeText(const std::string& path, const std::string& text) {
 
 std::string usage() {
   return "usage: rhizodem_cli <command> ...\n"
-         "  prepare SCENE.yaml -o FILE [--set particles.seed=2,...] [--resume] [--quiet]\n"
+         "  prepare SCENE.yaml -o FILE [--set particles.seed=2,...] [--resume | --overwrite] [--quiet]\n"
          "                                           prepare a sample (sediment or removal scene);\n"
          "                                           a removal scene checkpoints to FILE.ckpt after\n"
-         "                                           every relaxation, --resume goes on from it\n"
-         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]]\n"
+         "                                           every relaxation, --resume goes on from it;\n"
+         "                                           FILE (or its checkpoint) already there is\n"
+         "                                           refused without --resume or --overwrite\n"
+         "  removal SCENE.yaml -o PHI.csv [--sample FILE] [--checkpoint CKPT [--resume]] [--overwrite]\n"
          "            [--set KEY=V,...] [--quiet]\n"
-         "                                           removal-relaxation: phi(N*) to CSV\n"
+         "                                           removal-relaxation: phi(N*) to CSV (outputs\n"
+         "                                           or CKPT already there: as prepare)\n"
          "  summary FILE                             print a sample's summary\n"
          "  defaults                                 print every scene key at this build's default\n"
          "  check SCENE.yaml [--set K=V,... | --sets FILE]\n"
@@ -107,15 +110,20 @@ std::string usage() {
 }
 
 int prepare(const Args& args) {
-  const Parsed a = parse(args, {"out", "set"}, {"quiet", "resume"}, 1, "prepare");
+  const Parsed a = parse(args, {"out", "set"}, {"quiet", "resume", "overwrite"}, 1, "prepare");
   if (!a.has("out")) throw ConfigError("prepare: -o FILE is required");
+  const Replacing replace = replacing(a, "prepare");
   const Scene scene = loadScene(a.pos[0], a.overrides());
   checkWritable(a.get("out"), "-o");
-  if (scene.kind == SceneKind::Removal) {
-    Args r = {a.pos[0], "-o", a.get("out") + ".phi.csv", "--sample", a.get("out"),
-              "--checkpoint", a.get("out") + ".ckpt"};
+  const std::string out = a.get("out");
+  const bool removal_scene = scene.kind == SceneKind::Removal;
+  refuseToReplace(replace, "prepare", "preparation", removal_scene ? out + ".ckpt" : "",
+                  removal_scene ? std::vector<std::string>{out, out + ".phi.csv"}
+                                : std::vector<std::string>{out});
+  if (removal_scene) {
+    Args r = {a.pos[0], "-o", out + ".phi.csv", "--sample", out, "--checkpoint", out + ".ckpt"};
     if (a.has("set")) r.insert(r.end(), {"--set", a.get("set")});
-    if (a.has("resume")) r.push_back("--resume");
+    r.push_back(replace.resume ? "--resume" : "--overwrite");  // checked above
     if (a.has("quiet")) r.push_back("--quiet");
     return removal(r);
   }
@@ -150,8 +158,10 @@ void writeRow(std::ostream& csv, const RemovalRecord& r) {
 
 int removal(const Args& args) {
   const Parsed a =
-      parse(args, {"out", "sample", "checkpoint", "set"}, {"quiet", "resume"}, 1, "removal");
+      parse(args, {"out", "sample", "checkpoint", "set"}, {"quiet", "resume", "overwrite"}, 1,
+            "removal");
   if (!a.has("out")) throw ConfigError("removal: -o PHI.csv is required");
+  const Replacing replace = replacing(a, "removal");
   if (a.has("resume") && !a.has("checkpoint"))
     throw ConfigError("removal: --resume needs --checkpoint CKPT (the file to go on from)");
   const Scene scene = loadScene(a.pos[0], a.overrides());
@@ -164,6 +174,9 @@ int removal(const Args& args) {
   const std::string ckpt = a.get("checkpoint");
   if (a.has("sample")) checkWritable(a.get("sample"), "--sample");
   if (!ckpt.empty()) checkWritable(ckpt, "--checkpoint");
+  std::vector<std::string> outputs = {a.get("out")};
+  if (a.has("sample")) outputs.push_back(a.get("sample"));
+  refuseToReplace(replace, "removal", "removal-relaxation", ckpt, outputs);
   const std::string identity = ckpt.empty() ? "" : runIdentity(sim);
   RemovalCheckpoint from;
   const bool resumed = a.has("resume") && std::filesystem::exists(ckpt);

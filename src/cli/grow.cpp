@@ -106,28 +106,6 @@ void checkOutputs(const RunCheckpoint& c, const std::string& ckpt, const std::st
   }
 }
 
-// A run's outputs already in `out` are not replaced by a run that was not
-// asked to (--overwrite) or to go on from them (--resume): an interrupted
-// run's checkpoint, or a finished run's results.
-void refuseToReplace(const std::string& out) {
-  namespace fs = std::filesystem;
-  const auto there = [](const std::string& path) {
-    std::error_code ec;
-    return fs::exists(path, ec);
-  };
-  const std::string ckpt = out + "/checkpoint.bin";
-  if (there(ckpt))
-    throw ConfigError("grow: -o '" + out + "' holds the checkpoint of a run that has not "
-                      "finished (" + ckpt + "): --resume continues it, --overwrite starts the "
-                      "run over (its checkpoint and outputs are replaced), or choose another -o");
-  std::string found;
-  for (const char* name : {"summary.yaml", "cap_force.csv", "shape.csv"})
-    if (there(out + "/" + name)) found += std::string(found.empty() ? "" : ", ") + name;
-  if (!found.empty())
-    throw ConfigError("grow: -o '" + out + "' already holds a run's outputs (" + found +
-                      "): --overwrite replaces them, or choose another -o");
-}
-
 std::uint64_t markOf(const RunCheckpoint& c, const std::string& name) {
   for (const OutputMark& o : c.outputs)
     if (o.name == name) return o.bytes;
@@ -143,10 +121,8 @@ int grow(const Args& args) {
     throw ConfigError("grow: usage: grow SCENE.yaml --sample FILE -o OUTDIR [--set root.kb=0.1,…] [--snapshots N]\n" + usage());
   const std::string scene_path = a.pos[0], sample = a.get("sample"), out = a.get("out");
   const bool quiet = a.has("quiet");
-  const bool checkpointing = a.has("checkpoint-every"), resume = a.has("resume");
-  if (resume && a.has("overwrite"))
-    throw ConfigError("grow: --resume and --overwrite together: --resume continues the run in "
-                      "-o, --overwrite starts it over; give one");
+  const Replacing replace = replacing(a, "grow");
+  const bool checkpointing = a.has("checkpoint-every"), resume = replace.resume;
   const double every = a.num("checkpoint-every", 0.0);
   if (!(every >= 0) || !std::isfinite(every))
     throw ConfigError("grow: option --checkpoint-every = '" + a.get("checkpoint-every") +
@@ -171,7 +147,8 @@ int grow(const Args& args) {
                         "(a resumed run would write the snapshots since its checkpoint twice); "
                         "take the snapshots in a run without checkpoints");
   }
-  if (!resume && !a.has("overwrite")) refuseToReplace(out);
+  refuseToReplace(replace, "grow", "run", out + "/checkpoint.bin",
+                  {out + "/summary.yaml", out + "/cap_force.csv", out + "/shape.csv"});
   Simulation sim = loadSample(sample);
   sim.adoptRunScene(run);
   // The snapshots' contacts carry the parts of their step's force pass
@@ -207,9 +184,13 @@ int grow(const Args& args) {
   std::filesystem::create_directories(out, made);
   if (made) throw ConfigError("grow: -o '" + out + "': cannot create the directory (" + made.message() + ")");
   if (!resumed) {
-    // A checkpoint of an earlier run here would not match the outputs this one writes.
-    std::filesystem::remove(ckpt);
-    std::filesystem::remove(ckpt + ".tmp");
+    // What an earlier run left here (replaced: --overwrite, or --resume
+    // without a checkpoint) goes, so that no file of it passes for this
+    // run's: its checkpoint, its final files, its snapshots.
+    for (const char* name : {"checkpoint.bin", "checkpoint.bin.tmp", "summary.yaml",
+                             "particles.csv", "contacts.csv", "root_final.csv"})
+      std::filesystem::remove(out + "/" + name);
+    std::filesystem::remove_all(out + "/snapshots");
   }
   std::optional<SnapshotWriter> snapshots;
   if (snapshot_every > 0) {

@@ -115,8 +115,8 @@ class CheckpointCliTest(unittest.TestCase):
         before = self.files(out)
         p = self.grow(out)
         self.assertEqual(p.returncode, 2, p.stderr)
-        self.assertIn("grow: -o '%s' holds the checkpoint of a run that has not finished (%s/checkpoint.bin): "
-                      "--resume continues it, --overwrite starts the run over" % (out, out), p.stderr)
+        self.assertIn("grow: '%s/checkpoint.bin' is the checkpoint of a run that has not finished: "
+                      "--resume goes on from it, --overwrite starts over" % out, p.stderr)
         self.assertEqual(self.files(out), before, "nothing changed")
         p = self.grow(out, "--resume")
         self.assertEqual(p.returncode, 0, p.stderr)
@@ -130,15 +130,19 @@ class CheckpointCliTest(unittest.TestCase):
         before = self.files(out)
         p = self.grow(out, sets=(DEPTH, "root.kb=0.5"))
         self.assertEqual(p.returncode, 2, p.stderr)
-        self.assertIn("grow: -o '%s' already holds a run's outputs (summary.yaml, cap_force.csv, "
-                      "shape.csv): --overwrite replaces them" % out, p.stderr)
+        self.assertIn("grow: '{0}/summary.yaml', '{0}/cap_force.csv', '{0}/shape.csv' already there: "
+                      "--overwrite replaces them".format(out), p.stderr)
         self.assertEqual(self.files(out), before, "nothing changed")
         p = self.grow(out, "--resume", "--overwrite")
         self.assertEqual(p.returncode, 2, p.stderr)
         self.assertIn("--resume and --overwrite together", p.stderr)
         self.assertEqual(self.files(out), before, "nothing changed")
+        os.makedirs(os.path.join(out, "snapshots"))  # as an earlier run with --snapshots left it
+        with open(os.path.join(out, "snapshots", "index.csv"), "w") as f:
+            f.write("step,time,particles,contacts,root_bodies,exact\n0,0,200,0,1,1\n")
         p = self.grow(out, "--overwrite", sets=(DEPTH, "root.kb=0.5"))
         self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertFalse(os.path.exists(os.path.join(out, "snapshots")), "the earlier run's snapshots went")
         self.assertRegex(read(os.path.join(out, "scene.yaml")), r"\n  kb: 0\.5 ")
         self.assertNotEqual(read(os.path.join(out, "cap_force.csv"), "rb"), before["cap_force.csv"])
 

@@ -3,7 +3,9 @@
 checkpoint goes on from FILE.ckpt and writes the sample and phi CSV of an uninterrupted
 preparation, byte for byte, then removes the checkpoint. A checkpoint of another scene or a
 corrupt one is refused (exit 2) naming the file and what differs, with nothing changed; --set
-overrides reach the preparation and its checkpoint's identity."""
+overrides reach the preparation and its checkpoint's identity. Without --resume the
+checkpoint of a preparation that has not finished, and a finished sample, are refused (exit 2,
+nothing changed) unless --overwrite says to replace them."""
 import os
 import shutil
 import signal
@@ -82,6 +84,28 @@ class PrepareResumeTest(unittest.TestCase):
         self.assertEqual(rows(out + ".phi.csv"), rows(self.full + ".phi.csv"))
         self.assertEqual(len(rows(out + ".phi.csv")), 5, "each row once")
         self.assertFalse(os.path.exists(out + ".ckpt"), "the checkpoint of a finished preparation is removed")
+
+    def test_without_resume_nothing_recorded_is_replaced(self):
+        out = self.interrupted("forgot.sample")
+        ckpt, csv = read(out + ".ckpt", "rb"), read(out + ".phi.csv", "rb")
+        p = subprocess.run([CLI, "prepare", self.scene, "-o", out, "--quiet"], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn("prepare: '%s.ckpt' is the checkpoint of a preparation that has not finished: "
+                      "--resume goes on from it" % out, p.stderr)
+        self.assertEqual(read(out + ".ckpt", "rb"), ckpt, "the checkpoint was changed")
+        self.assertEqual(read(out + ".phi.csv", "rb"), csv, "the rows recorded were changed")
+        self.assertEqual(self.resume(out).returncode, 0)
+        sample = read(out, "rb")
+        for cmd in (["prepare", self.scene, "-o", out],
+                    ["removal", self.scene, "-o", out + ".phi.csv", "--sample", out]):
+            p = subprocess.run([CLI] + cmd + ["--quiet"], capture_output=True, text=True)
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertIn("already there: --overwrite replaces", p.stderr)
+            self.assertEqual(read(out, "rb"), sample, "the sample was changed")
+        p = subprocess.run([CLI, "prepare", self.scene, "-o", out, "--quiet", "--overwrite"],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(read(out, "rb"), read(self.full, "rb"))
 
     def test_foreign_or_corrupt_checkpoints_are_refused_and_change_nothing(self):
         out = self.interrupted("refused.sample")
