@@ -30,12 +30,12 @@ struct Parsed {
 void checkWritable(const std::string& path, const std::string& option);
 
 // What an earlier run left where this one writes is not replaced unless the
-// command was told what to do with it (`resume`: go on from `checkpoint`;
-// `overwrite`: replace it all). Otherwise ConfigError, before any work: the
-// checkpoint of a `what` that has not finished (give --resume or
-// --overwrite), or the outputs that are already there (--overwrite), each
-// named. With --resume and no checkpoint the command starts over. An empty `checkpoint`: the command keeps none. Both flags together
-// are refused too.
+// command was told what to do with it (`resume`: go on from `checkpoint`, or
+// start over if there is none; `overwrite`: replace it all). Otherwise
+// ConfigError, before any work: the checkpoint of a `what` that has not
+// finished (give --resume or --overwrite), or the outputs that are already
+// there (--overwrite), each named. An empty `checkpoint`: the command keeps
+// none. Both flags together are refused too (`replacing`).
 struct Replacing {
   bool resume = false, overwrite = false;
 };
