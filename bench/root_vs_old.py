@@ -83,6 +83,17 @@ def build(path, env, say, log_path):
     return cli
 
 
+def own_libraries_first(cli, env):
+    """env for running cli with its build's libraries (the folder of the cli's package, devel/lib,
+    or the cli's own folder when they lie beside it) ahead of any in the caller's
+    LD_LIBRARY_PATH: a sourced workspace of another build there would give the cli that
+    build's librhizodem_core.so, whose layout differs (the old build crashed, "double free")."""
+    d = os.path.dirname(os.path.abspath(cli))
+    lib = d if any(f.startswith("librhizodem") for f in os.listdir(d)) else os.path.dirname(d)
+    rest = [p for p in env.get("LD_LIBRARY_PATH", "").split(":") if p and p != lib]
+    return dict(env, LD_LIBRARY_PATH=":".join([lib] + rest))
+
+
 def read_summary(path):
     """The flat 'key: value  # comment' lines of a summary.yaml."""
     out = {}
@@ -119,7 +130,8 @@ def compare(repo, commit, new_cli, tree_dir, out, reps, depth, env, old_env, say
     sha, path = worktree(repo, commit, tree_dir, say)
     logs = os.path.join(out, "logs")
     old_cli = build(path, old_env, say, os.path.join(logs, f"build_old_{sha[:7]}.log"))
-    builds = {"old": (old_cli, path, old_env), "new": (new_cli, repo, env)}
+    builds = {"old": (old_cli, path, own_libraries_first(old_cli, old_env)),
+              "new": (new_cli, repo, own_libraries_first(new_cli, env))}
     runs = {"old": [], "new": []}
     for k in range(1, reps + 1):
         for which in (("old", "new") if k % 2 else ("new", "old")):
@@ -168,16 +180,11 @@ def main():
     os.makedirs(os.path.join(a.out, "logs"), exist_ok=True)
     env = dict(os.environ)
     env["PATH"] = "/usr/bin:" + env.get("PATH", "")
-    cli_dir = os.path.dirname(os.path.abspath(a.cli))
-    beside = any(f.startswith("librhizodem") for f in os.listdir(cli_dir))
-    env["LD_LIBRARY_PATH"] = cli_dir if beside else os.path.dirname(cli_dir)
 
     def say(msg):
         print(f"[root_vs_old] {msg}", file=sys.stderr, flush=True)
 
-    old_env = dict(env)
-    old_env.pop("LD_LIBRARY_PATH")
-    r = compare(repo, a.commit, a.cli, cache_dir(), a.out, a.reps, a.depth, env, old_env, say)
+    r = compare(repo, a.commit, a.cli, cache_dir(), a.out, a.reps, a.depth, env, env, say)
     with open(os.path.join(a.out, "root_vs_old.json"), "w") as f:
         json.dump(r, f, indent=1)
     say(f"median ns/particle-step (CPU): {r['short']} {r['old_ns']:.2f}, current "
