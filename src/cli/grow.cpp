@@ -147,7 +147,8 @@ int grow(const Args& args) {
                         "(a resumed run would write the snapshots since its checkpoint twice); "
                         "take the snapshots in a run without checkpoints");
   }
-  refuseToReplace(replace, "grow", "run", out + "/checkpoint.bin",
+  const std::string ckpt = out + "/checkpoint.bin";
+  refuseToReplace(replace, "grow", "run", ckpt,
                   {out + "/summary.yaml", out + "/cap_force.csv", out + "/shape.csv"});
   Simulation sim = loadSample(sample);
   sim.adoptRunScene(run);
@@ -157,7 +158,6 @@ int grow(const Args& args) {
   addRoot(sim, run.kind == SceneKind::Penetrometer);
   // What a checkpoint of this run must match, taken before the first step.
   const std::string identity = runIdentity(sim);
-  const std::string ckpt = out + "/checkpoint.bin";
   RunCheckpoint from;  // where a resumed run starts (its outputs, times, statistics)
   bool resumed = false;
   if (resume && std::filesystem::exists(ckpt)) {
@@ -187,9 +187,10 @@ int grow(const Args& args) {
     // What an earlier run left here (replaced: --overwrite, or --resume
     // without a checkpoint) goes, so that no file of it passes for this
     // run's: its checkpoint, its final files, its snapshots.
-    for (const char* name : {"checkpoint.bin", "checkpoint.bin.tmp", "summary.yaml",
-                             "particles.csv", "contacts.csv", "root_final.csv"})
-      std::filesystem::remove(out + "/" + name);
+    for (const std::string& path :
+         {ckpt, ckpt + ".tmp", out + "/summary.yaml", out + "/particles.csv",
+          out + "/contacts.csv", out + "/root_final.csv"})
+      std::filesystem::remove(path);
     std::filesystem::remove_all(out + "/snapshots");
   }
   std::optional<SnapshotWriter> snapshots;
